@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(walknet VERSION 0.1.0 LANGUAGES CXX)
+
+# Walknet (Cruse et al. 1998) as six leg-agent processes over LCM. See README.md.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(WALKNET_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(WALKNET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Java COMPONENTS Development)
+
+# Every first-party target gets these through walknet_warnings, never through global flags.
+add_library(walknet_warnings INTERFACE)
+target_compile_options(walknet_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_features(walknet_warnings INTERFACE cxx_std_17)
+add_library(walknet::warnings ALIAS walknet_warnings)
+
+if(WALKNET_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(WALKNET_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(lcmtypes)
+add_subdirectory(legs)
+add_subdirectory(message_bus)
+add_subdirectory(config_file)
+add_subdirectory(kinematics)
+add_subdirectory(sim_kinematic)
+add_subdirectory(leg_agent)
+add_subdirectory(body_supervisor)
+add_subdirectory(hw_bridge)
+add_subdirectory(analysis)
+if(WALKNET_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

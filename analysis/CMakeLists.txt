@@ -1,0 +1,1 @@
+# analysis: see its README section in docs/ (filled in by its issue).

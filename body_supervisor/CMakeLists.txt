@@ -1,0 +1,1 @@
+# body_supervisor: see its README section in docs/ (filled in by its issue).

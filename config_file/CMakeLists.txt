@@ -1,0 +1,6 @@
+# YAML configuration with errors that name the file, the field and the problem.
+add_library(walknet_config_file src/config_file.cpp)
+target_include_directories(walknet_config_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(walknet_config_file PUBLIC yaml-cpp PRIVATE walknet::warnings)
+target_compile_features(walknet_config_file PUBLIC cxx_std_17)
+add_library(walknet::config_file ALIAS walknet_config_file)

@@ -1,0 +1,1 @@
+# leg_agent: see its README section in docs/ (filled in by its issue).

@@ -1,0 +1,18 @@
+# The message bus: a small publish/subscribe interface with a typed layer over the
+# lcm-gen types (walknet::message_bus, no LCM library), its one LCM implementation
+# (walknet::lcm_bus), and the options and signal handling every program shares.
+add_library(walknet_message_bus
+  src/message_bus.cpp
+  src/topics.cpp
+  src/process_options.cpp)
+target_include_directories(walknet_message_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(walknet_message_bus
+  PUBLIC walknet::lcmtypes walknet::legs CLI11::CLI11
+  PRIVATE spdlog::spdlog walknet::warnings)
+add_library(walknet::message_bus ALIAS walknet_message_bus)
+
+add_library(walknet_lcm_bus src/lcm_bus.cpp)
+target_link_libraries(walknet_lcm_bus
+  PUBLIC walknet::message_bus
+  PRIVATE PkgConfig::LCM walknet::warnings)
+add_library(walknet::lcm_bus ALIAS walknet_lcm_bus)

@@ -1,0 +1,57 @@
+# Shared by ./scripts/walk and ./scripts/test: install what is missing, then configure and
+# build. Sourced, not run. Quiet when everything is present.
+
+WALKNET_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+WALKNET_BUILD="${WALKNET_BUILD:-$WALKNET_ROOT/build}"
+
+# Debian packages the build, the tests and the scripts need.
+WALKNET_PACKAGES=(
+  build-essential cmake pkg-config git
+  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless libjchart2d-java
+  libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  can-utils user-mode-linux busybox-static iproute2 nftables
+)
+
+walknet_log() { printf '[walknet] %s\n' "$*" >&2; }
+
+walknet_install_packages() {
+  local missing=()
+  local pkg
+  for pkg in "${WALKNET_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  walknet_log "installing missing Debian packages: ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+      walknet_log "not root and no sudo: install these packages, then run again: ${missing[*]}"
+      return 1
+    fi
+  fi
+  if ! $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/tmp/walknet-apt.log 2>&1; then
+    # A fresh machine often has no package lists yet.
+    $sudo apt-get update -qq >>/tmp/walknet-apt.log 2>&1 || true
+    if ! $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >>/tmp/walknet-apt.log 2>&1; then
+      walknet_log "apt-get could not install: ${missing[*]} (log: /tmp/walknet-apt.log)"
+      return 1
+    fi
+  fi
+}
+
+walknet_build() {
+  local jobs
+  jobs="$(nproc 2>/dev/null || echo 2)"
+  if [ ! -f "$WALKNET_BUILD/CMakeCache.txt" ]; then
+    walknet_log "configuring in $WALKNET_BUILD"
+    cmake -S "$WALKNET_ROOT" -B "$WALKNET_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$WALKNET_BUILD.configure.log" 2>&1 || {
+      cat "$WALKNET_BUILD.configure.log" >&2
+      walknet_log "cmake configure failed (log above)"
+      return 1
+    }
+  fi
+  walknet_log "building ($jobs jobs)"
+  cmake --build "$WALKNET_BUILD" -j "$jobs" 2>&1 | grep -E "error|warning|Error|^make.*\*\*\*" >&2
+  [ "${PIPESTATUS[0]}" -eq 0 ] || { walknet_log "build failed (errors above)"; return 1; }
+}

@@ -1,0 +1,21 @@
+# One GoogleTest executable per test file, registered with gtest_discover_tests.
+# walknet_add_test(<source.cpp> LIBS <targets...>)
+function(walknet_add_test source)
+  cmake_parse_arguments(arg "" "" "LIBS" ${ARGN})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main GTest::gmock walknet::warnings)
+  target_compile_definitions(${name} PRIVATE
+    WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WALKNET_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+add_subdirectory(message_bus)
+add_subdirectory(kinematics)
+add_subdirectory(sim_kinematic)
+add_subdirectory(leg_agent)
+add_subdirectory(body_supervisor)
+add_subdirectory(hw_bridge)
+add_subdirectory(integration)

@@ -1,0 +1,1 @@
+# Tests of body_supervisor (added by its issue).

@@ -1,0 +1,1 @@
+# Tests of hw_bridge (added by its issue).

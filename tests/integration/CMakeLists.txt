@@ -1,0 +1,1 @@
+# Tests of integration (added by its issue).

@@ -1,0 +1,3 @@
+walknet_add_test(leg_kinematics_test.cpp LIBS walknet::kinematics)
+walknet_add_test(body_fit_test.cpp LIBS walknet::kinematics)
+walknet_add_test(robot_geometry_test.cpp LIBS walknet::kinematics walknet::config_file)

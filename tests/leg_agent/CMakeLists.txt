@@ -1,0 +1,1 @@
+# Tests of leg_agent (added by its issue).

@@ -1,0 +1,1 @@
+# Tests of sim_kinematic (added by its issue).
