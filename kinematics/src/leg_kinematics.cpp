@@ -70,21 +70,31 @@ IkSolution LegKinematics::inverseIdeal(const Eigen::Vector3d& target) const {
   const LegGeometry& g = geometry_;
   const double s = sideSign(g.leg);
   const Eigen::Vector3d d = target - g.insertion;
+  const double horizontal = std::hypot(d.x(), d.y());
   const double psi = std::atan2(d.y(), d.x());
-  IkSolution out;
-  const double alpha = wrapAngle(s * (g.azimuth - psi));
-  const double r = std::hypot(d.x(), d.y()) - g.coxa;
-  const double z = d.z();
   const double f = g.femur, t = g.tibia;
-  // |foot - beta joint|^2 = f^2 + t^2 + 2 f t sin(gamma)
-  const double sin_gamma = (r * r + z * z - f * f - t * t) / (2 * f * t);
-  out.reachable = std::abs(sin_gamma) <= 1.0;
-  const double gamma = std::asin(std::clamp(sin_gamma, -1.0, 1.0));
-  const double beta = std::atan2(z, r) - std::atan2(-t * std::cos(gamma), f + t * std::sin(gamma));
-  out.angles = JointAngles(alpha, wrapAngle(beta), gamma);
-  out.error = (footPosition(out.angles) - target).norm();
-  out.within_limits = g.withinLimits(out.angles);
-  return out;
+  // Two ways to point the leg plane at the foot: coxa towards it, or away from it with the
+  // foot folded back under the alpha axis. Prefer the one inside the joint limits.
+  IkSolution best;
+  bool have = false;
+  for (int folded = 0; folded < 2; ++folded) {
+    const double plane = folded ? psi + M_PI : psi;
+    const double r = (folded ? -horizontal : horizontal) - g.coxa;
+    const double z = d.z();
+    // |foot - beta joint|^2 = f^2 + t^2 + 2 f t sin(gamma)
+    const double sin_gamma = (r * r + z * z - f * f - t * t) / (2 * f * t);
+    const double gamma = std::asin(std::clamp(sin_gamma, -1.0, 1.0));
+    const double beta = std::atan2(z, r) - std::atan2(-t * std::cos(gamma), f + t * std::sin(gamma));
+    IkSolution c;
+    c.angles = JointAngles(wrapAngle(s * (g.azimuth - plane)), wrapAngle(beta), gamma);
+    c.reachable = std::abs(sin_gamma) <= 1.0;
+    c.error = (footPosition(c.angles) - target).norm();
+    c.within_limits = g.withinLimits(c.angles);
+    const auto rank = [](const IkSolution& x) { return std::make_pair(!(x.reachable && x.within_limits), x.error); };
+    if (!have || rank(c) < rank(best)) best = c;
+    have = true;
+  }
+  return best;
 }
 
 IkSolution LegKinematics::inverse(const Eigen::Vector3d& target) const {

@@ -10,7 +10,8 @@ constexpr std::size_t kLcmChannelMax = 63;
 
 template <class Msg>
 ChannelInfo row(const Topic<Msg>& topic) {
-  return {topic.channel, Msg::getTypeName(), Msg::getHash()};
+  // Every type is in LCM package walknet; lcm-spy shows the qualified name.
+  return {topic.channel, std::string("walknet.") + Msg::getTypeName(), Msg::getHash()};
 }
 
 }  // namespace

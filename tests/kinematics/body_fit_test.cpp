@@ -1,2 +1,63 @@
+// The stance-foot body fit (Kabsch) and the static stability margin.
 #include <gtest/gtest.h>
-TEST(Placeholder, Pending) { GTEST_SKIP(); }
+
+#include <cmath>
+#include <random>
+
+#include "walknet/kinematics/body_fit.hpp"
+
+namespace walknet {
+namespace {
+
+std::vector<Eigen::Vector3d> feet() {
+  return {{0.4, 0.3, -0.2}, {0.0, 0.32, -0.2}, {-0.4, 0.3, -0.21}, {0.38, -0.3, -0.2}, {0.0, -0.31, -0.19}};
+}
+
+TEST(BodyFit, RecoversAKnownPoseExactly) {
+  const Pose truth = Pose::fromRollPitchYaw({0.05, -0.03, 0.7}, {1.2, -0.4, 0.21});
+  std::vector<Eigen::Vector3d> world;
+  for (const auto& q : feet()) world.push_back(truth.toWorld(q));
+  const BodyFit fit = fitBodyPose(feet(), world, Pose{});
+  ASSERT_TRUE(fit.determined);
+  EXPECT_LT((fit.pose.rotation - truth.rotation).norm(), 1e-12);
+  EXPECT_LT((fit.pose.translation - truth.translation).norm(), 1e-12);
+  EXPECT_LT(fit.max_residual, 1e-12);
+  const Eigen::Vector3d rpy = fit.pose.rollPitchYaw();
+  EXPECT_NEAR(rpy.x(), 0.05, 1e-12);
+  EXPECT_NEAR(rpy.y(), -0.03, 1e-12);
+  EXPECT_NEAR(rpy.z(), 0.7, 1e-12);
+}
+
+TEST(BodyFit, InconsistentFeetGiveTheLeastSquaresCompromiseAndResiduals) {
+  std::vector<Eigen::Vector3d> world = feet();
+  world[0].x() += 0.01;  // one foot pulled 1 cm forward
+  const BodyFit fit = fitBodyPose(feet(), world, Pose{});
+  ASSERT_TRUE(fit.determined);
+  EXPECT_GT(fit.max_residual, 0.005);
+  EXPECT_LT(fit.max_residual, 0.01);
+  EXPECT_GT(fit.pose.translation.x(), 0.0);  // the body follows part of the way
+  EXPECT_LT(fit.pose.translation.x(), 0.01);
+}
+
+TEST(BodyFit, FewerThanThreeOrCollinearFeetAreNotDetermined) {
+  const Pose fallback = Pose::fromRollPitchYaw({0, 0, 0.3}, {5, 5, 5});
+  std::vector<Eigen::Vector3d> two = {{0, 0.3, -0.2}, {0, -0.3, -0.2}};
+  BodyFit fit = fitBodyPose(two, two, fallback);
+  EXPECT_FALSE(fit.determined);
+  EXPECT_EQ(fit.pose.translation, fallback.translation);
+  std::vector<Eigen::Vector3d> line = {{0, 0.3, -0.2}, {0.1, 0.3, -0.2}, {0.3, 0.3, -0.2}};
+  fit = fitBodyPose(line, line, fallback);
+  EXPECT_FALSE(fit.determined);
+}
+
+TEST(StabilityMargin, InsideOutsideAndDegenerate) {
+  const std::vector<Eigen::Vector2d> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {0, 0.5}};
+  EXPECT_NEAR(stabilityMargin(square, {0, 0}), 1.0, 1e-12);
+  EXPECT_NEAR(stabilityMargin(square, {0.5, 0}), 0.5, 1e-12);
+  EXPECT_LT(stabilityMargin(square, {1.5, 0}), 0.0);
+  EXPECT_TRUE(std::isinf(stabilityMargin({{0, 0}, {1, 0}}, {0, 0})));
+  EXPECT_LT(stabilityMargin({{0, 0}, {1, 0}, {2, 0}}, {1, 0}), 0.0);  // collinear: no area
+}
+
+}  // namespace
+}  // namespace walknet
