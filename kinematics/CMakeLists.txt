@@ -3,7 +3,8 @@
 add_library(walknet_kinematics
   src/geometry.cpp
   src/leg_kinematics.cpp
-  src/body_fit.cpp)
+  src/body_fit.cpp
+  src/leg_odometry.cpp)
 target_include_directories(walknet_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_kinematics
   PUBLIC Eigen3::Eigen walknet::legs
