@@ -1,1 +1,18 @@
-# hw_bridge: see its README section in docs/ (filled in by its issue).
+# hw_bridge: the same leg agents on a real hexapod. Joint actuators over SocketCAN with
+# the MIT Mini-Cheetah protocol; see docs/hardware.md.
+
+# CAN transport: the CanBus interface, SocketCAN, and an in-process fake for tests.
+add_library(walknet_can
+  src/can_frame.cpp
+  src/fake_can_bus.cpp
+  src/socket_can_bus.cpp)
+target_include_directories(walknet_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(walknet_can PRIVATE walknet::warnings)
+target_compile_features(walknet_can PUBLIC cxx_std_17)
+add_library(walknet::can ALIAS walknet_can)
+
+# Motor protocols behind MotorCodec; the MIT protocol.
+add_library(walknet_motor_codec src/mit_motor_codec.cpp)
+target_link_libraries(walknet_motor_codec PUBLIC walknet::can PRIVATE walknet::warnings)
+add_library(walknet::motor_codec ALIAS walknet_motor_codec)
+

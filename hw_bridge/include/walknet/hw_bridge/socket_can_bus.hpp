@@ -1,0 +1,32 @@
+#pragma once
+// CanBus over Linux SocketCAN: one CAN_RAW socket per interface, bound to it, non-blocking,
+// error frames enabled (CAN_RAW_ERR_FILTER), receive times from SO_TIMESTAMP.
+
+#include "walknet/hw_bridge/can_bus.hpp"
+
+namespace walknet {
+
+class SocketCanBus final : public CanBus {
+ public:
+  // Opens and binds a socket on `interface` (can0, vcan0, ...). Throws std::runtime_error
+  // saying what is wrong and what to do: no SocketCAN in the kernel, no such interface,
+  // interface down.
+  explicit SocketCanBus(std::string interface);
+  ~SocketCanBus() override;
+  SocketCanBus(const SocketCanBus&) = delete;
+  SocketCanBus& operator=(const SocketCanBus&) = delete;
+
+  const std::string& name() const override { return name_; }
+  bool send(const CanFrame& frame) override;
+  std::size_t receive(std::vector<CanFrame>& out) override;
+  bool waitReadable(std::chrono::milliseconds timeout) override;
+  void setFilters(const std::vector<CanFilter>& filters) override;
+
+  int fd() const { return fd_; }
+
+ private:
+  std::string name_;
+  int fd_ = -1;
+};
+
+}  // namespace walknet
