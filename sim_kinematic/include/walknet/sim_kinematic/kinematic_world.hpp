@@ -1,0 +1,141 @@
+#pragma once
+// The kinematic world that closes Walknet's loop through the environment
+// (walknet-model.md, "The loop through the environment", steps 1-5): legs move by their
+// commanded joint velocities, the body pose is fitted to the feet on the ground, and the
+// stance legs' joint angles are then set so that their feet stay put. The difference
+// between commanded and resulting angles is the passive movement the sensors report,
+// which the stance net's positive feedback needs (Cruse et al. 1998, Fig. 4).
+//
+// Pure C++/Eigen: no bus, no clock; time advances only by step(commands, dt).
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "walknet/kinematics/body_fit.hpp"
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/kinematics/leg_kinematics.hpp"
+#include "walknet/sim_kinematic/terrain.hpp"
+#include "walknet/sim_kinematic/world_config.hpp"
+
+namespace walknet {
+
+// One leg's command for one step. Invalid (absent, late, e-stopped) or non-finite
+// commands keep the leg's joints still.
+struct LegCommandInput {
+  JointAngles velocity = JointAngles::Zero();  // alpha, beta, gamma [rad/s]
+  bool valid = false;
+};
+using LegCommands = std::array<LegCommandInput, kLegCount>;
+
+// Obstacle inputs of the swing net's avoidance reflex (walknet-model.md, "Avoidance reflex").
+enum ObstacleInput : int {
+  kFootBlockedForward = 0,  // r1: the foot hit a block face moving along the body axis
+  kTibiaInBlock = 1,        // r2: the tibia segment passes through a block
+  kKneeInBlock = 2,         // r3: the femur-tibia joint is inside a block
+  kFootBlockedSideways = 3  // r4: the foot hit a block face moving sideways
+};
+
+// What one leg's sensors report after a step.
+struct LegOutput {
+  JointAngles angles = JointAngles::Zero();    // [rad]
+  JointAngles velocity = JointAngles::Zero();  // (angles - previous angles) / dt: commanded + passive [rad/s]
+  double load = 0.0;                           // mass * g / feet on the ground, for feet on the ground [N]
+  bool ground_contact = false;
+  std::array<double, 4> obstacle{};            // r1..r4, 0 or 1
+  Eigen::Vector3d foot_world = Eigen::Vector3d::Zero();  // where the foot is [m]
+  double slip = 0.0;                           // how far the foot slid on the ground this step [m]
+};
+
+struct BodyOutput {
+  Pose pose;                                             // body frame -> world
+  Eigen::Vector3d roll_pitch_yaw = Eigen::Vector3d::Zero();  // [rad]
+  double forward_speed = 0.0;    // velocity along the body x axis over the last step [m/s]
+  double yaw_rate = 0.0;         // [rad/s], + = turning left
+  double height = 0.0;           // body origin above the surface under it [m]
+  int legs_in_stance = 0;        // feet on the ground
+  bool supported = false;        // >= 3 feet on the ground, centre of mass inside their polygon
+  bool fallen = false;           // the body lies on the ground
+  double stability_margin = 0.0; // of the centre of mass inside the support polygon; < 0 outside,
+                                 // kNoSupportPolygon with fewer than three feet [m]
+  double strain = 0.0;           // largest residual of the body fit (feet that disagree with a rigid motion) [m]
+  double slip = 0.0;             // largest distance a foot slid on the ground this step [m]
+};
+
+// Counts of events since construction, for status lines and tests.
+struct WorldCounters {
+  std::uint64_t steps = 0;
+  std::uint64_t non_finite_commands = 0;
+  std::uint64_t touch_downs = 0;
+  std::uint64_t lift_offs = 0;
+  std::uint64_t falls = 0;
+  std::uint64_t lifts = 0;            // the legs raised a fallen body
+  std::uint64_t obstacle_hits = 0;    // swing-leg steps blocked by a block
+  std::uint64_t slips = 0;            // foot-steps with slip > 1e-6 m
+};
+
+class KinematicWorld {
+ public:
+  // Reported as stability_margin when fewer than three feet are on the ground.
+  static constexpr double kNoSupportPolygon = -1.0;
+
+  // Puts the robot in config.start on the terrain; throws std::invalid_argument naming
+  // the leg if the starting posture cannot be reached within the joint limits.
+  KinematicWorld(RobotGeometry robot, WorldConfig config);
+
+  // One world step of length dt [s] (> 0). Throws std::invalid_argument for a bad dt.
+  void step(const LegCommands& commands, double dt);
+  void step(const LegCommands& commands) { step(commands, config_.dt); }
+
+  double time() const { return time_; }          // simulated time [s]
+  std::int64_t tick() const { return tick_; }    // steps taken
+  const BodyOutput& body() const { return body_; }
+  const LegOutput& leg(LegId id) const { return legs_[index(id)]; }
+  const WorldCounters& counters() const { return counters_; }
+  const RobotGeometry& robot() const { return robot_; }
+  const WorldConfig& config() const { return config_; }
+  const Terrain& terrain() const { return terrain_; }
+  const LegKinematics& kinematics(LegId id) const { return kinematics_[index(id)]; }
+  // The fixed world point of a foot on the ground (meaningful while ground_contact).
+  const Eigen::Vector3d& groundPoint(LegId id) const { return ground_point_[index(id)]; }
+
+ private:
+  struct LiftOffFit;
+  JointAngles commandedAngles(int leg, const LegCommandInput& command, double dt);
+  void moveCompliantGround(double dt);
+  LiftOffFit fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
+                            std::array<bool, kLegCount> in_fit, const std::array<bool, kLegCount>& may_lift,
+                            const Pose& fallback) const;
+  double supportMargin(const Pose& pose, const std::array<bool, kLegCount>& feet) const;
+  double heightAboveSurface(const Pose& pose) const;
+  Pose fallenPose(const Pose& from) const;
+  void settleFeetOnGround(const Pose& pose);
+  bool active(const std::vector<LegWindow>& windows, int leg) const;
+  void updateOutputs(const std::array<JointAngles, kLegCount>& previous, const Pose& previous_pose, double dt);
+
+  RobotGeometry robot_;
+  WorldConfig config_;
+  Terrain terrain_;
+  std::vector<LegKinematics> kinematics_;         // one per leg, by index
+  std::vector<LegKinematics> femur_kinematics_;   // the same legs without tibia: knee positions
+
+  double time_ = 0.0;
+  std::int64_t tick_ = 0;
+  Pose pose_;
+  bool fallen_ = false;
+  std::array<JointAngles, kLegCount> angles_{};
+  std::array<bool, kLegCount> contact_{};
+  std::array<Eigen::Vector3d, kLegCount> ground_point_{};
+  std::array<double, kLegCount> sink_{};  // how far a foot has sunk into compliant ground [m]
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+
+  std::array<LegOutput, kLegCount> legs_{};
+  BodyOutput body_;
+  WorldCounters counters_;
+};
+
+}  // namespace walknet

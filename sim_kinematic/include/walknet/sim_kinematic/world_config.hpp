@@ -1,0 +1,95 @@
+#pragma once
+// The world a KinematicWorld simulates, as a scenario file describes it
+// (config/scenarios/*.yaml, documented in docs/simulator.md): time step, starting posture,
+// terrain and the disturbances of the paper's experiments (Cruse et al. 1998, p. 635:
+// obstacles, compliant substrate, a clamped tarsus, a leg stopped in stance, a pull).
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "walknet/legs.hpp"
+
+namespace walknet {
+
+class ConfigNode;
+
+// [from, to) in simulated seconds.
+struct TimeWindow {
+  double from = 0.0;
+  double to = 0.0;
+  bool contains(double t) const { return t >= from && t < to; }
+};
+
+// An axis-aligned box standing on the ground (z from 0 to height), world frame [m].
+struct Block {
+  double x_lo = 0.0, x_hi = 0.0;
+  double y_lo = 0.0, y_hi = 0.0;
+  double height = 0.0;
+  bool coversXY(double x, double y) const { return x >= x_lo && x <= x_hi && y >= y_lo && y <= y_hi; }
+};
+
+// Soft ground: a stance foot inside sinks at sink_rate down to max_sink below the surface
+// and wanders in x, y by a random walk of standard deviation drift * sqrt(dt) per step,
+// so that leg speeds vary unpredictably (walknet-model.md, "compliant ground").
+struct CompliantPatch {
+  double x_lo = 0.0, x_hi = 0.0;
+  double y_lo = 0.0, y_hi = 0.0;
+  double sink_rate = 0.0;  // [m/s]
+  double max_sink = 0.0;   // [m]
+  double drift = 0.0;      // [m/sqrt(s)]
+  bool coversXY(double x, double y) const { return x >= x_lo && x <= x_hi && y >= y_lo && y <= y_hi; }
+};
+
+struct LegWindow {
+  LegId leg = LegId::L1;
+  TimeWindow window;
+};
+
+// The body is displaced at `velocity` (world frame) during the window; the stance legs
+// follow passively, as when the experimenter tugs at the animal.
+struct BodyPull {
+  TimeWindow window;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // [m/s]
+};
+
+// Standing start: each foot relative to its own leg insertion, body frame [m]. The x
+// offsets are staggered so that not all legs reach their PEP at once.
+struct StartPosture {
+  double height = 0.20;        // foot z = -height
+  double stance_width = 0.243; // |y| offset of the foot from the insertion
+  std::array<double, kLegCount> foot_x = {0.104, 0.008, -0.136, 0.016, 0.072, -0.064};  // L1 L2 L3 R1 R2 R3
+};
+
+struct WorldConfig {
+  std::string name = "flat";
+  std::string description = "Flat ground, standing start.";
+  std::string robot_file;         // robot geometry YAML, already resolved; empty = defaultRobotFile()
+  double dt = 0.01;               // world step [s] (controller at 100 Hz)
+  std::uint64_t seed = 1;         // of the compliant-ground noise
+  double max_joint_speed = 6.2;   // |commanded joint velocity| cap [rad/s]
+  double lift_off_height = 0.005; // a stance foot commanded this far above its ground point lifts off [m]
+  StartPosture start;
+  std::vector<Block> blocks;
+  std::vector<CompliantPatch> compliant;
+  std::vector<LegWindow> clamp_foot;    // the tarsus cannot leave the ground
+  std::vector<LegWindow> block_stance;  // the leg's joints are frozen while it stands
+  std::vector<BodyPull> pull;
+};
+
+// Reads a scenario (format: config/scenarios/flat.yaml). The sections other programs read
+// (supervisor, controller, run, expect) are skipped; any other unknown key is an error.
+// A relative `robot:` path is resolved against the directory of the scenario file.
+WorldConfig worldConfigFrom(const ConfigNode& root);
+// Loads a scenario file; throws ConfigError naming the file, field and problem.
+WorldConfig loadScenario(const std::string& file);
+// The same from text, for tests; `origin` names it in errors.
+WorldConfig parseScenario(const std::string& yaml_text, const std::string& origin);
+
+// config/robots/stick_insect.yaml of this source tree.
+std::string defaultRobotFile();
+
+}  // namespace walknet

@@ -1,0 +1,376 @@
+#include "walknet/sim_kinematic/kinematic_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace walknet {
+namespace {
+
+constexpr double kGravity = 9.81;  // [m/s^2]
+// A foot or knee this close to a block face or top touches it without being inside [m].
+constexpr double kBlockMargin = 1e-4;
+// Slips smaller than this are rounding, not slip [m].
+constexpr double kSlipCounted = 1e-6;
+
+double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+struct KinematicWorld::LiftOffFit {
+  Pose pose;
+  bool determined = false;
+  double strain = 0.0;
+  std::array<bool, kLegCount> in_fit{};
+  std::array<bool, kLegCount> lifted{};
+};
+
+KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
+    : robot_(std::move(robot)), config_(std::move(config)), terrain_(config_.blocks), rng_(config_.seed) {
+  if (!(config_.dt > 0) || !std::isfinite(config_.dt))
+    throw std::invalid_argument("world dt must be a positive number of seconds");
+  for (const LegGeometry& g : robot_.legs) {
+    kinematics_.emplace_back(g);
+    LegGeometry femur_only = g;
+    femur_only.tibia = 0.0;
+    femur_kinematics_.emplace_back(femur_only);
+  }
+  const StartPosture& start = config_.start;
+  pose_.translation = Eigen::Vector3d(0, 0, start.height);
+  for (LegId leg : kAllLegs) {
+    const int i = index(leg);
+    const LegGeometry& g = robot_.legs[i];
+    const Eigen::Vector3d offset(start.foot_x[i], sideSign(leg) * start.stance_width, -start.height);
+    Eigen::Vector3d foot = pose_.toWorld(g.insertion + offset);
+    foot.z() = terrain_.surfaceHeight(foot.x(), foot.y());
+    const IkSolution ik = kinematics_[i].inverse(pose_.toBody(foot));
+    if (!ik.reachable || !ik.within_limits) {
+      std::ostringstream msg;
+      msg << "start posture: leg " << name(leg) << " of robot '" << robot_.name << "' cannot put its foot at ("
+          << offset.x() << ", " << offset.y() << ", " << foot.z() - start.height
+          << ") m from its insertion " << (ik.reachable ? "within its joint limits" : "at all")
+          << "; change world.start (height, stance_width, foot_x." << name(leg) << ") in the scenario";
+      throw std::invalid_argument(msg.str());
+    }
+    angles_[i] = ik.angles;
+    contact_[i] = true;
+    ground_point_[i] = foot;
+  }
+  updateOutputs(angles_, pose_, config_.dt);
+}
+
+bool KinematicWorld::active(const std::vector<LegWindow>& windows, int leg) const {
+  return std::any_of(windows.begin(), windows.end(),
+                     [&](const LegWindow& w) { return index(w.leg) == leg && w.window.contains(time_); });
+}
+
+// Step 1: q_cmd = clamp(q + w dt) with |w| capped at max_joint_speed.
+JointAngles KinematicWorld::commandedAngles(int leg, const LegCommandInput& command, double dt) {
+  JointAngles w = JointAngles::Zero();
+  if (command.valid) {
+    if (command.velocity.allFinite())
+      w = command.velocity.cwiseMax(-config_.max_joint_speed).cwiseMin(config_.max_joint_speed);
+    else
+      ++counters_.non_finite_commands;
+  }
+  return robot_.legs[leg].clampToLimits(angles_[leg] + w * dt);
+}
+
+// Soft ground moves under the feet that stand on it: sinking, and a seeded random walk.
+void KinematicWorld::moveCompliantGround(double dt) {
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!contact_[i]) continue;
+    Eigen::Vector3d& p = ground_point_[i];
+    for (const CompliantPatch& patch : config_.compliant) {
+      if (!patch.coversXY(p.x(), p.y())) continue;
+      const double sink = std::min(sink_[i] + patch.sink_rate * dt, patch.max_sink);
+      p.z() -= std::max(0.0, sink - sink_[i]);
+      sink_[i] = std::max(sink_[i], sink);
+      if (patch.drift > 0) {
+        const double sigma = patch.drift * std::sqrt(dt);
+        p.x() += sigma * unit_normal_(rng_);
+        p.y() += sigma * unit_normal_(rng_);
+      }
+      break;
+    }
+  }
+}
+
+// Step 3: Kabsch fit of the commanded body-frame feet to their world points. Contact is
+// unilateral: a foot cannot pull the body down. A foot commanded more than
+// lift_off_height above its ground point under the present pose leaves the ground at
+// once; then, iteratively, the foot commanded highest above its ground point under the
+// pose the other feet give, if by more than lift_off_height, leaves too, and the rest
+// are fitted again.
+KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
+                                                          std::array<bool, kLegCount> in_fit,
+                                                          const std::array<bool, kLegCount>& may_lift,
+                                                          const Pose& fallback) const {
+  std::vector<Eigen::Vector3d> body, world;
+  auto fitOf = [&](const std::array<bool, kLegCount>& feet) {
+    body.clear();
+    world.clear();
+    for (int i = 0; i < kLegCount; ++i) {
+      if (!feet[i]) continue;
+      body.push_back(body_feet[i]);
+      world.push_back(ground_point_[i]);
+    }
+    return fitBodyPose(body, world, fallback);
+  };
+  LiftOffFit out;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (in_fit[i] && may_lift[i] &&
+        fallback.toWorld(body_feet[i]).z() - ground_point_[i].z() > config_.lift_off_height) {
+      in_fit[i] = false;
+      out.lifted[i] = true;
+    }
+  }
+  for (;;) {
+    out.in_fit = in_fit;
+    const BodyFit fit = fitOf(in_fit);
+    out.determined = fit.determined;
+    out.pose = fit.pose;  // the fallback when not determined
+    out.strain = fit.max_residual;
+    if (!fit.determined) return out;
+    int highest = -1;
+    double highest_lift = config_.lift_off_height;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (!in_fit[i] || !may_lift[i]) continue;
+      std::array<bool, kLegCount> others = in_fit;
+      others[i] = false;
+      const BodyFit without = fitOf(others);
+      const Pose& pose = without.determined ? without.pose : fit.pose;
+      const double lift = pose.toWorld(body_feet[i]).z() - ground_point_[i].z();
+      if (lift > highest_lift) {
+        highest_lift = lift;
+        highest = i;
+      }
+    }
+    if (highest < 0) return out;
+    in_fit[highest] = false;
+    out.lifted[highest] = true;
+  }
+}
+
+double KinematicWorld::supportMargin(const Pose& pose, const std::array<bool, kLegCount>& feet) const {
+  std::vector<Eigen::Vector2d> polygon;
+  for (int i = 0; i < kLegCount; ++i)
+    if (feet[i]) polygon.push_back(ground_point_[i].head<2>());
+  const double margin = stabilityMargin(polygon, pose.toWorld(robot_.body.centre_of_mass).head<2>());
+  return std::isfinite(margin) ? margin : kNoSupportPolygon;
+}
+
+double KinematicWorld::heightAboveSurface(const Pose& pose) const {
+  const Eigen::Vector3d& t = pose.translation;
+  return t.z() - terrain_.surfaceHeight(t.x(), t.y());
+}
+
+// Step 5: the body lies on the ground, level, where it was (x, y, yaw kept).
+Pose KinematicWorld::fallenPose(const Pose& from) const {
+  const Eigen::Vector3d rpy = from.rollPitchYaw();
+  Eigen::Vector3d t = from.translation;
+  t.z() = terrain_.surfaceHeight(t.x(), t.y()) + robot_.body.rest_height;
+  return Pose::fromRollPitchYaw(Eigen::Vector3d(0, 0, rpy.z()), t);
+}
+
+// After a fall: feet at or below the surface stand on it, the others hang in the air. A
+// foot the falling body pushed into the ground is put on the surface; if the leg cannot
+// reach the point straight above, the foot slides out or in along the ground, to the
+// nearest point the leg can reach within its limits.
+void KinematicWorld::settleFeetOnGround(const Pose& pose) {
+  constexpr double kSearchStep = 0.005, kSearchRange = 0.3;  // [m]
+  for (int i = 0; i < kLegCount; ++i) {
+    const Eigen::Vector3d foot = pose.toWorld(kinematics_[i].footPosition(angles_[i]));
+    if (foot.z() > terrain_.surfaceHeight(foot.x(), foot.y()) + config_.lift_off_height) {
+      contact_[i] = false;
+      continue;
+    }
+    contact_[i] = true;
+    sink_[i] = 0.0;
+    const Eigen::Vector3d insertion = pose.toWorld(robot_.legs[i].insertion);
+    Eigen::Vector2d outward = (foot - insertion).head<2>();
+    outward = outward.norm() > 1e-9 ? Eigen::Vector2d(outward.normalized()) : Eigen::Vector2d(1, 0);
+    ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), terrain_.surfaceHeight(foot.x(), foot.y()));
+    for (double offset = 0.0; offset <= kSearchRange; offset = offset > 0 ? -offset : -offset + kSearchStep) {
+      const Eigen::Vector2d xy = foot.head<2>() + offset * outward;
+      const Eigen::Vector3d candidate(xy.x(), xy.y(), terrain_.surfaceHeight(xy.x(), xy.y()));
+      const IkSolution ik = kinematics_[i].inverse(pose.toBody(candidate));
+      if (ik.reachable && ik.within_limits) {
+        angles_[i] = ik.angles;
+        ground_point_[i] = candidate;
+        break;
+      }
+    }
+  }
+}
+
+void KinematicWorld::step(const LegCommands& commands, double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("KinematicWorld::step: dt must be > 0 s and finite");
+  const std::array<JointAngles, kLegCount> previous = angles_;
+  const Pose previous_pose = pose_;
+
+  // Step 1: commanded angles; a leg held in stance (block_stance) keeps its joints.
+  std::array<bool, kLegCount> frozen{}, clamped{}, in_fit{}, may_lift{};
+  std::array<JointAngles, kLegCount> commanded{};
+  std::array<Eigen::Vector3d, kLegCount> commanded_feet{};
+  for (int i = 0; i < kLegCount; ++i) {
+    commanded[i] = commandedAngles(i, commands[i], dt);
+    frozen[i] = contact_[i] && active(config_.block_stance, i);
+    clamped[i] = contact_[i] && active(config_.clamp_foot, i);
+    if (frozen[i]) commanded[i] = angles_[i];
+    commanded_feet[i] = kinematics_[i].footPosition(commanded[i]);
+    in_fit[i] = contact_[i] && !frozen[i];
+    may_lift[i] = in_fit[i] && !clamped[i];
+  }
+  moveCompliantGround(dt);
+
+  // Step 3: the body pose from the feet on the ground, with lift-off.
+  const LiftOffFit fit = fitWithLiftOff(commanded_feet, in_fit, may_lift, pose_);
+  Pose pose = pose_;
+  std::array<bool, kLegCount> lifted{};
+  body_.strain = 0.0;
+  if (!fallen_) {
+    if (fit.determined) pose = fit.pose;
+    lifted = fit.lifted;
+    body_.strain = fit.strain;
+  } else if (fit.determined && heightAboveSurface(fit.pose) > robot_.body.rest_height &&
+             supportMargin(fit.pose, fit.in_fit) > 0) {
+    // The legs push the body up off the ground: it stands again.
+    fallen_ = false;
+    ++counters_.lifts;
+    pose = fit.pose;
+    lifted = fit.lifted;
+    body_.strain = fit.strain;
+  } else {
+    // The body keeps lying; a leg still lifts its foot if it is commanded upwards.
+    for (int i = 0; i < kLegCount; ++i)
+      lifted[i] = may_lift[i] && pose_.toWorld(commanded_feet[i]).z() - ground_point_[i].z() > config_.lift_off_height;
+  }
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!lifted[i]) continue;
+    contact_[i] = false;
+    ++counters_.lift_offs;
+  }
+  for (const BodyPull& pull : config_.pull)
+    if (pull.window.contains(time_)) pose.translation += pull.velocity * dt;
+
+  // Steps 2 and 4: swing legs move freely; feet on the ground stay put by inverse kinematics.
+  body_.slip = 0.0;
+  for (int i = 0; i < kLegCount; ++i) {
+    LegOutput& out = legs_[i];
+    const LegKinematics& kin = kinematics_[i];
+    const Eigen::Vector3d previous_foot = out.foot_world;
+    out.obstacle = {};
+    out.slip = 0.0;
+    if (contact_[i] && frozen[i]) {
+      // Held joints: the foot is dragged along the ground by the body.
+      angles_[i] = commanded[i];
+      const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]));
+      const double ground = terrain_.surfaceHeight(foot.x(), foot.y()) - sink_[i];
+      if (foot.z() - ground > config_.lift_off_height) {
+        contact_[i] = false;
+        ++counters_.lift_offs;
+      } else {
+        out.slip = (foot.head<2>() - ground_point_[i].head<2>()).norm();
+        ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), ground);
+      }
+    } else if (contact_[i]) {
+      const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
+      if (ik.reachable && ik.within_limits) {
+        angles_[i] = ik.angles;
+      } else {
+        // Out of reach: the nearest feasible angles; the foot slips to where they put it,
+        // unless it is clamped, which leaves a strain instead.
+        angles_[i] = robot_.legs[i].clampToLimits(ik.angles);
+        const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]));
+        if (clamped[i]) {
+          body_.strain = std::max(body_.strain, (foot - ground_point_[i]).norm());
+        } else {
+          const double ground = terrain_.surfaceHeight(foot.x(), foot.y()) - sink_[i];
+          if (foot.z() - ground > config_.lift_off_height) {
+            contact_[i] = false;
+            ++counters_.lift_offs;
+          } else {
+            out.slip = (foot - ground_point_[i]).norm();
+            ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), ground);
+          }
+        }
+      }
+    } else {
+      // Swing: free in the body frame, unless a block is in the way (obstacle inputs r1-r4).
+      const JointAngles& q = commanded[i];
+      const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(q));
+      const Eigen::Vector3d knee = pose.toWorld(femur_kinematics_[i].footPosition(q));
+      const double surface = terrain_.surfaceHeight(foot.x(), foot.y());
+      std::array<double, 4> r{};
+      if (const Block* block = terrain_.blockContaining(foot, kBlockMargin);
+          block && previous_foot.z() < block->height - kBlockMargin) {
+        const Eigen::Vector3d motion = pose.toBody(foot) - previous_pose.toBody(previous_foot);
+        r[std::abs(motion.x()) >= std::abs(motion.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
+      }
+      const Eigen::Vector3d foot_on_surface(foot.x(), foot.y(), std::max(foot.z(), surface));
+      if (terrain_.segmentHitsBlock(knee, foot_on_surface, kBlockMargin)) r[kTibiaInBlock] = 1.0;
+      if (terrain_.insideBlock(knee, kBlockMargin)) r[kKneeInBlock] = 1.0;
+      if (std::any_of(r.begin(), r.end(), [](double v) { return v > 0; })) {
+        out.obstacle = r;
+        ++counters_.obstacle_hits;  // the leg keeps its previous angles this step
+      } else {
+        angles_[i] = q;
+        if (foot.z() <= surface) {
+          // Touch-down: the foot is fixed at the surface point, exactly (IK).
+          contact_[i] = true;
+          sink_[i] = 0.0;
+          ground_point_[i] = foot_on_surface;
+          const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
+          if (ik.reachable && ik.within_limits) angles_[i] = ik.angles;
+          ++counters_.touch_downs;
+        }
+      }
+    }
+    if (out.slip > kSlipCounted) ++counters_.slips;
+    body_.slip = std::max(body_.slip, out.slip);
+  }
+
+  // Step 5: support. Without it the body falls and lies on the ground.
+  if (!fallen_) {
+    const bool supported = supportMargin(pose, contact_) > 0 && heightAboveSurface(pose) >= robot_.body.rest_height;
+    if (!supported) {
+      fallen_ = true;
+      ++counters_.falls;
+      pose = fallenPose(pose);
+      settleFeetOnGround(pose);
+    }
+  }
+  pose_ = pose;
+  time_ += dt;
+  ++tick_;
+  ++counters_.steps;
+  updateOutputs(previous, previous_pose, dt);
+}
+
+void KinematicWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previous, const Pose& previous_pose,
+                                   double dt) {
+  const int on_ground = static_cast<int>(std::count(contact_.begin(), contact_.end(), true));
+  const double load = on_ground > 0 ? robot_.body.mass * kGravity / on_ground : 0.0;
+  for (int i = 0; i < kLegCount; ++i) {
+    LegOutput& out = legs_[i];
+    out.velocity = (angles_[i] - previous[i]) / dt;
+    out.angles = angles_[i];
+    out.ground_contact = contact_[i];
+    out.load = contact_[i] ? load : 0.0;
+    out.foot_world = pose_.toWorld(kinematics_[i].footPosition(angles_[i]));
+  }
+  body_.pose = pose_;
+  body_.roll_pitch_yaw = pose_.rollPitchYaw();
+  const Eigen::Vector3d moved = pose_.translation - previous_pose.translation;
+  body_.forward_speed = moved.dot(pose_.rotation.col(0)) / dt;
+  body_.yaw_rate = wrapAngle(body_.roll_pitch_yaw.z() - previous_pose.rollPitchYaw().z()) / dt;
+  body_.height = heightAboveSurface(pose_);
+  body_.legs_in_stance = on_ground;
+  body_.stability_margin = supportMargin(pose_, contact_);
+  body_.fallen = fallen_;
+  body_.supported = !fallen_ && body_.stability_margin > 0;
+}
+
+}  // namespace walknet

@@ -1,0 +1,115 @@
+#include "walknet/sim_kinematic/world_config.hpp"
+
+#include <filesystem>
+
+#include "walknet/config_file.hpp"
+
+namespace walknet {
+namespace {
+
+std::array<double, 2> range(const ConfigNode& node) {
+  const auto v = node.numbers<2>();
+  if (!(v[0] < v[1])) node.fail("expected [low, high] with low < high");
+  return v;
+}
+
+TimeWindow timeWindow(const ConfigNode& item) {
+  TimeWindow w{item["from"].number(), item["to"].number()};
+  if (!(w.from < w.to)) item["to"].fail("expected 'to' later than 'from' (" + std::to_string(w.from) + " s)");
+  return w;
+}
+
+LegId legOf(const ConfigNode& node) {
+  const auto leg = parseLeg(node.text());
+  if (!leg) node.fail("expected a leg name L1, L2, L3, R1, R2 or R3, found '" + node.text() + "'");
+  return *leg;
+}
+
+std::vector<LegWindow> legWindows(const ConfigNode& list) {
+  std::vector<LegWindow> out;
+  for (const auto& item : list.elements()) {
+    item.allowOnly({"leg", "from", "to"});
+    out.push_back({legOf(item["leg"]), timeWindow(item)});
+  }
+  return out;
+}
+
+StartPosture startPosture(const ConfigNode& node) {
+  node.allowOnly({"height", "stance_width", "foot_x"});
+  StartPosture start;
+  if (node.has("height")) start.height = node["height"].positive();
+  if (node.has("stance_width")) start.stance_width = node["stance_width"].positive();
+  if (const auto foot_x = node.optional("foot_x")) {
+    foot_x->allowOnly({"L1", "L2", "L3", "R1", "R2", "R3"});
+    for (LegId leg : kAllLegs)
+      start.foot_x[index(leg)] = foot_x->numberOr(std::string(name(leg)), start.foot_x[index(leg)]);
+  }
+  return start;
+}
+
+void readWorld(const ConfigNode& world, WorldConfig& config) {
+  world.allowOnly({"dt", "seed", "max_joint_speed", "lift_off_height", "start", "blocks", "compliant",
+                   "clamp_foot", "block_stance", "pull"});
+  if (world.has("dt")) config.dt = world["dt"].numberIn(1e-4, 0.1);
+  if (world.has("seed")) {
+    const int seed = world["seed"].integer();
+    if (seed < 0) world["seed"].fail("expected a whole number >= 0");
+    config.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (world.has("max_joint_speed")) config.max_joint_speed = world["max_joint_speed"].positive();
+  if (world.has("lift_off_height")) config.lift_off_height = world["lift_off_height"].positive();
+  if (const auto start = world.optional("start")) config.start = startPosture(*start);
+  if (const auto blocks = world.optional("blocks")) {
+    for (const auto& item : blocks->elements()) {
+      item.allowOnly({"x", "y", "height"});
+      const auto x = range(item["x"]), y = range(item["y"]);
+      config.blocks.push_back({x[0], x[1], y[0], y[1], item["height"].positive()});
+    }
+  }
+  if (const auto patches = world.optional("compliant")) {
+    for (const auto& item : patches->elements()) {
+      item.allowOnly({"x", "y", "sink_rate", "max_sink", "drift"});
+      const auto x = range(item["x"]), y = range(item["y"]);
+      CompliantPatch patch{x[0], x[1], y[0], y[1], 0.0, 0.0, 0.0};
+      patch.sink_rate = item.has("sink_rate") ? item["sink_rate"].numberIn(0, 10) : 0.0;
+      patch.max_sink = item.has("max_sink") ? item["max_sink"].numberIn(0, 1) : 0.0;
+      patch.drift = item.has("drift") ? item["drift"].numberIn(0, 10) : 0.0;
+      config.compliant.push_back(patch);
+    }
+  }
+  if (const auto list = world.optional("clamp_foot")) config.clamp_foot = legWindows(*list);
+  if (const auto list = world.optional("block_stance")) config.block_stance = legWindows(*list);
+  if (const auto pulls = world.optional("pull")) {
+    for (const auto& item : pulls->elements()) {
+      item.allowOnly({"from", "to", "velocity"});
+      const auto v = item["velocity"].numbers<3>();
+      config.pull.push_back({timeWindow(item), Eigen::Vector3d(v[0], v[1], v[2])});
+    }
+  }
+}
+
+}  // namespace
+
+WorldConfig worldConfigFrom(const ConfigNode& root) {
+  root.allowOnly({"name", "description", "robot", "world", "supervisor", "controller", "run", "expect"});
+  WorldConfig config;
+  config.name = root.textOr("name", std::filesystem::path(root.file()).stem().string());
+  config.description = root.textOr("description", "");
+  if (root.has("robot")) {
+    std::filesystem::path robot = root["robot"].text();
+    if (robot.is_relative()) robot = std::filesystem::path(root.file()).parent_path() / robot;
+    config.robot_file = robot.lexically_normal().string();
+  }
+  if (const auto world = root.optional("world")) readWorld(*world, config);
+  return config;
+}
+
+WorldConfig loadScenario(const std::string& file) { return worldConfigFrom(ConfigNode::loadFile(file)); }
+
+WorldConfig parseScenario(const std::string& yaml_text, const std::string& origin) {
+  return worldConfigFrom(ConfigNode::parse(yaml_text, origin));
+}
+
+std::string defaultRobotFile() { return std::string(WALKNET_CONFIG_DIR) + "/robots/stick_insect.yaml"; }
+
+}  // namespace walknet

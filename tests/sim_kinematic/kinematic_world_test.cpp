@@ -1,0 +1,388 @@
+// The kinematic world: the loop through the environment (walknet-model.md, steps 1-5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "walknet/sim_kinematic/kinematic_world.hpp"
+
+namespace walknet {
+namespace {
+
+const std::string kRobotFile = std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml";
+
+KinematicWorld makeWorld(WorldConfig config = {}) { return KinematicWorld(loadRobotGeometry(kRobotFile), config); }
+
+LegCommands still() {
+  LegCommands c;
+  for (auto& leg : c) leg = {JointAngles::Zero(), true};
+  return c;
+}
+
+void command(LegCommands& c, LegId leg, double alpha, double beta, double gamma) {
+  c[index(leg)] = {JointAngles(alpha, beta, gamma), true};
+}
+
+void expectFeetOnGroundPoints(const KinematicWorld& world, double tolerance) {
+  for (LegId leg : kAllLegs) {
+    if (!world.leg(leg).ground_contact) continue;
+    const Eigen::Vector3d foot = world.body().pose.toWorld(world.kinematics(leg).footPosition(world.leg(leg).angles));
+    EXPECT_LT((foot - world.groundPoint(leg)).norm(), tolerance) << name(leg);
+  }
+}
+
+TEST(KinematicWorld, StartsStandingInTheConfiguredPosture) {
+  const KinematicWorld world = makeWorld();
+  const StartPosture start;
+  EXPECT_EQ(world.body().legs_in_stance, 6);
+  EXPECT_TRUE(world.body().supported);
+  EXPECT_FALSE(world.body().fallen);
+  EXPECT_NEAR(world.body().height, 0.20, 1e-12);
+  EXPECT_GT(world.body().stability_margin, 0.1);
+  for (LegId leg : kAllLegs) {
+    const LegGeometry& g = world.robot().leg(leg);
+    const Eigen::Vector3d relative = world.kinematics(leg).footPosition(world.leg(leg).angles) - g.insertion;
+    EXPECT_NEAR(relative.x(), start.foot_x[index(leg)], 1e-9) << name(leg);
+    EXPECT_NEAR(relative.y(), sideSign(leg) * 0.243, 1e-9) << name(leg);
+    EXPECT_NEAR(relative.z(), -0.20, 1e-9) << name(leg);
+    EXPECT_NEAR(world.leg(leg).foot_world.z(), 0.0, 1e-9);
+    EXPECT_NEAR(world.leg(leg).load, 12.0 * 9.81 / 6, 1e-9);
+  }
+}
+
+TEST(KinematicWorld, StandingStillChangesNothing) {
+  KinematicWorld world = makeWorld();
+  const Pose start = world.body().pose;
+  for (int k = 0; k < 100; ++k) world.step(still());
+  EXPECT_EQ(world.tick(), 100);
+  EXPECT_NEAR(world.time(), 1.0, 1e-9);
+  EXPECT_LT((world.body().pose.translation - start.translation).norm(), 1e-12);
+  for (LegId leg : kAllLegs) EXPECT_LT(world.leg(leg).velocity.norm(), 1e-9);
+}
+
+// No slip: feet on the ground keep their world positions while every stance leg moves.
+TEST(KinematicWorld, StanceFeetKeepTheirWorldPositions) {
+  KinematicWorld world = makeWorld();
+  std::array<Eigen::Vector3d, kLegCount> start_points;
+  for (LegId leg : kAllLegs) start_points[index(leg)] = world.groundPoint(leg);
+  for (int k = 0; k < 60; ++k) {
+    LegCommands c;
+    for (LegId leg : kAllLegs) {
+      const double phase = 0.1 * k + index(leg);
+      command(c, leg, -0.15 + 0.05 * std::sin(phase), 0.05 * std::cos(phase), 0.1 * std::sin(2 * phase));
+    }
+    world.step(c);
+    ASSERT_EQ(world.body().legs_in_stance, 6) << "tick " << k;
+    EXPECT_LT(world.body().slip, 1e-9);
+    expectFeetOnGroundPoints(world, 1e-9);
+    for (LegId leg : kAllLegs) EXPECT_LT((world.groundPoint(leg) - start_points[index(leg)]).norm(), 1e-12);
+  }
+  EXPECT_GT(world.body().pose.translation.x(), 0.01) << "retracting all stance legs moves the body forward";
+}
+
+// The paper's premise (Cruse et al. 1998, p. 631): one stance joint moved actively, the
+// others commanded still, moves the body, and the other stance joints move passively.
+TEST(KinematicWorld, OneActiveStanceJointMovesBodyAndOtherJointsPassively) {
+  KinematicWorld world = makeWorld();
+  const double x0 = world.body().pose.translation.x();
+  double passive = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    LegCommands c = still();
+    command(c, LegId::L2, -0.4, 0.0, 0.0);  // retract L2's alpha joint
+    world.step(c);
+    const LegOutput& l2 = world.leg(LegId::L2);
+    // The other legs resist: L2 moves less than commanded, but in the commanded direction.
+    EXPECT_LT(l2.velocity.x(), 0.0);
+    EXPECT_GT(l2.velocity.x(), -0.4);
+    for (LegId leg : kAllLegs)
+      if (leg != LegId::L2) passive = std::max(passive, world.leg(leg).velocity.norm());
+    // Consistent with the kinematics: every foot is exactly where the fitted pose puts it.
+    expectFeetOnGroundPoints(world, 1e-9);
+    EXPECT_EQ(world.body().legs_in_stance, 6);
+  }
+  EXPECT_GT(passive, 1e-3);
+  EXPECT_GT(world.body().pose.translation.x() - x0, 1e-4);
+  EXPECT_GT(world.body().forward_speed, 0.0);
+}
+
+double meanFootDepth(const KinematicWorld& world) {
+  double sum = 0.0;
+  for (LegId leg : kAllLegs) sum += -world.kinematics(leg).footPosition(world.leg(leg).angles).z();
+  return sum / kLegCount;
+}
+
+// Depressing the beta joints of all stance legs raises the body; elevating them lowers it.
+TEST(KinematicWorld, BetaJointsOfStanceLegsSetTheBodyHeight) {
+  KinematicWorld world = makeWorld();
+  const double h0 = world.body().height;
+  for (int k = 0; k < 20; ++k) {
+    LegCommands c = still();
+    for (LegId leg : kAllLegs) command(c, leg, 0.0, -0.3, 0.0);
+    world.step(c);
+  }
+  const double raised = world.body().height;
+  EXPECT_GT(raised, h0 + 0.01);
+  // The body height is what the legs' own kinematics say (flat ground, nearly level body).
+  EXPECT_NEAR(raised, meanFootDepth(world), 2e-3);
+  for (int k = 0; k < 40; ++k) {
+    LegCommands c = still();
+    for (LegId leg : kAllLegs) command(c, leg, 0.0, 0.3, 0.0);
+    world.step(c);
+  }
+  EXPECT_LT(world.body().height, h0 - 0.01);
+  EXPECT_NEAR(world.body().height, meanFootDepth(world), 2e-3);
+  EXPECT_EQ(world.body().legs_in_stance, 6);
+  EXPECT_FALSE(world.body().fallen);
+}
+
+TEST(KinematicWorld, LiftingALegLiftsItsFootOffTheGroundAndLoadsTheOthers) {
+  KinematicWorld world = makeWorld();
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 4.0, 0.0);
+  world.step(c);
+  EXPECT_FALSE(world.leg(LegId::L2).ground_contact);
+  EXPECT_EQ(world.body().legs_in_stance, 5);
+  EXPECT_NEAR(world.leg(LegId::L2).velocity.y(), 4.0, 1e-9) << "a swing leg moves exactly as commanded";
+  EXPECT_NEAR(world.leg(LegId::L1).load, 12.0 * 9.81 / 5, 1e-9);
+  EXPECT_EQ(world.leg(LegId::L2).load, 0.0);
+  EXPECT_TRUE(world.body().supported);
+  EXPECT_NEAR(world.body().height, 0.20, 1e-9) << "the lifted leg does not drag the body down";
+}
+
+TEST(KinematicWorld, JointSpeedIsCappedAndAnglesStayWithinLimits) {
+  KinematicWorld world = makeWorld();
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 100.0, 0.0);
+  world.step(c);
+  EXPECT_NEAR(world.leg(LegId::L2).velocity.y(), 6.2, 1e-9);
+  command(c, LegId::L2, 100.0, 100.0, 0.0);
+  for (int k = 0; k < 100; ++k) world.step(c);
+  const LegGeometry& g = world.robot().leg(LegId::L2);
+  EXPECT_NEAR(world.leg(LegId::L2).angles.x(), g.limits[0].hi, 1e-12);
+  EXPECT_NEAR(world.leg(LegId::L2).angles.y(), g.limits[1].hi, 1e-12);
+}
+
+TEST(KinematicWorld, NonFiniteAndInvalidCommandsKeepJointsStill) {
+  KinematicWorld world = makeWorld();
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 4.0, 0.0);
+  world.step(c);  // L2 in the air, so its joints move only by command
+  const JointAngles before = world.leg(LegId::L2).angles;
+  command(c, LegId::L2, std::nan(""), 1.0, 0.0);
+  world.step(c);
+  EXPECT_EQ(world.counters().non_finite_commands, 1u);
+  EXPECT_EQ(world.leg(LegId::L2).angles, before);
+  c[index(LegId::L2)] = {JointAngles(1.0, 1.0, 1.0), false};
+  world.step(c);
+  EXPECT_EQ(world.leg(LegId::L2).angles, before);
+  EXPECT_TRUE(world.leg(LegId::L2).velocity.allFinite());
+  EXPECT_TRUE(world.body().pose.translation.allFinite());
+  EXPECT_THROW(world.step(c, 0.0), std::invalid_argument);
+}
+
+TEST(KinematicWorld, ASwingFootReachingTheGroundTouchesDownOnTheSurface) {
+  KinematicWorld world = makeWorld();
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 4.0, 0.0);
+  for (int k = 0; k < 3; ++k) world.step(c);
+  ASSERT_FALSE(world.leg(LegId::L2).ground_contact);
+  command(c, LegId::L2, 0.5, -2.0, 0.0);  // forward and down
+  int steps = 0;
+  while (!world.leg(LegId::L2).ground_contact && steps < 50) {
+    world.step(c);
+    ++steps;
+  }
+  ASSERT_TRUE(world.leg(LegId::L2).ground_contact);
+  EXPECT_NEAR(world.groundPoint(LegId::L2).z(), 0.0, 1e-12);
+  EXPECT_NEAR(world.leg(LegId::L2).foot_world.z(), 0.0, 1e-9);
+  EXPECT_EQ(world.counters().touch_downs, 1u);
+  EXPECT_EQ(world.body().legs_in_stance, 6);
+}
+
+TEST(KinematicWorld, FewerThanThreeFeetMakeTheBodyFallAndTheLegsLiftItAgain) {
+  KinematicWorld world = makeWorld();
+  LegCommands c = still();
+  for (LegId leg : {LegId::L1, LegId::L2, LegId::R1, LegId::R2}) command(c, leg, 0.0, 6.0, 0.0);
+  world.step(c);
+  EXPECT_TRUE(world.body().fallen);
+  EXPECT_FALSE(world.body().supported);
+  EXPECT_NEAR(world.body().pose.translation.z(), world.robot().body.rest_height, 1e-12);
+  EXPECT_NEAR(world.body().roll_pitch_yaw.x(), 0.0, 1e-12);
+  EXPECT_NEAR(world.body().roll_pitch_yaw.y(), 0.0, 1e-12);
+  EXPECT_EQ(world.counters().falls, 1u);
+  expectFeetOnGroundPoints(world, 1e-9);
+
+  // Standing still, it stays down; pushing all feet down stands it up again.
+  for (int k = 0; k < 10; ++k) world.step(still());
+  EXPECT_TRUE(world.body().fallen);
+  c = still();
+  for (LegId leg : kAllLegs) command(c, leg, 0.0, -1.0, 0.0);
+  int steps = 0;
+  while (world.body().fallen && steps < 100) {
+    world.step(c);
+    ++steps;
+  }
+  EXPECT_FALSE(world.body().fallen);
+  EXPECT_TRUE(world.body().supported);
+  for (int k = 0; k < 20; ++k) world.step(c);
+  EXPECT_GT(world.body().height, 0.10);
+  EXPECT_EQ(world.counters().lifts, 1u);
+}
+
+TEST(KinematicWorld, CentreOfMassOutsideTheSupportPolygonMakesTheBodyFall) {
+  KinematicWorld world = makeWorld();
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, 6.0, 0.0);
+  command(c, LegId::L2, 0.0, 6.0, 0.0);
+  world.step(c);
+  // Four feet remain (L3, R1-R3), but the centre of mass lies outside their polygon.
+  EXPECT_TRUE(world.body().fallen);
+  EXPECT_EQ(world.counters().falls, 1u);
+}
+
+TEST(KinematicWorld, ASwingFootHittingABlockFaceRaisesR1AndIsHeld) {
+  WorldConfig config;
+  // L1's foot stands at x = 0.404, y = 0.313: a block 2 cm ahead of it, higher than the body.
+  config.blocks.push_back({0.425, 0.60, 0.20, 0.45, 0.25});
+  KinematicWorld world = makeWorld(config);
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, 4.0, 0.0);  // lift a little
+  world.step(c);
+  ASSERT_FALSE(world.leg(LegId::L1).ground_contact);
+  command(c, LegId::L1, 2.0, 0.0, 0.0);  // swing forward, low
+  bool hit = false;
+  for (int k = 0; k < 30 && !hit; ++k) {
+    const JointAngles before = world.leg(LegId::L1).angles;
+    world.step(c);
+    if (world.leg(LegId::L1).obstacle[kFootBlockedForward] > 0) {
+      hit = true;
+      EXPECT_EQ(world.leg(LegId::L1).angles, before) << "a blocked swing leg keeps its angles";
+      EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedSideways], 0.0);
+    }
+  }
+  ASSERT_TRUE(hit);
+  EXPECT_GE(world.counters().obstacle_hits, 1u);
+  EXPECT_FALSE(world.terrain().insideBlock(world.leg(LegId::L1).foot_world, 1e-4));
+  // Retracting and lifting (the avoidance reflex) frees the leg.
+  command(c, LegId::L1, -1.0, 2.0, 0.0);
+  world.step(c);
+  EXPECT_EQ(world.leg(LegId::L1).obstacle, (std::array<double, 4>{}));
+}
+
+TEST(KinematicWorld, ASwingFootLandsOnTopOfALowBlock) {
+  WorldConfig config;
+  config.blocks.push_back({0.35, 0.60, 0.20, 0.45, 0.03});
+  KinematicWorld world = makeWorld(config);
+  ASSERT_TRUE(world.leg(LegId::L1).ground_contact) << "the start posture stands on the block";
+  EXPECT_NEAR(world.groundPoint(LegId::L1).z(), 0.03, 1e-12);
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, 4.0, 0.0);
+  for (int k = 0; k < 2; ++k) world.step(c);
+  ASSERT_FALSE(world.leg(LegId::L1).ground_contact);
+  command(c, LegId::L1, 0.0, -2.0, 0.0);
+  for (int k = 0; k < 20 && !world.leg(LegId::L1).ground_contact; ++k) world.step(c);
+  ASSERT_TRUE(world.leg(LegId::L1).ground_contact);
+  EXPECT_NEAR(world.groundPoint(LegId::L1).z(), 0.03, 1e-12);
+  EXPECT_EQ(world.leg(LegId::L1).obstacle, (std::array<double, 4>{}));
+}
+
+TEST(KinematicWorld, TheKneeInsideABlockRaisesR3) {
+  WorldConfig config;
+  const KinematicWorld probe = makeWorld();
+  // A block around L2's knee as it stands (the knee is the foot of a leg without tibia);
+  // lifting the leg a little keeps the knee inside.
+  LegGeometry femur_only = probe.robot().leg(LegId::L2);
+  femur_only.tibia = 0.0;
+  const Eigen::Vector3d knee =
+      probe.body().pose.toWorld(LegKinematics(femur_only).footPosition(probe.leg(LegId::L2).angles));
+  config.blocks.push_back({knee.x() - 0.05, knee.x() + 0.05, knee.y() - 0.015, knee.y() + 0.03, 0.5});
+  KinematicWorld world = makeWorld(config);
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 4.0, 0.0);
+  world.step(c);  // lift-off: the leg now swings with its knee in the block
+  command(c, LegId::L2, 0.0, 0.5, 0.0);
+  world.step(c);
+  EXPECT_EQ(world.leg(LegId::L2).obstacle[kKneeInBlock], 1.0);
+  EXPECT_EQ(world.leg(LegId::L2).obstacle[kTibiaInBlock], 1.0);
+}
+
+TEST(KinematicWorld, CompliantGroundLowersTheBodyDeterministically) {
+  WorldConfig config;
+  config.compliant.push_back({-2, 2, -2, 2, 0.02, 0.02, 0.05});
+  KinematicWorld a = makeWorld(config), b = makeWorld(config);
+  config.seed = 2;
+  KinematicWorld other_seed = makeWorld(config);
+  for (int k = 0; k < 150; ++k) {
+    a.step(still());
+    b.step(still());
+    other_seed.step(still());
+  }
+  EXPECT_NEAR(a.body().height, 0.20 - 0.02, 2e-3) << "feet sank by max_sink";
+  EXPECT_EQ(a.body().pose.translation, b.body().pose.translation);
+  for (LegId leg : kAllLegs) EXPECT_EQ(a.leg(leg).angles, b.leg(leg).angles);
+  EXPECT_NE(a.body().pose.translation, other_seed.body().pose.translation);
+  EXPECT_GT(a.leg(LegId::L1).velocity.norm(), 0.0) << "the soft ground moves the legs passively";
+}
+
+TEST(KinematicWorld, AClampedFootCannotLeaveTheGround) {
+  WorldConfig config;
+  config.clamp_foot.push_back({LegId::L2, {0.0, 0.1}});
+  KinematicWorld world = makeWorld(config);
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 3.0, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    world.step(c);
+    EXPECT_TRUE(world.leg(LegId::L2).ground_contact);
+    EXPECT_LT(world.leg(LegId::L2).velocity.y(), 3.0) << "the clamp holds the joint back";
+  }
+  expectFeetOnGroundPoints(world, 1e-9);
+  for (int k = 0; k < 10; ++k) world.step(c);  // past the window
+  EXPECT_FALSE(world.leg(LegId::L2).ground_contact);
+}
+
+TEST(KinematicWorld, ABlockedStanceLegIsFrozenAndItsFootIsDragged) {
+  WorldConfig config;
+  config.block_stance.push_back({LegId::R2, {0.0, 0.2}});
+  KinematicWorld world = makeWorld(config);
+  const JointAngles frozen = world.leg(LegId::R2).angles;
+  LegCommands c;
+  for (LegId leg : kAllLegs) command(c, leg, -0.5, 0.0, 0.0);
+  for (int k = 0; k < 10; ++k) world.step(c);
+  EXPECT_EQ(world.leg(LegId::R2).angles, frozen);
+  EXPECT_TRUE(world.leg(LegId::R2).ground_contact);
+  EXPECT_GT(world.body().pose.translation.x(), 0.005);
+  EXPECT_GT(world.body().slip, 0.0) << "the frozen foot slides with the body";
+  for (int k = 0; k < 15; ++k) world.step(c);
+  EXPECT_NE(world.leg(LegId::R2).angles, frozen) << "after the window the leg moves again";
+}
+
+TEST(KinematicWorld, APullDisplacesTheBodyAndTheStanceLegsFollowPassively) {
+  WorldConfig config;
+  config.pull.push_back({{0.0, 0.5}, Eigen::Vector3d(-0.05, 0, 0)});
+  KinematicWorld world = makeWorld(config);
+  for (int k = 0; k < 50; ++k) {
+    world.step(still());
+    EXPECT_NEAR(world.body().forward_speed, -0.05, 1e-9);
+    // The body moves back over the fixed feet: the feet move forward relative to the
+    // body, i.e. the alpha joints protract passively.
+    EXPECT_GT(world.leg(LegId::L1).velocity.x(), 0.0);
+  }
+  EXPECT_NEAR(world.body().pose.translation.x(), -0.025, 1e-9);
+  expectFeetOnGroundPoints(world, 1e-9);
+  EXPECT_LT(world.body().slip, 1e-9);
+}
+
+TEST(KinematicWorld, AnUnreachableStartPostureIsReportedWithTheLeg) {
+  WorldConfig config;
+  config.start.foot_x[index(LegId::R3)] = 2.0;
+  try {
+    makeWorld(config);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("R3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("world.start"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace walknet
