@@ -1,1 +1,31 @@
-# analysis: see its README section in docs/ (filled in by its issue).
+# The run analyser (docs/analysis.md): a pure core (metrics, summary JSON, SVG pictures;
+# no LCM), a reader from an LCM log into the core's structs, and walknet_analyse.
+add_library(walknet_analysis_core
+  src/run_record.cpp
+  src/gait_timeline.cpp
+  src/coordination_metrics.cpp
+  src/run_summary.cpp
+  src/plots.cpp)
+target_include_directories(walknet_analysis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(walknet_analysis_core
+  PUBLIC Eigen3::Eigen walknet::legs walknet::kinematics nlohmann_json::nlohmann_json
+  PRIVATE walknet::warnings)
+add_library(walknet::analysis_core ALIAS walknet_analysis_core)
+
+# The log reader: run_log_reader.cpp is the analyser's one file that includes LCM
+# (lcm::LogFile; a log file is not the bus).
+add_library(walknet_analysis_log_reader
+  reader/src/message_conversion.cpp
+  reader/src/run_log_reader.cpp)
+target_include_directories(walknet_analysis_log_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reader/include)
+target_link_libraries(walknet_analysis_log_reader
+  PUBLIC walknet::analysis_core walknet::lcmtypes
+  PRIVATE walknet::message_bus PkgConfig::LCM walknet::warnings)
+add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
+
+add_executable(walknet_analyse app/main.cpp)
+target_compile_definitions(walknet_analyse PRIVATE
+  WALKNET_DEFAULT_ROBOT="${PROJECT_SOURCE_DIR}/config/robots/stick_insect.yaml")
+target_link_libraries(walknet_analyse PRIVATE
+  walknet::analysis_log_reader walknet::analysis_core walknet::kinematics walknet::config_file
+  walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)

@@ -1,0 +1,89 @@
+// walknet_analyse: reads the LCM log of one run and writes summary.json, a gait diagram
+// and a trajectory picture (docs/analysis.md).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "walknet/analysis/gait_timeline.hpp"
+#include "walknet/analysis/plots.hpp"
+#include "walknet/analysis/run_log_reader.hpp"
+#include "walknet/analysis/run_summary.hpp"
+#include "walknet/config_file.hpp"
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/message_bus/process_options.hpp"
+
+namespace {
+
+void writeFile(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string() + " (is the --out directory writable?)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace walknet;
+  using namespace walknet::analysis;
+
+  CLI::App app{"Summarise one walknet run from its LCM log (lcm-logger): writes summary.json, "
+               "gait_diagram.svg (Cruse et al. 1998, Fig. 1 style) and trajectory.svg (Fig. 6 style) "
+               "to --out and prints a short summary. Metrics: docs/analysis.md."};
+  std::string log_path, out_dir, prefix, log_level = "info";
+  std::string robot_file = WALKNET_DEFAULT_ROBOT;
+  AnalysisOptions options;
+  GaitDiagramOptions gait_options;
+  app.add_option("log", log_path, "LCM log of the run")->required();
+  app.add_option("--out", out_dir, "directory for summary.json, gait_diagram.svg, trajectory.svg (created if missing)")
+      ->required();
+  app.add_option("--prefix", prefix, "channel prefix the run used (its programs' --prefix, e.g. HEX1_)");
+  app.add_option("--robot", robot_file, "robot geometry, for the foot positions of the trajectory picture")
+      ->capture_default_str();
+  app.add_option("--skip", options.skip_s, "ignore the first S simulated seconds for the gait metrics [s]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--gait-window", gait_options.window_s, "the gait diagram shows the last W simulated seconds [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  setUpLogging("walknet_analyse", log_level);
+  installStopHandlers();
+
+  try {
+    const RobotGeometry robot = loadRobotGeometry(robot_file);
+    // Status about once a second while a long log is read.
+    auto last_status = std::chrono::steady_clock::now();
+    const RunLog log = readRunLog(log_path, prefix, [&](std::uint64_t events) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_status >= std::chrono::seconds(1)) {
+        spdlog::info("read {} events of {}", events, log_path);
+        last_status = now;
+      }
+      return !stopRequested();
+    });
+    if (log.undecodable + log.mismatched > 0)
+      spdlog::warn("{} messages did not decode as their channel's type, {} named the wrong leg or state; dropped",
+                   log.undecodable, log.mismatched);
+
+    const RunSummary summary = summarise(log.record, options);
+    const GaitTimeline timeline = buildGaitTimeline(log.record);
+    const std::filesystem::path out(out_dir);
+    std::filesystem::create_directories(out);
+    writeFile(out / "summary.json", toJson(summary).dump(2) + "\n");
+    writeFile(out / "gait_diagram.svg", gaitDiagramSvg(timeline, gait_options));
+    writeFile(out / "trajectory.svg", trajectorySvg(log.record, robot, TrajectoryOptions{}));
+
+    std::cout << humanSummary(summary) << "wrote " << (out / "summary.json").string() << ", "
+              << (out / "gait_diagram.svg").string() << ", " << (out / "trajectory.svg").string() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "walknet_analyse: error: " << e.what() << "\n";
+    return 1;
+  }
+}

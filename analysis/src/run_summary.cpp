@@ -1,0 +1,322 @@
+#include "walknet/analysis/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace walknet::analysis {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
+
+std::optional<double> meanOf(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+}
+
+std::optional<double> medianSpacing(const std::vector<double>& times) {
+  if (times.size() < 2) return std::nullopt;
+  std::vector<double> d;
+  d.reserve(times.size() - 1);
+  for (std::size_t i = 1; i < times.size(); ++i) d.push_back(times[i] - times[i - 1]);
+  std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+double xyDistance(const BodySample& a, const BodySample& b) {
+  return (b.position.head<2>() - a.position.head<2>()).norm();
+}
+
+LegSummary summariseLeg(LegId leg, StanceSource source, const LegSteps& steps) {
+  LegSummary s;
+  s.leg = leg;
+  s.stance_source = source;
+  s.steps = steps.complete_swings;
+  s.cycles = int(steps.cycles.size());
+  std::vector<double> duty, period, stance, swing;
+  for (const StepCycle& c : steps.cycles) {
+    duty.push_back(c.dutyFactor());
+    period.push_back(c.period());
+    stance.push_back(c.stanceDuration());
+    swing.push_back(c.swingDuration());
+  }
+  s.duty_factor = meanOf(duty);
+  s.step_period_s = meanOf(period);
+  s.stance_duration_s = meanOf(stance);
+  s.swing_duration_s = meanOf(swing);
+  return s;
+}
+
+CoordinationSummary summariseCoordination(const std::array<LegSteps, kLegCount>& steps,
+                                          const std::array<LegSummary, kLegCount>& legs,
+                                          const SupportSummary& support) {
+  CoordinationSummary c;
+  auto phaseOf = [&](const LegPair& p) {
+    return relativePhase(p.leg, steps[index(p.leg)], p.reference, steps[index(p.reference)]);
+  };
+  auto& ipsi = c.evidence.ipsilateral;
+  for (std::size_t i = 0; i < kIpsilateralPairs.size(); ++i) ipsi[i] = phaseOf(kIpsilateralPairs[i]);
+  for (std::size_t i = 0; i < kContralateralPairs.size(); ++i)
+    c.evidence.contralateral[i] = phaseOf(kContralateralPairs[i]);
+  // kIpsilateralPairs: L1-L2, L2-L3 on the left, R1-R2, R2-R3 on the right.
+  c.back_to_front_left = metachronalBackToFront(ipsi[0], ipsi[1]);
+  c.back_to_front_right = metachronalBackToFront(ipsi[2], ipsi[3]);
+
+  c.evidence.min_cycles_per_leg = std::numeric_limits<int>::max();
+  std::vector<double> duties;
+  for (const LegSummary& leg : legs) {
+    c.evidence.min_cycles_per_leg = std::min(c.evidence.min_cycles_per_leg, leg.cycles);
+    if (leg.duty_factor) duties.push_back(*leg.duty_factor);
+  }
+  c.evidence.mean_duty_factor = meanOf(duties);
+  c.evidence.fraction_time_ge4_stance = support.fraction_time_ge4_stance;
+  c.evidence.fraction_time_ge5_stance = support.fraction_time_ge5_stance;
+  c.gait = classifyGait(c.evidence);
+  return c;
+}
+
+// Numbers in summary.json: rounded to a micro-unit so that the file reads well; missing
+// values as null.
+nlohmann::json number(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  return std::round(value * 1e6) / 1e6;
+}
+nlohmann::json number(const std::optional<double>& value) { return value ? number(*value) : nlohmann::json(); }
+
+nlohmann::json phaseJson(const PhaseEstimate& p) {
+  return {{"leg", std::string(name(p.leg))},
+          {"reference", std::string(name(p.reference))},
+          {"phase", number(p.phase)},
+          {"phase_consistency", number(p.consistency)},
+          {"samples", p.samples}};
+}
+
+std::string fixed(const std::optional<double>& value, int digits) {
+  if (!value) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << *value;
+  return s.str();
+}
+
+}  // namespace
+
+MotionSummary summariseMotion(const RunRecord& record, const TimeWindow& window) {
+  MotionSummary m;
+  const auto& body = record.body;
+  m.distance_m = xyDistance(body.front(), body.back());
+  double window_path = 0.0;
+  double yaw_change = 0.0;
+  for (std::size_t i = 1; i < body.size(); ++i) {
+    const double step = xyDistance(body[i - 1], body[i]);
+    m.path_length_m += step;
+    if (window.contains(record.secondsSinceStart(body[i - 1].utime)) &&
+        window.contains(record.secondsSinceStart(body[i].utime)))
+      window_path += step;
+    yaw_change += wrapToPi(body[i].roll_pitch_yaw.z() - body[i - 1].roll_pitch_yaw.z());
+  }
+  m.heading_change_deg = yaw_change * 180.0 / kPi;
+  if (window.duration() > 0.0) m.mean_speed_mps = window_path / window.duration();
+
+  // The command in force at a tick is the last one applying from that tick or earlier.
+  const auto& commands = record.supervisor;
+  std::size_t next = 0;
+  const SupervisorSample* in_force = nullptr;
+  double v_ref_sum = 0.0;
+  int walking_ticks = 0, window_ticks = 0;
+  for (const BodySample& b : body) {
+    while (next < commands.size() && commands[next].from_tick <= b.tick) in_force = &commands[next++];
+    if (!window.contains(record.secondsSinceStart(b.utime))) continue;
+    ++window_ticks;
+    if (in_force && in_force->walking_on) {
+      v_ref_sum += in_force->v_ref;
+      ++walking_ticks;
+    }
+  }
+  if (walking_ticks > 0) m.v_ref_mps = v_ref_sum / walking_ticks;
+  if (window_ticks > 0) m.walking_on_fraction = double(walking_ticks) / window_ticks;
+  return m;
+}
+
+FallSummary summariseFalls(const RunRecord& record) {
+  FallSummary f;
+  bool was_fallen = false;
+  for (const BodySample& b : record.body) {
+    if (b.fallen && !was_fallen) {
+      ++f.fall_count;
+      if (!f.first_fall_s) f.first_fall_s = record.secondsSinceStart(b.utime);
+    }
+    was_fallen = b.fallen;
+  }
+  f.fell = f.fall_count > 0;
+  return f;
+}
+
+SupportSummary summariseSupport(const RunRecord& record, const GaitTimeline& timeline, const TimeWindow& window) {
+  SupportSummary s;
+  int counted = 0, ge4 = 0, ge5 = 0, sum = 0;
+  for (std::size_t i = 0; i < timeline.size(); ++i) {
+    if (!window.contains(timeline.time_s[i])) continue;
+    const int n = timeline.legsInStance(i);
+    if (n < 0) continue;
+    s.min_legs_in_stance = s.min_legs_in_stance ? std::min(*s.min_legs_in_stance, n) : n;
+    ++counted;
+    sum += n;
+    ge4 += n >= 4;
+    ge5 += n >= 5;
+  }
+  if (counted > 0) {
+    s.mean_legs_in_stance = double(sum) / counted;
+    s.fraction_time_ge4_stance = double(ge4) / counted;
+    s.fraction_time_ge5_stance = double(ge5) / counted;
+  }
+  for (const BodySample& b : record.body) {
+    if (!window.contains(record.secondsSinceStart(b.utime)) || b.fallen) continue;
+    if (!b.supported) ++s.unsupported_ticks;
+    if (std::isfinite(b.stability_margin))
+      s.min_stability_margin_m =
+          s.min_stability_margin_m ? std::min(*s.min_stability_margin_m, b.stability_margin) : b.stability_margin;
+  }
+  return s;
+}
+
+RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
+  if (record.body.empty()) throw std::invalid_argument("the run has no body states, so nothing can be analysed");
+  if (!(options.skip_s >= 0.0))
+    throw std::invalid_argument("skip must be >= 0 s, found " + std::to_string(options.skip_s));
+  RunSummary s;
+  s.options = options;
+  s.ticks = record.body.size();
+  s.duration_s = record.secondsSinceStart(record.body.back().utime);
+  s.active_fault_count = record.active_fault_count;
+  s.duplicate_ticks = record.duplicate_ticks;
+  s.rejected_samples = record.rejected_samples;
+
+  const GaitTimeline timeline = buildGaitTimeline(record);
+  s.tick_period_s = medianSpacing(timeline.time_s);
+  s.window.start_s = std::min(options.skip_s, s.duration_s);
+  s.window.end_s = s.duration_s;
+  if (options.skip_s >= s.duration_s)
+    s.warnings.push_back("the gait window is empty: the run lasts " + fixed(s.duration_s, 2) +
+                         " s and --skip is " + fixed(options.skip_s, 2) + " s; use a smaller --skip");
+
+  s.motion = summariseMotion(record, s.window);
+  s.falls = summariseFalls(record);
+  s.support = summariseSupport(record, timeline, s.window);
+  std::array<LegSteps, kLegCount> steps;
+  for (LegId leg : kAllLegs) {
+    steps[index(leg)] = findSteps(timeline, leg, s.window.start_s, s.window.end_s);
+    s.legs[index(leg)] = summariseLeg(leg, timeline.source[index(leg)], steps[index(leg)]);
+    if (timeline.source[index(leg)] == StanceSource::None)
+      s.warnings.push_back("leg " + std::string(name(leg)) +
+                           " has neither LEG_SENSOR nor LEG_COMMAND messages: its swing/stance is unknown");
+  }
+  s.coordination = summariseCoordination(steps, s.legs, s.support);
+  if (record.supervisor.empty())
+    s.warnings.push_back("no SUPERVISOR_COMMAND messages: v_ref_mps is null");
+  return s;
+}
+
+nlohmann::json toJson(const RunSummary& s) {
+  using nlohmann::json;
+  json legs = json::object();
+  for (const LegSummary& l : s.legs) {
+    legs[std::string(name(l.leg))] = {{"steps", l.steps},
+                                      {"cycles", l.cycles},
+                                      {"duty_factor", number(l.duty_factor)},
+                                      {"step_period_s", number(l.step_period_s)},
+                                      {"stance_duration_s", number(l.stance_duration_s)},
+                                      {"swing_duration_s", number(l.swing_duration_s)},
+                                      {"stance_source", toString(l.stance_source)}};
+  }
+  json ipsi = json::object(), contra = json::object();
+  for (std::size_t i = 0; i < kIpsilateralPairs.size(); ++i)
+    ipsi[pairName(kIpsilateralPairs[i])] = phaseJson(s.coordination.evidence.ipsilateral[i]);
+  for (std::size_t i = 0; i < kContralateralPairs.size(); ++i)
+    contra[pairName(kContralateralPairs[i])] = phaseJson(s.coordination.evidence.contralateral[i]);
+
+  const GaitEvidence& e = s.coordination.evidence;
+  json criteria = json::array();
+  for (const GaitCriterion& c : s.coordination.gait.criteria)
+    criteria.push_back({{"gait", c.gait}, {"met", c.met}, {"why", c.why}});
+  using T = GaitThresholds;
+  const json thresholds = {{"min_cycles_per_leg", T::kMinCyclesPerLeg},
+                           {"wave_min_fraction_ge5_stance", T::kWaveMinFractionGe5},
+                           {"tetrapod_min_fraction_ge4_stance", T::kTetrapodMinFractionGe4},
+                           {"tetrapod_contralateral_phase", {T::kTetrapodContraMin, T::kTetrapodContraMax}},
+                           {"tetrapod_ipsilateral_tolerance", T::kTetrapodIpsiTolerance},
+                           {"tripod_ipsilateral_phase", {T::kTripodIpsiMin, T::kTripodIpsiMax}},
+                           {"tripod_contralateral_phase", {T::kTripodContraMin, T::kTripodContraMax}},
+                           {"tripod_max_mean_duty_factor", T::kTripodMaxMeanDuty},
+                           {"min_phase_consistency", T::kMinPhaseConsistency}};
+
+  return {
+      {"format", "walknet_run_summary/1"},
+      {"ticks", s.ticks},
+      {"duration_s", number(s.duration_s)},
+      {"tick_period_s", number(s.tick_period_s)},
+      {"skip_s", number(s.options.skip_s)},
+      {"window", {{"start_s", number(s.window.start_s)}, {"end_s", number(s.window.end_s)}}},
+      {"distance_m", number(s.motion.distance_m)},
+      {"path_length_m", number(s.motion.path_length_m)},
+      {"mean_speed_mps", number(s.motion.mean_speed_mps)},
+      {"v_ref_mps", number(s.motion.v_ref_mps)},
+      {"walking_on_fraction", number(s.motion.walking_on_fraction)},
+      {"heading_change_deg", number(s.motion.heading_change_deg)},
+      {"fell", s.falls.fell},
+      {"fall_count", s.falls.fall_count},
+      {"first_fall_s", number(s.falls.first_fall_s)},
+      {"min_legs_in_stance", s.support.min_legs_in_stance ? json(*s.support.min_legs_in_stance) : json()},
+      {"mean_legs_in_stance", number(s.support.mean_legs_in_stance)},
+      {"fraction_time_ge4_stance", number(s.support.fraction_time_ge4_stance)},
+      {"fraction_time_ge5_stance", number(s.support.fraction_time_ge5_stance)},
+      {"min_stability_margin_m", number(s.support.min_stability_margin_m)},
+      {"unsupported_ticks", s.support.unsupported_ticks},
+      {"legs", legs},
+      {"phase", {{"ipsilateral", ipsi}, {"contralateral", contra}}},
+      {"metachronal_back_to_front",
+       {{"left", s.coordination.back_to_front_left}, {"right", s.coordination.back_to_front_right}}},
+      {"gait", s.coordination.gait.gait},
+      {"gait_decision",
+       {{"min_cycles_per_leg", e.min_cycles_per_leg},
+        {"mean_duty_factor", number(e.mean_duty_factor)},
+        {"fraction_time_ge4_stance", number(e.fraction_time_ge4_stance)},
+        {"fraction_time_ge5_stance", number(e.fraction_time_ge5_stance)},
+        {"criteria", criteria},
+        {"thresholds", thresholds}}},
+      {"active_fault_count", s.active_fault_count},
+      {"duplicate_ticks_dropped", s.duplicate_ticks},
+      {"rejected_samples", s.rejected_samples},
+      {"warnings", s.warnings},
+  };
+}
+
+std::string humanSummary(const RunSummary& s) {
+  std::ostringstream out;
+  out << "run: " << fixed(s.duration_s, 2) << " s, " << s.ticks << " ticks; gait window " << fixed(s.window.start_s, 2)
+      << " .. " << fixed(s.window.end_s, 2) << " s\n";
+  out << "distance " << fixed(s.motion.distance_m, 3) << " m (path " << fixed(s.motion.path_length_m, 3)
+      << " m), heading change " << fixed(s.motion.heading_change_deg, 1) << " deg\n";
+  out << "speed " << fixed(s.motion.mean_speed_mps, 3) << " m/s, v_ref " << fixed(s.motion.v_ref_mps, 3) << " m/s\n";
+  out << "gait " << s.coordination.gait.gait << ", min legs in stance "
+      << (s.support.min_legs_in_stance ? std::to_string(*s.support.min_legs_in_stance) : "-") << ", >= 4 legs "
+      << fixed(100.0 * s.support.fraction_time_ge4_stance, 0) << " % of the time, min stability margin "
+      << fixed(s.support.min_stability_margin_m, 3) << " m\n";
+  out << "fell: " << (s.falls.fell ? "yes, " + std::to_string(s.falls.fall_count) + " time(s), first at " +
+                                         fixed(s.falls.first_fall_s, 2) + " s"
+                                   : std::string("no"))
+      << "\n";
+  out << "leg  steps  duty  period_s\n";
+  for (const LegSummary& l : s.legs)
+    out << name(l.leg) << "   " << std::setw(5) << l.steps << "  " << std::setw(4) << fixed(l.duty_factor, 2) << "  "
+        << fixed(l.step_period_s, 2) << "\n";
+  for (const std::string& w : s.warnings) out << "warning: " << w << "\n";
+  return out.str();
+}
+
+}  // namespace walknet::analysis
