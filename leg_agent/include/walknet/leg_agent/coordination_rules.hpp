@@ -1,0 +1,35 @@
+#pragma once
+// CoordinationRules 1-3 (Cruse et al. 1998, Fig. 2b-d): the shift of this leg's PEP caused by
+// its neighbours. Rule 4 (targeting) is the TargetNet.
+//  1: the caudal neighbour's swing (and just after its touch-down, weakly) delays this leg's
+//     swing — PEP backwards; also between the front legs and between the hind legs.
+//  2: the caudal (and contralateral) neighbour's touch-down, shortly after, advances it.
+//  3: the rostral (and contralateral) neighbour being in a window of its stance advances it.
+// A neighbour that is absent exerts no influence.
+
+#include "walknet/leg_agent/parameters.hpp"
+#include "walknet/leg_agent/types.hpp"
+
+namespace walknet {
+
+struct PepShift {
+  double rule1 = 0, rule2 = 0, rule3 = 0;
+  double total() const { return rule1 + rule2 + rule3; }
+};
+
+class CoordinationRules {
+ public:
+  CoordinationRules(LegId leg, const CoordinationParameters& p, double step_length);
+  PepShift pepShift(const Neighbours& neighbours) const;
+
+ private:
+  double rule1Activity(const CoordinationSignal& sender) const;
+  double rule2Activity(const CoordinationSignal& sender) const;
+  double rule3Activity(const CoordinationSignal& sender) const;
+
+  LegId leg_;
+  CoordinationParameters p_;
+  double scale_;  // step_length / reference_step_length
+};
+
+}  // namespace walknet

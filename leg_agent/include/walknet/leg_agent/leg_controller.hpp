@@ -1,0 +1,51 @@
+#pragma once
+// One leg's Walknet controller (Cruse et al. 1998, Fig. 4): SelectorNet chooses between
+// SwingNet and StanceNet; CoordinationRules shift the PEP from the neighbours' signals;
+// TargetNet (rule 4) sets the swing target from the rostral neighbour's angles. It knows only
+// its own leg's (nominal) geometry, never the body's trajectory.
+
+#include <optional>
+
+#include "walknet/kinematics/leg_kinematics.hpp"
+#include "walknet/leg_agent/coordination_rules.hpp"
+#include "walknet/leg_agent/parameters.hpp"
+#include "walknet/leg_agent/selector_net.hpp"
+#include "walknet/leg_agent/stance_net.hpp"
+#include "walknet/leg_agent/swing_net.hpp"
+#include "walknet/leg_agent/target_net.hpp"
+#include "walknet/leg_agent/types.hpp"
+
+namespace walknet {
+
+class LegController {
+ public:
+  LegController(const LegGeometry& nominal_geometry, const ControllerParameters& parameters,
+                std::optional<TargetNet> target_net);
+
+  LegOutputs step(const LegInputs& inputs);
+
+  LegId leg() const { return kinematics_.geometry().leg; }
+  // The swing target when no rostral neighbour guides it (front legs always).
+  const JointAngles& defaultTarget() const { return aep_angles_; }
+  double pepX() const { return pep_x_; }
+  double aepX() const { return aep_x_; }
+  const PepShift& lastPepShift() const { return last_shift_; }
+
+ private:
+  LegKinematics kinematics_;
+  ControllerParameters p_;
+  SelectorNet selector_;
+  SwingNet swing_net_;
+  StanceNet stance_net_;
+  CoordinationRules rules_;
+  std::optional<TargetNet> target_net_;
+
+  double aep_x_ = 0, pep_x_ = 0;  // along the body, relative to the insertion [m]
+  JointAngles aep_angles_ = JointAngles::Zero();
+  bool started_ = false;
+  bool was_swinging_ = false;
+  double seconds_in_state_ = 0.0;
+  PepShift last_shift_;
+};
+
+}  // namespace walknet

@@ -1,0 +1,82 @@
+#pragma once
+// Every tunable number of the leg controller. They are read from one file,
+// config/controller.yaml, which documents each of them; there are no defaults in code.
+
+#include <array>
+#include <string>
+
+namespace walknet {
+
+class ConfigNode;
+
+struct StepParameters {
+  double body_height = 0;       // reference height of the insertions above the ground [m]
+  double stance_width = 0;      // lateral foot distance from the insertion at touch-down [m]
+  std::array<double, 3> aep_x{};  // anterior extreme position per segment, relative to the insertion [m]
+  double step_length = 0;       // |AEP - PEP| without coordination [m]
+  double posterior_limit = 0;   // how far behind the PEP the rules may push the end of stance [m]
+  double min_stance_travel = 0; // the shifted PEP stays at least this far behind the AEP [m]
+};
+
+struct SelectorParameters {
+  double swing_starter = 0;  // after a lift-off, ground contact is ignored this long [s]
+};
+
+struct SwingParameters {
+  double k_alpha = 0;         // alpha velocity per rad of alpha error [1/s]
+  double k_beta = 0;          // beta velocity per rad of beta error [1/s]
+  double k_gamma = 0;         // gamma velocity per rad of gamma error [1/s]
+  double lift_beta = 0;       // beta velocity per rad of remaining alpha travel [1/s]
+  double lift_gamma = 0;      // gamma velocity per rad of remaining alpha travel [1/s]
+  double beta_target_offset = 0;  // aim this far below the target, so the foot seeks the ground [rad]
+  double max_joint_speed = 0;     // [rad/s]
+  // Avoidance reflex (Cruse et al. 1998, Fig. 4, r1..r4): joint velocities added per unit
+  // of each obstacle input [rad/s], rows r1..r4, columns alpha, beta, gamma.
+  std::array<std::array<double, 3>, 4> avoidance{};
+};
+
+struct StanceParameters {
+  double feedback_gain = 0;      // g of the positive velocity feedback on alpha and gamma [-]
+  double walking_on_velocity = 0;  // retraction velocity of alpha that "walking on" guarantees [rad/s]
+  double speed_gain = 0;         // slope of the speed factor per m/s of speed error [s/m]
+  double speed_factor_min = 0;   // saturation of the speed factor [-]
+  double speed_factor_max = 0;
+  double yaw_gain = 0;           // alpha velocity of front and hind legs per rad/s of yaw error [-]
+  double height_gain = 0;        // beta velocity per m of height error [rad/(s m)]
+  double max_joint_speed = 0;    // [rad/s]
+};
+
+// Coordination rules 1-3 (Cruse et al. 1998, Fig. 2). Weights are PEP shifts in metres for
+// a 0.16 m step and are scaled with StepParameters::step_length.
+struct CoordinationParameters {
+  double rule1_ipsilateral = 0, rule1_contralateral = 0;  // while the sender swings (< 0)
+  double rule1_after_touch_down = 0;   // activity for `rule1_hold` after the sender's touch-down [-]
+  double rule1_hold = 0;               // [s]
+  double rule2_ipsilateral = 0, rule2_contralateral = 0;  // shortly after the sender's touch-down (> 0)
+  double rule2_start = 0, rule2_end = 0;  // window after the sender's touch-down [s]
+  std::array<double, 3> rule3_ipsilateral{};    // per receiving segment (front unused) [m]
+  std::array<double, 3> rule3_contralateral{};  // per segment [m]
+  double rule3_window_start = 0, rule3_window_end = 0;  // sender's step position window (1 = AEP) [-]
+  double reference_step_length = 0;  // the step the weights were given for [m]
+};
+
+struct TimingParameters {
+  double supervisor_timeout = 0;  // silent supervisor -> stand still [s]
+  double neighbour_timeout = 0;   // silent neighbour -> no influence, not waited for [s]
+  double input_timeout = 0;       // longest wait for a tick's inputs before using what is there [s]
+};
+
+struct ControllerParameters {
+  StepParameters step;
+  SelectorParameters selector;
+  SwingParameters swing;
+  StanceParameters stance;
+  CoordinationParameters coordination;
+  TimingParameters timing;
+};
+
+ControllerParameters controllerParametersFrom(const ConfigNode& root);
+// Throws ConfigError naming the file and the field.
+ControllerParameters loadControllerParameters(const std::string& file);
+
+}  // namespace walknet

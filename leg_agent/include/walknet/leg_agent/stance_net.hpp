@@ -1,0 +1,41 @@
+#pragma once
+// StanceNet (Cruse et al. 1998, Fig. 4, "Local positive feedback"):
+// - alpha and gamma feed back their own measured angular velocity (positive feedback,
+//   the "band-pass" of the paper), multiplied by a speed factor that grows when the body is
+//   slower than v_ref and shrinks when it is faster (saturating);
+// - "walking on": alpha retracts at least at a small constant velocity, which replaces the
+//   feedback when that is weaker, so a standing leg starts and a tug never makes it walk
+//   backwards (in this project's convention retraction is negative alpha velocity, so the
+//   paper's max() is a min());
+// - yaw: the error yaw_rate_ref - yaw_rate adds to the alpha velocity of front and hind legs,
+//   with opposite signs on the two sides;
+// - beta: negative feedback of the leg's own height towards the reference height.
+
+#include <optional>
+
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/leg_agent/parameters.hpp"
+#include "walknet/leg_agent/types.hpp"
+
+namespace walknet {
+
+class StanceNet {
+ public:
+  StanceNet(LegId leg, const StanceParameters& p, double reference_height)
+      : leg_(leg), p_(p), reference_height_(reference_height) {}
+
+  // `height`: insertion above the foot, from the leg's own angles [m].
+  // `first_tick`: the leg touched down this tick; its measured velocity is still the swing's.
+  JointAngles velocity(const LegSensors& sensors, double height, const BodyMotion& body,
+                       const SupervisorReference& reference, bool first_tick) const;
+
+  // The saturating speed factor that multiplies the positive feedback.
+  double speedFactor(double v_ref, double v) const;
+
+ private:
+  LegId leg_;
+  StanceParameters p_;
+  double reference_height_;
+};
+
+}  // namespace walknet

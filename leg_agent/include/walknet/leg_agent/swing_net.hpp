@@ -1,0 +1,30 @@
+#pragma once
+// SwingNet (Cruse et al. 1998, Fig. 4 and 5): joint velocities from the current joint
+// angles and the target angles only, so that any disturbed swing is pulled back onto the
+// normal trajectory (the vector-field attractor of Fig. 5). A sparse linear net:
+//   w_alpha = k_a (alpha_t - alpha)
+//   w_beta  = k_b (beta_t + offset - beta) + l_b (alpha_t - alpha)
+//   w_gamma = k_g (gamma_t - gamma)        + l_g (alpha_t - alpha)
+// The l terms lift the foot while it is far from the target; the offset aims the foot below
+// the target so it searches for the ground at the end of the swing. Obstacle inputs r1..r4
+// add fixed retraction and elevation (the avoidance reflex), after which the same field
+// resumes the swing from wherever the leg now is.
+
+#include <array>
+
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/leg_agent/parameters.hpp"
+
+namespace walknet {
+
+class SwingNet {
+ public:
+  explicit SwingNet(const SwingParameters& p) : p_(p) {}
+  JointAngles velocity(const JointAngles& current, const JointAngles& target,
+                       const std::array<double, 4>& obstacle) const;
+
+ private:
+  SwingParameters p_;
+};
+
+}  // namespace walknet

@@ -1,0 +1,69 @@
+#pragma once
+// What a leg controller sees and says, as plain structs (no LCM). The converter
+// (leg_agent/src/messages.cpp) maps them to and from the walknet LCM types.
+
+#include <array>
+#include <optional>
+
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/legs.hpp"
+
+namespace walknet {
+
+// Values match leg_command_t.state and leg_coordination_t.state.
+enum class LegState : int { Stance = 0, Swing = 1, Standing = 2 };
+
+struct LegSensors {
+  JointAngles angles = JointAngles::Zero();    // [rad]
+  JointAngles velocity = JointAngles::Zero();  // measured over the last step [rad/s]
+  bool ground_contact = false;
+  std::array<double, 4> obstacle{};  // r1..r4 of the swing net's avoidance reflex [0..1]
+};
+
+struct BodyMotion {
+  double forward_speed = 0.0;  // [m/s]
+  double yaw_rate = 0.0;       // [rad/s], + = left
+};
+
+struct SupervisorReference {
+  bool walking_on = false;
+  double v_ref = 0.0;         // [m/s]
+  double yaw_rate_ref = 0.0;  // [rad/s]
+};
+
+// What a leg tells its neighbours each tick (leg_coordination_t).
+struct CoordinationSignal {
+  LegId leg = LegId::L1;
+  LegState state = LegState::Standing;
+  double seconds_in_state = 0.0;  // since the last lift-off or touch-down [s]
+  double step_position = 0.5;     // 0 at the PEP, 1 at the AEP [-]
+  double foot_x = 0.0;            // foot along the body axis, relative to the insertion [m]
+  double pep_shift = 0.0;         // [m], + = PEP forward = swing earlier
+  bool touch_down = false;
+  bool lift_off = false;
+  JointAngles angles = JointAngles::Zero();
+};
+
+// The neighbours a leg listens to; an empty slot is a neighbour that does not exist or is
+// silent, and exerts no influence.
+struct Neighbours {
+  std::optional<CoordinationSignal> rostral;        // next leg towards the head, same side
+  std::optional<CoordinationSignal> caudal;         // next leg towards the tail, same side
+  std::optional<CoordinationSignal> contralateral;  // other leg of the same segment
+};
+
+struct LegInputs {
+  LegSensors sensors;
+  BodyMotion body;
+  std::optional<SupervisorReference> supervisor;  // empty: supervisor silent -> stand still
+  Neighbours neighbours;
+  double dt = 0.01;  // time since the previous step [s]
+};
+
+struct LegOutputs {
+  JointAngles velocity = JointAngles::Zero();  // joint-velocity command [rad/s], always finite
+  LegState state = LegState::Standing;
+  CoordinationSignal coordination;
+};
+
+}  // namespace walknet

@@ -1,0 +1,46 @@
+#include "walknet/leg_agent/coordination_rules.hpp"
+
+namespace walknet {
+
+CoordinationRules::CoordinationRules(LegId leg, const CoordinationParameters& p, double step_length)
+    : leg_(leg), p_(p), scale_(step_length / p.reference_step_length) {}
+
+double CoordinationRules::rule1Activity(const CoordinationSignal& s) const {
+  if (s.state == LegState::Swing) return 1.0;
+  if (s.state == LegState::Stance && s.seconds_in_state < p_.rule1_hold) return p_.rule1_after_touch_down;
+  return 0.0;
+}
+
+double CoordinationRules::rule2Activity(const CoordinationSignal& s) const {
+  const bool in_window =
+      s.state == LegState::Stance && s.seconds_in_state >= p_.rule2_start && s.seconds_in_state < p_.rule2_end;
+  return in_window ? 1.0 : 0.0;
+}
+
+double CoordinationRules::rule3Activity(const CoordinationSignal& s) const {
+  const bool in_window = s.state == LegState::Stance && s.step_position <= p_.rule3_window_start &&
+                         s.step_position >= p_.rule3_window_end;
+  return in_window ? 1.0 : 0.0;
+}
+
+PepShift CoordinationRules::pepShift(const Neighbours& n) const {
+  PepShift shift;
+  const int seg = segment(leg_);
+  // Rules 1 and 2 come from the caudal leg; rule 3 from the rostral leg.
+  if (n.caudal) {
+    shift.rule1 += p_.rule1_ipsilateral * rule1Activity(*n.caudal);
+    shift.rule2 += p_.rule2_ipsilateral * rule2Activity(*n.caudal);
+  }
+  if (n.rostral) shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral);
+  if (n.contralateral) {
+    if (seg != kMiddle) shift.rule1 += p_.rule1_contralateral * rule1Activity(*n.contralateral);
+    shift.rule2 += p_.rule2_contralateral * rule2Activity(*n.contralateral);
+    shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral);
+  }
+  shift.rule1 *= scale_;
+  shift.rule2 *= scale_;
+  shift.rule3 *= scale_;
+  return shift;
+}
+
+}  // namespace walknet

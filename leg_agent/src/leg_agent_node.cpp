@@ -1,0 +1,184 @@
+#include "walknet/leg_agent/leg_agent_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "walknet/leg_agent/messages.hpp"
+
+namespace walknet {
+namespace {
+constexpr int kRostral = 0, kCaudal = 1, kContralateral = 2;
+}
+
+LegAgentNode::LegAgentNode(MessageBus& bus, const Clock& clock, const Channels& channels, LegController controller,
+                           TimingParameters timing)
+    : bus_(bus),
+      clock_(clock),
+      channels_(channels),
+      initial_controller_(controller),
+      controller_(std::move(controller)),
+      timing_(timing),
+      process_name_("leg_agent_" + std::string(name(controller_.leg()))),
+      leg_(controller_.leg()) {
+  neighbour_legs_ = {rostral(leg_), caudal(leg_), contralateral(leg_)};
+  subscriptions_.push_back(
+      bus_.subscribe<leg_sensor_t>(channels_.legSensor(leg_), [this](const leg_sensor_t& m) { onSensor(m); }));
+  subscriptions_.push_back(
+      bus_.subscribe<body_state_t>(channels_.bodyState(), [this](const body_state_t& m) { onBody(m); }));
+  subscriptions_.push_back(bus_.subscribe<supervisor_command_t>(
+      channels_.supervisorCommand(), [this](const supervisor_command_t& m) { onSupervisor(m); }));
+  for (int slot = 0; slot < 3; ++slot) {
+    if (!neighbour_legs_[slot]) continue;
+    const LegId sender = *neighbour_legs_[slot];
+    subscriptions_.push_back(bus_.subscribe<leg_coordination_t>(
+        channels_.legCoordination(sender), [this, slot, sender](const leg_coordination_t& m) { onNeighbour(slot, sender, m); }));
+  }
+}
+
+void LegAgentNode::reject(const std::string& channel, const std::string& why) {
+  ++rejected_;
+  if (rejected_ <= 10 || rejected_ % 1000 == 0) spdlog::warn("dropped message #{} on {}: {}", rejected_, channel, why);
+}
+
+void LegAgentNode::onSensor(const leg_sensor_t& msg) {
+  ++received_;
+  std::string why;
+  if (!toLegSensors(msg, leg_, why)) return reject(channels_.legSensor(leg_).channel, why);
+  if (msg.tick == last_tick_ && last_command_) {
+    // The world re-sent this tick (it missed our answer): answer again, identically.
+    bus_.publish(channels_.legCoordination(leg_), *last_coordination_);
+    bus_.publish(channels_.legCommand(leg_), *last_command_);
+    return;
+  }
+  if (msg.tick < last_tick_) resetForRestartedWorld();
+  if (pending_ && msg.tick > pending_->tick)
+    spdlog::debug("tick {} superseded by {} before its inputs arrived", pending_->tick, msg.tick);
+  pending_ = msg;
+  pending_since_ = clock_.now();
+  tryCompute(false);
+}
+
+void LegAgentNode::onBody(const body_state_t& msg) {
+  ++received_;
+  std::string why;
+  auto body = toBodyMotion(msg, why);
+  if (!body) return reject(channels_.bodyState().channel, why);
+  body_.add(msg.tick, *body, clock_.now());
+  if (pending_) tryCompute(false);
+}
+
+void LegAgentNode::onSupervisor(const supervisor_command_t& msg) {
+  ++received_;
+  std::string why;
+  auto reference = toSupervisorReference(msg, why);
+  if (!reference) return reject(channels_.supervisorCommand().channel, why);
+  supervisor_.add(msg.tick, *reference, clock_.now());
+  if (pending_) tryCompute(false);
+}
+
+void LegAgentNode::onNeighbour(int slot, LegId sender, const leg_coordination_t& msg) {
+  ++received_;
+  std::string why;
+  auto signal = toCoordinationSignal(msg, sender, why);
+  if (!signal) return reject(channels_.legCoordination(sender).channel, why);
+  neighbours_[slot].add(msg.tick, *signal, clock_.now());
+  if (pending_) tryCompute(false);
+}
+
+void LegAgentNode::resetForRestartedWorld() {
+  spdlog::info("the world restarted (tick went back from {}): starting over", last_tick_);
+  controller_ = initial_controller_;
+  body_.clear();
+  supervisor_.clear();
+  for (auto& n : neighbours_) n.clear();
+  previous_utime_.reset();
+  last_command_.reset();
+  last_coordination_.reset();
+  last_tick_ = -1;
+}
+
+bool LegAgentNode::tryCompute(bool give_up_waiting) {
+  if (!pending_) return false;
+  const TimePoint now = clock_.now();
+  const int64_t k = pending_->tick;
+  const BodyMotion* body = body_.atOrBefore(k);
+  const bool body_ready = body && body_.newestTick() >= k;
+  // What a live tick-tagged sender computed for k-1 must be there; silent senders are not
+  // waited for.
+  auto previousTickReady = [&](const auto& history, Duration timeout) {
+    if (k == 0 || !history.live(now, timeout)) return true;
+    return history.newestTick() >= k - 1 || history.newestTick() < 0;
+  };
+  const Duration neighbour_timeout = fromSeconds(timing_.neighbour_timeout);
+  const Duration supervisor_timeout = fromSeconds(timing_.supervisor_timeout);
+  bool ready = body_ready && previousTickReady(supervisor_, supervisor_timeout);
+  for (const auto& n : neighbours_) ready = ready && previousTickReady(n, neighbour_timeout);
+  if (!ready && !give_up_waiting) return false;
+
+  LegInputs in;
+  std::string why;
+  in.sensors = *toLegSensors(*pending_, leg_, why);
+  if (body) in.body = *body;
+  if (supervisor_.live(now, supervisor_timeout))
+    if (const SupervisorReference* s = supervisor_.atOrBefore(std::max<int64_t>(k - 1, -1))) in.supervisor = *s;
+  std::optional<CoordinationSignal>* slots[3] = {&in.neighbours.rostral, &in.neighbours.caudal,
+                                                 &in.neighbours.contralateral};
+  for (int slot = 0; slot < 3; ++slot)
+    if (neighbours_[slot].live(now, neighbour_timeout))
+      if (const CoordinationSignal* c = neighbours_[slot].atOrBefore(k - 1)) *slots[slot] = *c;
+  in.dt = (previous_utime_ && pending_->utime > *previous_utime_) ? (pending_->utime - *previous_utime_) * 1e-6 : 0.01;
+
+  const LegOutputs out = controller_.step(in);
+  last_coordination_ = toCoordinationMessage(out.coordination, k, pending_->utime, ++heartbeat_);
+  last_command_ = toLegCommand(out, leg_, k, pending_->utime);
+  // Coordination first: a neighbour computing tick k+1 needs it before the world moves on.
+  bus_.publish(channels_.legCoordination(leg_), *last_coordination_);
+  bus_.publish(channels_.legCommand(leg_), *last_command_);
+  last_state_ = out.state;
+  previous_utime_ = pending_->utime;
+  last_tick_ = k;
+  ++ticks_computed_;
+  pending_.reset();
+  return true;
+}
+
+void LegAgentNode::poll() {
+  const TimePoint now = clock_.now();
+  if (pending_ && now - pending_since_ >= fromSeconds(timing_.input_timeout)) {
+    spdlog::debug("tick {}: inputs incomplete after {} s, acting on what is there", pending_->tick,
+                  timing_.input_timeout);
+    tryCompute(true);
+  }
+  const Duration period = last_tick_ < 0 ? std::chrono::milliseconds(500) : std::chrono::seconds(1);
+  if (!status_sent_ || now - last_status_ >= period) publishStatus(now);
+}
+
+void LegAgentNode::publishStatus(TimePoint now) {
+  process_status_t s{};
+  s.utime = wallClockUtime();
+  s.source = process_name_;
+  const bool have_supervisor = supervisor_.live(now, fromSeconds(timing_.supervisor_timeout));
+  const Duration neighbour_timeout = fromSeconds(timing_.neighbour_timeout);
+  std::string silent;
+  for (int slot = 0; slot < 3; ++slot)
+    if (neighbour_legs_[slot] && !neighbours_[slot].live(now, neighbour_timeout))
+      silent += (silent.empty() ? "" : " ") + std::string(name(*neighbour_legs_[slot]));
+  if (last_tick_ < 0)
+    s.state = have_supervisor ? 1 : 0;
+  else
+    s.state = silent.empty() && have_supervisor ? 2 : 3;
+  s.tick = last_tick_;
+  const double elapsed = status_sent_ ? seconds(now - last_status_) : 0.0;
+  s.rate_hz = elapsed > 0 ? (ticks_computed_ - ticks_at_last_status_) / elapsed : 0.0;
+  s.messages_received = received_;
+  s.messages_dropped = static_cast<int64_t>(dropped());
+  s.controller_state = static_cast<int8_t>(last_state_);
+  s.detail = std::string(last_state_ == LegState::Swing ? "swing" : last_state_ == LegState::Stance ? "stance" : "standing") +
+             ", PEP shift " + std::to_string(controller_.lastPepShift().total()) + " m" +
+             (have_supervisor ? "" : ", no supervisor") + (silent.empty() ? "" : ", silent: " + silent);
+  bus_.publish(channels_.status(process_name_), s);
+  last_status_ = now;
+  ticks_at_last_status_ = ticks_computed_;
+  status_sent_ = true;
+}
+
+}  // namespace walknet

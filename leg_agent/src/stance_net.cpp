@@ -1,0 +1,29 @@
+#include "walknet/leg_agent/stance_net.hpp"
+
+#include <algorithm>
+
+namespace walknet {
+
+double StanceNet::speedFactor(double v_ref, double v) const {
+  return std::clamp(1.0 + p_.speed_gain * (v_ref - v), p_.speed_factor_min, p_.speed_factor_max);
+}
+
+JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const BodyMotion& body,
+                                const SupervisorReference& reference, bool first_tick) const {
+  JointAngles w = JointAngles::Zero();
+  // beta: the body-height controller, active also when standing.
+  w[1] = p_.height_gain * (height - reference_height_);
+  if (reference.walking_on) {
+    // The swing's last velocity is not a movement the stance should continue.
+    const JointAngles measured = first_tick ? JointAngles::Zero() : sensors.velocity;
+    const double g = p_.feedback_gain * speedFactor(reference.v_ref, body.forward_speed);
+    w[0] = std::min(g * measured[0], -p_.walking_on_velocity);
+    w[2] = g * measured[2];
+    if (segment(leg_) != kMiddle)  // front and hind legs steer (Cruse et al. 1998, p. 634)
+      w[0] += sideSign(leg_) * p_.yaw_gain * (reference.yaw_rate_ref - body.yaw_rate);
+  }
+  for (int j = 0; j < 3; ++j) w[j] = std::clamp(w[j], -p_.max_joint_speed, p_.max_joint_speed);
+  return w;
+}
+
+}  // namespace walknet

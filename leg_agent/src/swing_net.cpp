@@ -1,0 +1,19 @@
+#include "walknet/leg_agent/swing_net.hpp"
+
+#include <algorithm>
+
+namespace walknet {
+
+JointAngles SwingNet::velocity(const JointAngles& current, const JointAngles& target,
+                               const std::array<double, 4>& obstacle) const {
+  const double alpha_to_go = target[0] - current[0];
+  JointAngles w(p_.k_alpha * alpha_to_go,
+                p_.k_beta * (target[1] + p_.beta_target_offset - current[1]) + p_.lift_beta * alpha_to_go,
+                p_.k_gamma * (target[2] - current[2]) + p_.lift_gamma * alpha_to_go);
+  for (int r = 0; r < 4; ++r)
+    for (int j = 0; j < 3; ++j) w[j] += p_.avoidance[r][j] * obstacle[r];
+  for (int j = 0; j < 3; ++j) w[j] = std::clamp(w[j], -p_.max_joint_speed, p_.max_joint_speed);
+  return w;
+}
+
+}  // namespace walknet
