@@ -16,3 +16,13 @@ add_library(walknet_motor_codec src/mit_motor_codec.cpp)
 target_link_libraries(walknet_motor_codec PUBLIC walknet::can PRIVATE walknet::warnings)
 add_library(walknet::motor_codec ALIAS walknet_motor_codec)
 
+# The pure bridge core, the joint map and the motor emulator core (no LCM).
+add_library(walknet_hw_bridge_core
+  src/joint_map.cpp
+  src/hardware_bridge.cpp
+  src/motor_emulator.cpp)
+target_link_libraries(walknet_hw_bridge_core
+  PUBLIC walknet::motor_codec walknet::kinematics walknet::legs walknet::message_bus
+  PRIVATE walknet::config_file walknet::warnings)
+add_library(walknet::hw_bridge_core ALIAS walknet_hw_bridge_core)
+

@@ -1,0 +1,174 @@
+#pragma once
+// The hardware bridge's core: the same leg sensors and body state as the simulator, from
+// real motors on CAN. Pure: it takes the CAN buses and the time as arguments, leg commands
+// in, sensor/body/fault structs out; the hw_bridge program wires it to the message bus.
+//
+// Lifecycle (as ros2_control's hardware interfaces): Unconfigured -> configure ->
+// Inactive (replies read, nothing commanded) -> activate (explicit; enters motor mode) ->
+// Active (commands sent) -> deactivate -> Inactive -> cleanup -> Unconfigured.
+//
+// Per leg while Active: Commanded (fresh commands) -> Holding (stale beyond
+// command_timeout: kp = 0, kd = hold_kd at the measured angle) -> Passive (stale beyond
+// passive_timeout: motor mode left). Faulted: a motor fault put the leg (or, by policy,
+// the robot) into the safe state, motor mode left. Passive and Faulted last until the
+// bridge is deactivated and activated again.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walknet/hw_bridge/can_bus.hpp"
+#include "walknet/hw_bridge/joint_map.hpp"
+#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/kinematics/leg_kinematics.hpp"
+#include "walknet/kinematics/leg_odometry.hpp"
+#include "walknet/message_bus/clock.hpp"
+
+namespace walknet {
+
+enum class LifecycleState { Unconfigured, Inactive, Active };
+enum class LifecycleTransition { Configure = 0, Activate = 1, Deactivate = 2, Cleanup = 3 };
+enum class LegMode { Off, Commanded, Holding, Passive, Faulted };
+const char* toString(LifecycleState state);
+const char* toString(LifecycleTransition transition);
+const char* toString(LegMode mode);
+
+// Fault codes of fault_t.code raised by the bridge (docs/hardware.md, "Fault codes").
+namespace bridge_fault {
+inline constexpr int kMotorError = 601;          // the motor's reply carries a non-zero error code
+inline constexpr int kOverTemperature = 602;     // the reply's temperature exceeds max_temperature_c
+inline constexpr int kMissingReply = 603;        // no reply for reply_timeout_s in motor mode
+inline constexpr int kCanErrorFrame = 604;       // an error frame on the motor's bus
+inline constexpr int kBusOff = 605;              // the bus's controller went bus-off
+inline constexpr int kCommandStaleHold = 606;    // leg commands stale: holding with damping
+inline constexpr int kCommandStalePassive = 607; // leg commands stale longer: motor mode left
+inline constexpr int kEmergencyStop = 608;       // emergency stop: motor mode left on every motor
+}  // namespace bridge_fault
+
+namespace fault_severity {
+inline constexpr int kInfo = 0, kWarning = 1, kLegSafe = 2, kRobotSafe = 3;
+}
+
+struct BridgeFault {
+  int leg = -1;    // -1: the whole robot
+  int joint = -1;  // -1: none
+  int code = 0;
+  int severity = 0;
+  bool active = true;
+  std::string reason;
+};
+
+struct LegCommandInput {
+  std::array<double, 3> velocity{};  // joint velocities alpha, beta, gamma [rad/s]
+  std::int64_t tick = -1;            // world tick it answers
+};
+
+struct LegSensorState {
+  JointAngles angle = JointAngles::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  double load = 0.0;          // vertical foot load estimate [N]
+  bool ground_contact = false;
+  bool measured = false;      // every motor of the leg has replied at least once
+};
+
+struct CycleOutput {
+  std::array<LegSensorState, kLegCount> legs{};
+  OdometryEstimate body;
+  std::vector<BridgeFault> faults;  // raised during this cycle (or since the last cycle)
+};
+
+struct BridgeCounters {
+  std::uint64_t cycles = 0;
+  std::uint64_t frames_sent = 0;
+  std::uint64_t send_failures = 0;
+  std::uint64_t replies = 0;
+  std::uint64_t unknown_frames = 0;   // frames from no motor of the map
+  std::uint64_t error_frames = 0;
+  std::uint64_t rejected_commands = 0;  // leg commands with non-finite values
+  std::uint64_t clamped_velocities = 0;
+  std::uint64_t clamped_positions = 0;
+};
+
+struct TransitionResult {
+  bool ok = false;
+  std::string message;
+};
+
+class HardwareBridge {
+ public:
+  // `buses` maps interface names of the joint map to buses; all must be present. The
+  // buses and the codec must outlive the bridge.
+  HardwareBridge(JointMap map, const RobotGeometry& geometry, const MotorCodec& codec,
+                 std::map<std::string, CanBus*> buses);
+
+  TransitionResult transition(LifecycleTransition t, TimePoint now);
+  // engaged: every motor leaves motor mode now (before this call returns) and the bridge
+  // falls back to Inactive; re-activation needs a release and an explicit activate.
+  void emergencyStop(bool engaged, const std::string& reason, TimePoint now);
+  // The latest command of a leg's agent; a command with non-finite values is rejected.
+  bool setLegCommand(LegId leg, const LegCommandInput& command, TimePoint now);
+  // One control cycle: read replies, check faults and staleness, send one frame per
+  // commanded motor, estimate the sensors and the body.
+  CycleOutput cycle(TimePoint now);
+
+  LifecycleState state() const { return state_; }
+  LegMode legMode(LegId leg) const { return legs_[static_cast<std::size_t>(index(leg))].mode; }
+  bool emergencyStopEngaged() const { return estop_; }
+  const BridgeCounters& counters() const { return counters_; }
+  const JointMap& jointMap() const { return map_; }
+  // The integrated position target of a joint [rad], for tests and the status line.
+  double target(LegId leg, int joint) const;
+  // One line for the status message.
+  std::string summary() const;
+
+ private:
+  struct Motor {
+    const JointConfig* config = nullptr;
+    CanBus* bus = nullptr;
+    bool in_motor_mode = false;
+    bool replied = false;
+    TimePoint last_reply{};
+    double angle = 0.0, velocity = 0.0, torque = 0.0;  // joint side
+    std::optional<double> temperature;
+    int error_code = 0;
+    double target = 0.0;
+  };
+  struct Leg {
+    LegMode mode = LegMode::Off;
+    std::optional<LegCommandInput> command;
+    TimePoint last_command{};
+    bool target_valid = false;
+  };
+
+  Motor& motor(LegId leg, int j) { return motors_[static_cast<std::size_t>(index(leg) * kJointsPerLeg + j)]; }
+  void send(Motor& m, const CanFrame& frame);
+  void sendSpecial(Motor& m, SpecialCommand command);
+  void readBuses(TimePoint now);
+  void handleReply(const CanBus* bus, const CanFrame& frame, TimePoint now);
+  void checkMotorFaults(TimePoint now);
+  void faultLeg(int leg, int joint, int code, const std::string& reason);
+  void makeLegSafe(int leg);
+  void commandLeg(LegId leg, double dt, TimePoint now);
+  void raise(BridgeFault fault) { pending_faults_.push_back(std::move(fault)); }
+
+  JointMap map_;
+  const MotorCodec& codec_;
+  std::map<std::string, CanBus*> buses_;
+  std::vector<LegKinematics> kinematics_;
+  LegOdometry odometry_;
+  std::array<Motor, kJointCount> motors_{};
+  std::array<Leg, kLegCount> legs_{};
+  std::map<std::string, bool> bus_faulted_;
+  LifecycleState state_ = LifecycleState::Unconfigured;
+  bool estop_ = false;
+  std::optional<TimePoint> last_cycle_;
+  std::vector<BridgeFault> pending_faults_;
+  std::vector<CanFrame> rx_;
+  BridgeCounters counters_;
+};
+
+}  // namespace walknet
