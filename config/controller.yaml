@@ -21,6 +21,9 @@ swing:
   lift_beta: 4.0             # beta up per rad of alpha still to go [1/s] tuned
   lift_gamma: -2.0           # tibia flexes while far from the target [1/s] tuned
   beta_target_offset: -0.15  # aim below the target so the foot searches for the ground [rad] tuned
+  lift_velocity: 3.0         # extra beta velocity at lift-off, decaying [rad/s] tuned
+  lift_time: 0.08            # ... with this time constant [s] tuned
+  protraction_ramp: 0.08     # alpha speeds up from 0 over this time after lift-off [s] tuned
   max_joint_speed: 6.2       # [rad/s]
   avoidance:                 # added per unit obstacle input: [alpha, beta, gamma] [rad/s]
     r1: [-3.0, 4.0, -2.0]    # foot blocked in front: retract and lift
@@ -28,7 +31,8 @@ swing:
     r3: [-2.0, 5.0, 0.0]     # knee touches: lift the femur
     r4: [0.0, 3.0, -1.0]     # foot blocked sideways: lift
 stance:
-  feedback_gain: 1.0         # positive velocity feedback on alpha and gamma [-]
+  feedback_gain: 1.0         # positive velocity feedback on alpha [-]
+  gamma_feedback_gain: 0.0   # on gamma [-]; the paper uses 1, see docs/controller.md ("open") tuned
   walking_on_velocity: 0.05  # alpha always retracts at least this fast when walking [rad/s]
   speed_gain: 3.0            # speed factor = clamp(1 + speed_gain * (v_ref - v)) [s/m] tuned
   speed_factor_min: 0.8      # [-] tuned

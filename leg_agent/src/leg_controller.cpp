@@ -54,7 +54,7 @@ LegOutputs LegController::step(const LegInputs& in) {
   if (swinging) {
     JointAngles target = aep_angles_;
     if (target_net_ && in.neighbours.rostral) target = g.clampToLimits(target_net_->target(in.neighbours.rostral->angles));
-    out.velocity = swing_net_.velocity(s.angles, target, s.obstacle);
+    out.velocity = swing_net_.velocity(s.angles, target, s.obstacle, seconds_in_state_);
     out.state = LegState::Swing;
   } else {
     const SupervisorReference stand{};

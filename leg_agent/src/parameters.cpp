@@ -33,22 +33,26 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
 
   const ConfigNode swing = root["swing"];
   swing.allowOnly({"k_alpha", "k_beta", "k_gamma", "lift_beta", "lift_gamma", "beta_target_offset",
-                   "max_joint_speed", "avoidance"});
+                   "lift_velocity", "lift_time", "protraction_ramp", "max_joint_speed", "avoidance"});
   p.swing.k_alpha = swing["k_alpha"].positive();
   p.swing.k_beta = swing["k_beta"].positive();
   p.swing.k_gamma = swing["k_gamma"].positive();
   p.swing.lift_beta = swing["lift_beta"].number();
   p.swing.lift_gamma = swing["lift_gamma"].number();
   p.swing.beta_target_offset = swing["beta_target_offset"].numberIn(-1.5, 1.5);
+  p.swing.lift_velocity = swing["lift_velocity"].numberIn(0, 50);
+  p.swing.lift_time = swing["lift_time"].positive();
+  p.swing.protraction_ramp = swing["protraction_ramp"].numberIn(0, 2);
   p.swing.max_joint_speed = swing["max_joint_speed"].positive();
   const ConfigNode avoidance = swing["avoidance"];
   avoidance.allowOnly({"r1", "r2", "r3", "r4"});
   for (int r = 0; r < 4; ++r) p.swing.avoidance[r] = joints(avoidance["r" + std::to_string(r + 1)]);
 
   const ConfigNode stance = root["stance"];
-  stance.allowOnly({"feedback_gain", "walking_on_velocity", "speed_gain", "speed_factor_min", "speed_factor_max",
+  stance.allowOnly({"feedback_gain", "gamma_feedback_gain", "walking_on_velocity", "speed_gain", "speed_factor_min", "speed_factor_max",
                     "yaw_gain", "height_gain", "max_joint_speed"});
   p.stance.feedback_gain = stance["feedback_gain"].numberIn(0, 5);
+  p.stance.gamma_feedback_gain = stance["gamma_feedback_gain"].numberIn(0, 5);
   p.stance.walking_on_velocity = stance["walking_on_velocity"].numberIn(0, 2);
   p.stance.speed_gain = stance["speed_gain"].number();
   p.stance.speed_factor_min = stance["speed_factor_min"].numberIn(0, 1);

@@ -16,9 +16,9 @@ JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const 
   if (reference.walking_on) {
     // The swing's last velocity is not a movement the stance should continue.
     const JointAngles measured = first_tick ? JointAngles::Zero() : sensors.velocity;
-    const double g = p_.feedback_gain * speedFactor(reference.v_ref, body.forward_speed);
-    w[0] = std::min(g * measured[0], -p_.walking_on_velocity);
-    w[2] = g * measured[2];
+    const double speed = speedFactor(reference.v_ref, body.forward_speed);
+    w[0] = std::min(p_.feedback_gain * speed * measured[0], -p_.walking_on_velocity);
+    w[2] = p_.gamma_feedback_gain * measured[2];
     if (segment(leg_) != kMiddle)  // front and hind legs steer (Cruse et al. 1998, p. 634)
       w[0] += sideSign(leg_) * p_.yaw_gain * (reference.yaw_rate_ref - body.yaw_rate);
   }

@@ -1,14 +1,17 @@
 #include "walknet/leg_agent/swing_net.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace walknet {
 
 JointAngles SwingNet::velocity(const JointAngles& current, const JointAngles& target,
-                               const std::array<double, 4>& obstacle) const {
+                               const std::array<double, 4>& obstacle, double time_in_swing) const {
   const double alpha_to_go = target[0] - current[0];
-  JointAngles w(p_.k_alpha * alpha_to_go,
-                p_.k_beta * (target[1] + p_.beta_target_offset - current[1]) + p_.lift_beta * alpha_to_go,
+  const double ramp = p_.protraction_ramp > 0 ? std::min(1.0, time_in_swing / p_.protraction_ramp) : 1.0;
+  const double lift = p_.lift_velocity * std::exp(-time_in_swing / p_.lift_time);
+  JointAngles w(ramp * p_.k_alpha * alpha_to_go,
+                p_.k_beta * (target[1] + p_.beta_target_offset - current[1]) + p_.lift_beta * alpha_to_go + lift,
                 p_.k_gamma * (target[2] - current[2]) + p_.lift_gamma * alpha_to_go);
   for (int r = 0; r < 4; ++r)
     for (int j = 0; j < 3; ++j) w[j] += p_.avoidance[r][j] * obstacle[r];

@@ -29,6 +29,11 @@ struct SwingParameters {
   double lift_beta = 0;       // beta velocity per rad of remaining alpha travel [1/s]
   double lift_gamma = 0;      // gamma velocity per rad of remaining alpha travel [1/s]
   double beta_target_offset = 0;  // aim this far below the target, so the foot seeks the ground [rad]
+  // The velocity profile (the "NL" of Cruse et al. 1998, Fig. 4): the leg first lifts, then
+  // protracts, so that it does not drag its foot forward on the ground.
+  double lift_velocity = 0;   // extra beta velocity at the start of the swing, decaying [rad/s]
+  double lift_time = 0;       // time constant of that decay [s]
+  double protraction_ramp = 0;  // alpha velocity grows from 0 to full over this time [s]
   double max_joint_speed = 0;     // [rad/s]
   // Avoidance reflex (Cruse et al. 1998, Fig. 4, r1..r4): joint velocities added per unit
   // of each obstacle input [rad/s], rows r1..r4, columns alpha, beta, gamma.
@@ -36,7 +41,8 @@ struct SwingParameters {
 };
 
 struct StanceParameters {
-  double feedback_gain = 0;      // g of the positive velocity feedback on alpha and gamma [-]
+  double feedback_gain = 0;      // g of the positive velocity feedback on alpha [-]
+  double gamma_feedback_gain = 0;  // g of the positive velocity feedback on gamma [-]
   double walking_on_velocity = 0;  // retraction velocity of alpha that "walking on" guarantees [rad/s]
   double speed_gain = 0;         // slope of the speed factor per m/s of speed error [s/m]
   double speed_factor_min = 0;   // saturation of the speed factor [-]

@@ -20,8 +20,9 @@ namespace walknet {
 class SwingNet {
  public:
   explicit SwingNet(const SwingParameters& p) : p_(p) {}
-  JointAngles velocity(const JointAngles& current, const JointAngles& target,
-                       const std::array<double, 4>& obstacle) const;
+  // `time_in_swing` shapes the velocity profile: lift first, then protract.
+  JointAngles velocity(const JointAngles& current, const JointAngles& target, const std::array<double, 4>& obstacle,
+                       double time_in_swing) const;
 
  private:
   SwingParameters p_;
