@@ -71,7 +71,7 @@ std::string gaitDiagramSvg(const GaitTimeline& timeline, const GaitDiagramOption
       while (j + 1 < timeline.size() && contact[j + 1] == contact[i]) ++j;
       const double run_start = std::max(timeline.time_s[i], t_start);
       const double run_end = j + 1 < timeline.size() ? timeline.time_s[j + 1] : t_end;
-      if (run_end > t_start && contact[i] != Contact::Stance) {
+      if (run_end > run_start && contact[i] != Contact::Stance) {
         const bool unknown = contact[i] == Contact::Unknown;
         any_unknown = any_unknown || unknown;
         svg.rect(x_of(run_start), mid - bar / 2, std::max(x_of(run_end) - x_of(run_start), 0.5), bar,
@@ -109,7 +109,7 @@ std::array<std::vector<FootPoint>, kLegCount> stanceFootPoints(const RunRecord& 
       const long b = bodyIndexOf(record, s.tick);
       if (b < 0) continue;  // no body pose for this tick
       const double t = record.secondsSinceStart(s.utime);
-      if (in_stance && t - last_kept < min_interval_s) continue;
+      if (in_stance && t - last_kept < min_interval_s - 1e-9) continue;  // 1e-9: ticks in float seconds
       in_stance = true;
       last_kept = t;
       points[index(leg)].push_back({t, bodyPose(record.body[std::size_t(b)]).toWorld(kinematics.footPosition(s.angles))});
@@ -169,8 +169,11 @@ std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, c
   svg.rect(left, top, plot_width, top_height, "fill=\"none\" stroke=\"black\"");
   svg.rect(left, side_top, plot_width, side_height, "fill=\"none\" stroke=\"black\"");
   svg.text(left + plot_width / 2, side_top + side_height + 34, "x [m]", "text-anchor=\"middle\"");
-  svg.text(14, top + top_height / 2, "y [m]", "text-anchor=\"middle\"");
-  svg.text(14, side_top + side_height / 2, "z [m]", "text-anchor=\"middle\"");
+  auto vertical_label = [&](double y, const std::string& text) {
+    svg.text(16, y, text, "text-anchor=\"middle\" transform=\"rotate(-90 16 " + svgNumber(y) + ")\"");
+  };
+  vertical_label(top + top_height / 2, "y [m]");
+  vertical_label(side_top + side_height / 2, "z [m]");
   svg.line(left, pz(0.0), left + plot_width, pz(0.0), "stroke=\"#8c6d46\" stroke-width=\"2\"");
 
   // Body outlines now and then: a rectangle spanning the leg insertions' length.

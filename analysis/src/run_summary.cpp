@@ -83,13 +83,13 @@ CoordinationSummary summariseCoordination(const std::array<LegSteps, kLegCount>&
 
 // Numbers in summary.json: rounded to a micro-unit so that the file reads well; missing
 // values as null.
-nlohmann::json number(double value) {
+nlohmann::ordered_json number(double value) {
   if (!std::isfinite(value)) return nullptr;
   return std::round(value * 1e6) / 1e6;
 }
-nlohmann::json number(const std::optional<double>& value) { return value ? number(*value) : nlohmann::json(); }
+nlohmann::ordered_json number(const std::optional<double>& value) { return value ? number(*value) : nlohmann::ordered_json(); }
 
-nlohmann::json phaseJson(const PhaseEstimate& p) {
+nlohmann::ordered_json phaseJson(const PhaseEstimate& p) {
   return {{"leg", std::string(name(p.leg))},
           {"reference", std::string(name(p.reference))},
           {"phase", number(p.phase)},
@@ -222,8 +222,8 @@ RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
   return s;
 }
 
-nlohmann::json toJson(const RunSummary& s) {
-  using nlohmann::json;
+nlohmann::ordered_json toJson(const RunSummary& s) {
+  using json = nlohmann::ordered_json;
   json legs = json::object();
   for (const LegSummary& l : s.legs) {
     legs[std::string(name(l.leg))] = {{"steps", l.steps},

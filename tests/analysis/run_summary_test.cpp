@@ -212,8 +212,8 @@ TEST(RunSummary, RepublishedTicksAreCountedOnce) {
   const RunRecord doubled = std::move(b).build();
   EXPECT_EQ(doubled.body.size(), clean.body.size());
   EXPECT_EQ(doubled.duplicate_ticks, 7 * clean.body.size());
-  const nlohmann::json a = toJson(summarise(clean, AnalysisOptions{}));
-  nlohmann::json d = toJson(summarise(doubled, AnalysisOptions{}));
+  const nlohmann::ordered_json a = toJson(summarise(clean, AnalysisOptions{}));
+  nlohmann::ordered_json d = toJson(summarise(doubled, AnalysisOptions{}));
   EXPECT_EQ(d["duplicate_ticks_dropped"], 7 * clean.body.size());
   d["duplicate_ticks_dropped"] = 0;
   EXPECT_EQ(a, d);
@@ -259,7 +259,7 @@ TEST(RunSummary, SkipLongerThanTheRunWarnsAndGivesNulls) {
   const RunSummary s = summarise(makeRecord(testing::tripodRun()), options);
   ASSERT_FALSE(s.warnings.empty());
   EXPECT_NE(s.warnings.front().find("--skip"), std::string::npos);
-  const nlohmann::json j = toJson(s);
+  const nlohmann::ordered_json j = toJson(s);
   EXPECT_TRUE(j["mean_speed_mps"].is_null());
   EXPECT_TRUE(j["legs"]["L1"]["duty_factor"].is_null());
   EXPECT_EQ(j["gait"], "irregular");
@@ -275,7 +275,7 @@ TEST(RunSummary, EmptyRecordIsAClearError) {
 }
 
 TEST(RunSummaryJson, HasEveryFieldWithItsType) {
-  const nlohmann::json j = toJson(summarise(makeRecord(testing::tetrapodRun()), AnalysisOptions{}));
+  const nlohmann::ordered_json j = toJson(summarise(makeRecord(testing::tetrapodRun()), AnalysisOptions{}));
   for (const char* key : {"distance_m", "path_length_m", "mean_speed_mps", "v_ref_mps", "heading_change_deg",
                           "duration_s", "fraction_time_ge4_stance", "min_stability_margin_m"})
     EXPECT_TRUE(j.at(key).is_number_float()) << key;

@@ -97,8 +97,8 @@ MotionSummary summariseMotion(const RunRecord& record, const TimeWindow& window)
 FallSummary summariseFalls(const RunRecord& record);
 SupportSummary summariseSupport(const RunRecord& record, const GaitTimeline& timeline, const TimeWindow& window);
 
-// summary.json. Missing values (no steps, no supervisor commands) are null, never NaN.
-nlohmann::json toJson(const RunSummary& summary);
+// summary.json, fields in a fixed, readable order. Missing values (no steps, no supervisor commands) are null, never NaN.
+nlohmann::ordered_json toJson(const RunSummary& summary);
 
 // A few lines for the terminal: distance, speed against v_ref, gait, falls, per-leg steps.
 std::string humanSummary(const RunSummary& summary);

@@ -1,0 +1,327 @@
+// The log reader and walknet_analyse on real LCM log files that the test writes itself
+// with lcm::LogFile: decoding, prefixes, republished ticks, wrong types, logger
+// timestamps ignored, and the clear errors for missing, empty and BODY_STATE-less logs.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "synthetic_run.hpp"
+#include "walknet/analysis/message_conversion.hpp"
+#include "walknet/analysis/run_log_reader.hpp"
+#include "walknet/analysis/run_summary.hpp"
+#include "walknet/message_bus/topics.hpp"
+
+namespace walknet::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratchDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("walknet_analysis_" + std::string(info->name()) + "_" +
+                                                    std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class LogWriter {
+ public:
+  explicit LogWriter(const fs::path& file) : log_(file.string(), "w") { EXPECT_TRUE(log_.good()); }
+  template <class Msg>
+  void write(const std::string& channel, const Msg& msg) {
+    std::vector<std::uint8_t> buffer(std::size_t(msg.getEncodedSize()));
+    msg.encode(buffer.data(), 0, int(buffer.size()));
+    writeRaw(channel, buffer);
+  }
+  void writeRaw(const std::string& channel, std::vector<std::uint8_t> buffer) {
+    lcm::LogEvent event;
+    event.timestamp = logger_time_;
+    logger_time_ += logger_step_;
+    event.channel = channel;
+    event.datalen = int(buffer.size());
+    event.data = buffer.data();
+    ASSERT_EQ(log_.writeEvent(&event), 0);
+  }
+  void setLoggerClock(std::int64_t start, std::int64_t step) {
+    logger_time_ = start;
+    logger_step_ = step;
+  }
+
+ private:
+  lcm::LogFile log_;
+  std::int64_t logger_time_ = 1'700'000'000'000'000;
+  std::int64_t logger_step_ = 100;
+};
+
+struct LogContents {
+  bool body = true;
+  bool sensors = true;
+  bool commands = true;
+  bool resend_every_10th = true;
+};
+
+// The synthetic tripod run as the system would log it: per tick the world's sensors and
+// body state, the agents' commands and coordination messages, now and then a supervisor
+// command (free-running: tick -1) and a status message.
+void writeTripodLog(LogWriter& log, const std::string& prefix, const LogContents& contents = {}) {
+  const Channels ch(prefix);
+  const RunRecord run = testing::makeRecord(testing::tripodRun());
+  for (std::size_t k = 0; k < run.body.size(); ++k) {
+    const int copies = contents.resend_every_10th && k % 10 == 0 ? 2 : 1;
+    for (int copy = 0; copy < copies; ++copy) {
+      const BodySample& b = run.body[k];
+      for (LegId leg : kAllLegs) {
+        const LegSensorSample& s = run.sensor(leg)[k];
+        if (contents.sensors) {
+          leg_sensor_t m{};
+          m.utime = s.utime;
+          m.tick = s.tick;
+          m.leg = std::int8_t(index(leg));
+          for (int j = 0; j < 3; ++j) m.angle[j] = s.angles[j];
+          m.ground_contact = s.ground_contact;
+          log.write(ch.legSensor(leg).channel, m);
+        }
+        if (contents.commands) {
+          leg_command_t c{};
+          c.utime = s.utime;
+          c.tick = s.tick;
+          c.leg = std::int8_t(index(leg));
+          c.state = s.ground_contact ? 0 : 1;
+          log.write(ch.legCommand(leg).channel, c);
+          leg_coordination_t coord{};
+          coord.tick = s.tick;
+          coord.leg = c.leg;
+          log.write(ch.legCoordination(leg).channel, coord);
+        }
+      }
+      if (contents.body) {
+        body_state_t m{};
+        m.utime = b.utime;
+        m.tick = b.tick;
+        for (int j = 0; j < 3; ++j) {
+          m.position[j] = b.position[j];
+          m.orientation[j] = b.roll_pitch_yaw[j];
+        }
+        m.legs_in_stance = std::int8_t(b.legs_in_stance);
+        m.supported = b.supported;
+        m.stability_margin = b.stability_margin;
+        log.write(ch.bodyState().channel, m);
+      }
+    }
+    if (k % 100 == 0) {
+      supervisor_command_t cmd{};
+      cmd.tick = -1;
+      cmd.seq = std::int64_t(k);
+      cmd.walking_on = true;
+      cmd.v_ref = k < 600 ? 0.1 : 0.2;
+      log.write(ch.supervisorCommand().channel, cmd);
+      process_status_t status{};
+      status.source = "sim_kinematic";
+      log.write(ch.status("sim_kinematic").channel, status);
+    }
+  }
+}
+
+TEST(RunLogReader, ReadsARunLog) {
+  const fs::path file = scratchDir() / "run.lcmlog";
+  {
+    LogWriter log(file);
+    writeTripodLog(log, "");
+    // A message of the wrong type on a known channel is counted and dropped.
+    supervisor_command_t wrong{};
+    log.write("LEG_SENSOR_L1", wrong);
+    log.writeRaw("BODY_STATE", {1, 2, 3});
+  }
+  const RunLog log = readRunLog(file.string(), "");
+  const RunRecord expected = testing::makeRecord(testing::tripodRun());
+  ASSERT_EQ(log.record.body.size(), expected.body.size());
+  EXPECT_EQ(log.record.body[123].tick, expected.body[123].tick);
+  EXPECT_EQ(log.record.body[123].utime, expected.body[123].utime);
+  EXPECT_DOUBLE_EQ(log.record.body[123].position.x(), expected.body[123].position.x());
+  for (LegId leg : kAllLegs) {
+    ASSERT_EQ(log.record.sensor(leg).size(), expected.sensor(leg).size());
+    EXPECT_EQ(log.record.sensor(leg)[77].ground_contact, expected.sensor(leg)[77].ground_contact);
+    EXPECT_EQ(log.record.command(leg).size(), expected.body.size());
+  }
+  // Every 10th tick resent: body + 6 sensors + 6 commands per resend.
+  EXPECT_EQ(log.record.duplicate_ticks, 13 * ((expected.body.size() + 9) / 10));
+  EXPECT_EQ(log.undecodable, 2u);
+  EXPECT_EQ(log.channel_counts.at("STATUS_sim_kinematic"), 13u);
+  EXPECT_EQ(log.channel_counts.at("LEG_COORD_R3"), expected.body.size() + 121);
+  // Free-running supervisor commands apply from the body tick logged before them.
+  ASSERT_EQ(log.record.supervisor.size(), 13u);
+  EXPECT_EQ(log.record.supervisor[6].from_tick, expected.body[600].tick);
+  EXPECT_DOUBLE_EQ(log.record.supervisor[6].v_ref, 0.2);
+
+  const RunSummary s = summarise(log.record, AnalysisOptions{});
+  EXPECT_EQ(s.coordination.gait.gait, "tripod");
+  // Window 2..12 s: 0.1 m/s until 6 s (400 ticks), then 0.2 (601 ticks).
+  EXPECT_NEAR(*s.motion.v_ref_mps, (400 * 0.1 + 601 * 0.2) / 1001.0, 1e-9);
+}
+
+TEST(RunLogReader, LoggerTimestampsDoNotMatter) {
+  const fs::path dir = scratchDir();
+  {
+    LogWriter a(dir / "a.lcmlog");
+    writeTripodLog(a, "");
+    LogWriter b(dir / "b.lcmlog");
+    b.setLoggerClock(42, 7777);
+    writeTripodLog(b, "");
+  }
+  const auto summary = [](const fs::path& f) {
+    return toJson(summarise(readRunLog(f.string(), "").record, AnalysisOptions{}));
+  };
+  EXPECT_EQ(summary(dir / "a.lcmlog"), summary(dir / "b.lcmlog"));
+}
+
+TEST(RunLogReader, PrefixSelectsOneRobot) {
+  const fs::path file = scratchDir() / "two.lcmlog";
+  {
+    LogWriter log(file);
+    writeTripodLog(log, "HEX1_");
+    writeTripodLog(log, "HEX2_", LogContents{true, false, false, false});
+  }
+  const RunLog one = readRunLog(file.string(), "HEX1_");
+  const RunLog two = readRunLog(file.string(), "HEX2_");
+  EXPECT_EQ(one.record.duplicate_ticks, 13 * 121u);
+  EXPECT_EQ(two.record.duplicate_ticks, 0u);
+  EXPECT_FALSE(one.record.sensor(LegId::L2).empty());
+  EXPECT_TRUE(two.record.sensor(LegId::L2).empty());
+}
+
+TEST(RunLogReader, LogWithoutBodyStateNamesTheChannelsAndThePrefix) {
+  const fs::path dir = scratchDir();
+  {
+    LogWriter log(dir / "nobody.lcmlog");
+    writeTripodLog(log, "", LogContents{false, true, false, false});
+    LogWriter prefixed(dir / "prefixed.lcmlog");
+    writeTripodLog(prefixed, "HEX1_", LogContents{true, false, false, false});
+  }
+  try {
+    readRunLog((dir / "nobody.lcmlog").string(), "");
+    FAIL() << "expected RunLogError";
+  } catch (const RunLogError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("no BODY_STATE messages in"), std::string::npos) << what;
+    EXPECT_NE(what.find("was the prefix right"), std::string::npos) << what;
+    EXPECT_NE(what.find("channels seen: "), std::string::npos) << what;
+    EXPECT_NE(what.find("LEG_SENSOR_L1 (1201)"), std::string::npos) << what;
+  }
+  try {
+    readRunLog((dir / "prefixed.lcmlog").string(), "");
+    FAIL() << "expected RunLogError";
+  } catch (const RunLogError& e) {
+    EXPECT_NE(std::string(e.what()).find("try --prefix HEX1_"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunLogReader, MissingAndEmptyLogsAreClearErrors) {
+  const fs::path dir = scratchDir();
+  auto errorOf = [](const fs::path& f) -> std::string {
+    try {
+      readRunLog(f.string(), "");
+    } catch (const RunLogError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(errorOf(dir / "absent.lcmlog").find("no such file"), std::string::npos);
+  std::ofstream(dir / "empty.lcmlog").close();
+  EXPECT_NE(errorOf(dir / "empty.lcmlog").find("holds no LCM events"), std::string::npos);
+  std::ofstream(dir / "text.lcmlog") << "this is not an LCM log\n";
+  EXPECT_NE(errorOf(dir / "text.lcmlog").find("holds no LCM events"), std::string::npos);
+}
+
+TEST(MessageConversion, ConvertsHandBuiltMessages) {
+  body_state_t b{};
+  b.tick = 9;
+  b.utime = 90'000;
+  b.position[1] = 0.5;
+  b.orientation[2] = -1.0;
+  b.fallen = true;
+  b.stability_margin = -0.02;
+  const BodySample body = toBodySample(b);
+  EXPECT_EQ(body.tick, 9);
+  EXPECT_EQ(body.position.y(), 0.5);
+  EXPECT_EQ(body.roll_pitch_yaw.z(), -1.0);
+  EXPECT_TRUE(body.fallen);
+  EXPECT_EQ(body.stability_margin, -0.02);
+
+  leg_command_t c{};
+  c.state = 2;
+  ASSERT_TRUE(toLegCommandSample(c));
+  EXPECT_EQ(toLegCommandSample(c)->state, ControllerState::Standing);
+  c.state = 7;
+  EXPECT_FALSE(toLegCommandSample(c));
+
+  supervisor_command_t s{};
+  s.tick = -1;
+  EXPECT_EQ(toSupervisorSample(s, 55).from_tick, 55);
+  s.tick = 12;
+  EXPECT_EQ(toSupervisorSample(s, 55).from_tick, 12);
+}
+
+// walknet_analyse as a user runs it.
+int run(const std::string& command, const fs::path& out, const fs::path& err) {
+  return std::system((command + " >" + out.string() + " 2>" + err.string()).c_str());
+}
+
+TEST(WalknetAnalyse, WritesSummaryAndPictures) {
+  const fs::path dir = scratchDir();
+  {
+    LogWriter log(dir / "run.lcmlog");
+    writeTripodLog(log, "HEX1_");
+  }
+  const fs::path out = dir / "result";
+  ASSERT_EQ(run(std::string(WALKNET_ANALYSE) + " " + (dir / "run.lcmlog").string() + " --out " + out.string() +
+                    " --prefix HEX1_ --skip 1 --gait-window 4",
+                dir / "stdout", dir / "stderr"),
+            0)
+      << readText(dir / "stderr");
+  const nlohmann::json summary = nlohmann::json::parse(readText(out / "summary.json"));
+  EXPECT_EQ(summary["gait"], "tripod");
+  EXPECT_DOUBLE_EQ(summary["skip_s"].get<double>(), 1.0);
+  EXPECT_GE(summary["legs"]["L1"]["steps"].get<int>(), 10);
+  const std::string gait = readText(out / "gait_diagram.svg");
+  const std::string trajectory = readText(out / "trajectory.svg");
+  EXPECT_EQ(gait.rfind("<?xml", 0), 0u);
+  EXPECT_NE(gait.find("</svg>"), std::string::npos);
+  EXPECT_NE(gait.find("8.00 to 12.00 s"), std::string::npos);  // --gait-window 4
+  EXPECT_NE(trajectory.find("<circle"), std::string::npos);
+  const std::string text = readText(dir / "stdout");
+  EXPECT_NE(text.find("gait tripod"), std::string::npos) << text;
+  EXPECT_NE(text.find("v_ref"), std::string::npos) << text;
+  EXPECT_NE(text.find("fell: no"), std::string::npos) << text;
+}
+
+TEST(WalknetAnalyse, FailsClearlyOnAWrongPrefix) {
+  const fs::path dir = scratchDir();
+  {
+    LogWriter log(dir / "run.lcmlog");
+    writeTripodLog(log, "HEX1_", LogContents{true, false, false, false});
+  }
+  EXPECT_NE(run(std::string(WALKNET_ANALYSE) + " " + (dir / "run.lcmlog").string() + " --out " +
+                    (dir / "result").string(),
+                dir / "stdout", dir / "stderr"),
+            0);
+  const std::string err = readText(dir / "stderr");
+  EXPECT_NE(err.find("no BODY_STATE messages in"), std::string::npos) << err;
+  EXPECT_NE(err.find("try --prefix HEX1_"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "result" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace walknet::analysis
