@@ -1,0 +1,49 @@
+// body_supervisor: says "walk", how fast and how much to turn (Cruse et al. 1998, Fig. 4).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "walknet/body_supervisor/supervisor_node.hpp"
+#include "walknet/config_file.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/process_options.hpp"
+
+int main(int argc, char** argv) {
+  double v_ref = 0.2, yaw_rate = 0.0, rate = 20.0;
+  bool stand = false;
+  std::string profile_file;
+  walknet::BusOptions bus_options;
+  CLI::App app{
+      "The body supervisor: publishes walking_on, v_ref and yaw_rate_ref for the leg agents, once per world\n"
+      "tick while a world runs (so a profile lands on the same tick every run), else at --rate."};
+  app.add_option("--v-ref", v_ref, "desired forward speed [m/s], 0..0.6")->capture_default_str();
+  app.add_option("--yaw-rate", yaw_rate, "desired yaw rate [rad/s], + = left, -1..1")->capture_default_str();
+  app.add_flag("--stand", stand, "walking_on false: stand still");
+  app.add_option("--profile", profile_file,
+                 "YAML file with a 'supervisor: {profile: [{t, walking_on, v_ref, yaw_rate_ref}, ...]}' section "
+                 "(a scenario file); overrides --v-ref, --yaw-rate and --stand");
+  app.add_option("--rate", rate, "publishing rate when no world is heard [Hz]")->capture_default_str()->check(CLI::Range(0.5, 1000.0));
+  walknet::addBusOptions(app, bus_options);
+  CLI11_PARSE(app, argc, argv);
+  walknet::setUpLogging("body_supervisor", bus_options.log_level);
+  try {
+    walknet::SetpointProfile profile = profile_file.empty()
+                                           ? walknet::SetpointProfile::constant(!stand, v_ref, yaw_rate)
+                                           : walknet::loadSetpointProfile(profile_file);
+    walknet::LcmBus bus(bus_options.lcm_url);
+    walknet::SteadyClock clock;
+    walknet::SupervisorNode node(bus, clock, walknet::Channels(bus_options.prefix), profile, rate);
+    walknet::installStopHandlers();
+    const auto& first = profile.setpoints().front();
+    spdlog::info("{} setpoint(s); first: walking_on {}, v_ref {} m/s, yaw_rate_ref {} rad/s", profile.setpoints().size(),
+                 first.walking_on, first.v_ref, first.yaw_rate_ref);
+    while (!walknet::stopRequested()) {
+      bus.handle(std::chrono::milliseconds(5));
+      node.poll();
+    }
+    spdlog::info("stopping after {} commands", node.published());
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

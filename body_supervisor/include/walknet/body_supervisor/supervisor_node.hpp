@@ -1,0 +1,43 @@
+#pragma once
+// Publishes the supervisor's setpoints. While a world publishes BODY_STATE, the supervisor
+// follows its clock: one command per world tick, tagged with that tick and computed for the
+// tick's simulated time, so the profile lands on the same tick in every run. Without a world
+// it publishes at a fixed rate on its own clock, tagged tick -1.
+
+#include <optional>
+
+#include "walknet/body_supervisor/setpoint_profile.hpp"
+#include "walknet/message_bus/clock.hpp"
+#include "walknet/message_bus/message_bus.hpp"
+
+namespace walknet {
+
+class SupervisorNode {
+ public:
+  SupervisorNode(MessageBus& bus, const Clock& clock, const Channels& channels, SetpointProfile profile,
+                 double free_running_rate_hz);
+  // Call after every bus.handle(): publishes on the own clock when no world is heard.
+  void poll();
+  int64_t published() const { return seq_; }
+  double lastWorldTime() const { return last_world_time_; }
+
+ private:
+  void onBody(const body_state_t& msg);
+  void publish(double profile_time, int64_t tick, int64_t utime);
+
+  MessageBus& bus_;
+  const Clock& clock_;
+  Channels channels_;
+  SetpointProfile profile_;
+  Duration period_;
+  TimePoint started_;
+  TimePoint last_sent_{};
+  TimePoint last_world_{};
+  bool world_heard_ = false;
+  double last_world_time_ = 0.0;
+  int64_t seq_ = 0;
+  TimePoint last_status_{};
+  Subscription body_subscription_;
+};
+
+}  // namespace walknet
