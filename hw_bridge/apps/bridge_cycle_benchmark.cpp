@@ -1,0 +1,84 @@
+// The cost of one bridge cycle (read 18 replies, check faults, integrate, encode and send
+// 18 commands, estimate 6 foot loads and the body pose) against emulated motors on
+// in-process buses, and the CAN bus load that cycle makes at several rates and bitrates.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "walknet/hw_bridge/bus_load.hpp"
+#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/hw_bridge/hardware_bridge.hpp"
+#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/hw_bridge/motor_emulator.hpp"
+
+namespace walknet {
+namespace {
+
+const std::string kJointMap = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
+
+void BM_BridgeCycle(benchmark::State& state) {
+  const JointMap map = loadJointMap(kJointMap);
+  const RobotGeometry geometry = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const MitMotorCodec codec(map.host_id);
+  std::vector<std::unique_ptr<FakeCanNetwork>> nets;
+  std::vector<std::pair<FakeCanEndpoint*, std::unique_ptr<MotorEmulator>>> motors;
+  std::map<std::string, CanBus*> buses;
+  for (const auto& name : map.buses()) {
+    nets.push_back(std::make_unique<FakeCanNetwork>(name));
+    buses[name] = &nets.back()->endpoint();
+    motors.emplace_back(&nets.back()->endpoint(), std::make_unique<MotorEmulator>(codec, emulatedMotors(map, name)));
+  }
+  HardwareBridge bridge(map, geometry, codec, buses);
+  FakeClock clock;
+  bridge.transition(LifecycleTransition::Configure, clock.now());
+  bridge.transition(LifecycleTransition::Activate, clock.now());
+  std::vector<CanFrame> frames;
+  auto respond = [&] {
+    for (auto& [endpoint, emulator] : motors) {
+      frames.clear();
+      endpoint->receive(frames);
+      for (const auto& f : frames)
+        if (auto r = emulator->handle(f)) endpoint->send(*r);
+    }
+    for (auto& n : nets) n->clearLog();
+  };
+  respond();
+  for (auto _ : state) {
+    clock.advance(std::chrono::milliseconds(10));
+    for (LegId leg : kAllLegs) bridge.setLegCommand(leg, {{0.1, -0.05, 0.02}, 0}, clock.now());
+    benchmark::DoNotOptimize(bridge.cycle(clock.now()));
+    state.PauseTiming();
+    respond();
+    state.ResumeTiming();
+  }
+  state.counters["frames_per_cycle"] = double(bridge.counters().frames_sent) / double(bridge.counters().cycles);
+  if (bridge.legMode(LegId::L1) != LegMode::Commanded) state.SkipWithError("the bridge left the commanded mode");
+}
+BENCHMARK(BM_BridgeCycle);
+
+void printBusLoad() {
+  const JointMap map = loadJointMap(kJointMap);
+  std::printf("CAN frame: 8 data bytes = %d bits (%d worst-case stuffing), 6 bytes = %d (%d)\n",
+              canFrameBits(8, false), canFrameBits(8, true), canFrameBits(6, false), canFrameBits(6, true));
+  std::printf("%-8s %-6s %-8s %-10s %-12s %-10s\n", "rate_Hz", "bus", "motors", "bitrate", "load_nominal", "load_worst");
+  for (double rate : {100.0, 200.0, 500.0, 1000.0})
+    for (double bitrate : {500e3, 1e6}) {
+      const auto loads = busLoad(map, rate, bitrate);
+      const BusLoad& b = loads.front();  // every bus of the shipped map carries 6 motors
+      std::printf("%-8.0f %-6s %-8d %-10.0f %-12.3f %-10.3f\n", rate, b.bus.c_str(), b.motors, bitrate, b.load,
+                  b.worst_case_load);
+    }
+}
+
+}  // namespace
+}  // namespace walknet
+
+int main(int argc, char** argv) {
+  walknet::printBusLoad();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
