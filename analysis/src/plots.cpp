@@ -183,11 +183,13 @@ std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, c
     x_back = std::min(x_back, g.insertion.x());
   }
   const double centre_x = 0.5 * (x_front + x_back), half_l = 0.5 * robot.body.length, half_w = 0.5 * robot.body.width;
-  double next_outline = 0.0;
+  const double outline_spacing = options.outline_spacing_body_lengths * robot.body.length;
+  const BodySample* last_outline = nullptr;
   for (const BodySample& b : record.body) {
-    const double t = record.secondsSinceStart(b.utime);
-    if (t + 1e-9 < next_outline && &b != &record.body.back()) continue;
-    next_outline = t + options.outline_interval_s;
+    const bool far_enough =
+        !last_outline || (b.position.head<2>() - last_outline->position.head<2>()).norm() >= outline_spacing;
+    if (!far_enough && &b != &record.body.back()) continue;
+    last_outline = &b;
     const Pose pose = bodyPose(b);
     std::vector<Eigen::Vector2d> corners;
     for (const auto& c : {Eigen::Vector2d(half_l, half_w), Eigen::Vector2d(half_l, -half_w),

@@ -192,6 +192,7 @@ RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
   RunSummary s;
   s.options = options;
   s.ticks = record.body.size();
+  s.missing_ticks = record.body.back().tick - record.body.front().tick + 1 - std::int64_t(s.ticks);
   s.duration_s = record.secondsSinceStart(record.body.back().utime);
   s.active_fault_count = record.active_fault_count;
   s.duplicate_ticks = record.duplicate_ticks;
@@ -217,6 +218,10 @@ RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
                            " has neither LEG_SENSOR nor LEG_COMMAND messages: its swing/stance is unknown");
   }
   s.coordination = summariseCoordination(steps, s.legs, s.support);
+  if (s.missing_ticks > 0)
+    s.warnings.push_back(std::to_string(s.missing_ticks) +
+                         " world ticks are missing from the log (did lcm-logger drop messages?); "
+                         "each leg's last state is held over the gaps");
   if (record.supervisor.empty())
     s.warnings.push_back("no SUPERVISOR_COMMAND messages: v_ref_mps is null");
   return s;
@@ -258,6 +263,7 @@ nlohmann::ordered_json toJson(const RunSummary& s) {
   return {
       {"format", "walknet_run_summary/1"},
       {"ticks", s.ticks},
+      {"missing_ticks", s.missing_ticks},
       {"duration_s", number(s.duration_s)},
       {"tick_period_s", number(s.tick_period_s)},
       {"skip_s", number(s.options.skip_s)},

@@ -219,6 +219,19 @@ TEST(RunSummary, RepublishedTicksAreCountedOnce) {
   EXPECT_EQ(a, d);
 }
 
+TEST(RunSummary, GapsInTheTicksAreCountedAndBridged) {
+  RunRecord record = makeRecord(testing::tripodRun());
+  const std::size_t before = record.body.size();
+  for (long i = long(record.body.size()) - 2; i > 0; i -= 50) record.body.erase(record.body.begin() + i);
+  const RunSummary s = summarise(record, AnalysisOptions{});
+  EXPECT_EQ(s.missing_ticks, std::int64_t(before - record.body.size()));
+  EXPECT_GT(s.missing_ticks, 20);
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings.front().find("missing from the log"), std::string::npos);
+  EXPECT_EQ(s.coordination.gait.gait, "tripod");
+  EXPECT_EQ(summarise(makeRecord(testing::tripodRun()), AnalysisOptions{}).missing_ticks, 0);
+}
+
 TEST(RunSummary, ControllerStateIsTheFallbackWithoutSensors) {
   const RunSummary s = summarise(makeRecord(testing::tripodRun(), /*with_sensors=*/false), AnalysisOptions{});
   EXPECT_EQ(s.coordination.gait.gait, "tripod");

@@ -40,7 +40,9 @@ std::array<std::vector<FootPoint>, kLegCount> stanceFootPoints(const RunRecord& 
 struct TrajectoryOptions {
   double width_px = 1000.0;
   double foot_interval_s = 0.05;     // spacing of the foot dots within a stance phase
-  double outline_interval_s = 1.0;   // the body outline is drawn this often
+  // The body outline is drawn at the start, at the end, and whenever the body has moved
+  // this many body lengths since the last one (none pile up while it stands).
+  double outline_spacing_body_lengths = 0.5;
 };
 
 std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, const TrajectoryOptions& options);

@@ -76,6 +76,7 @@ struct CoordinationSummary {
 struct RunSummary {
   AnalysisOptions options;
   std::size_t ticks = 0;
+  std::int64_t missing_ticks = 0;  // gaps in the body's tick numbers (messages the logger lost)
   double duration_s = 0.0;
   std::optional<double> tick_period_s;  // median spacing of the body ticks
   TimeWindow window;
