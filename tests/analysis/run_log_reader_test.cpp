@@ -21,14 +21,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("walknet_analysis_" + std::string(info->name()) + "_" +
-                                                    std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory per test, removed afterwards unless the test failed (then it is kept
+// for a look at the log and the pictures).
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("walknet_analysis_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    if (!::testing::Test::HasFailure()) fs::remove_all(path_);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  operator const fs::path&() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
 
 std::string readText(const fs::path& file) {
   std::ifstream in(file);
@@ -136,7 +150,8 @@ void writeTripodLog(LogWriter& log, const std::string& prefix, const LogContents
 }
 
 TEST(RunLogReader, ReadsARunLog) {
-  const fs::path file = scratchDir() / "run.lcmlog";
+  const ScratchDir dir;
+  const fs::path file = dir / "run.lcmlog";
   {
     LogWriter log(file);
     writeTripodLog(log, "");
@@ -173,7 +188,7 @@ TEST(RunLogReader, ReadsARunLog) {
 }
 
 TEST(RunLogReader, LoggerTimestampsDoNotMatter) {
-  const fs::path dir = scratchDir();
+  const ScratchDir dir;
   {
     LogWriter a(dir / "a.lcmlog");
     writeTripodLog(a, "");
@@ -188,7 +203,8 @@ TEST(RunLogReader, LoggerTimestampsDoNotMatter) {
 }
 
 TEST(RunLogReader, PrefixSelectsOneRobot) {
-  const fs::path file = scratchDir() / "two.lcmlog";
+  const ScratchDir dir;
+  const fs::path file = dir / "two.lcmlog";
   {
     LogWriter log(file);
     writeTripodLog(log, "HEX1_");
@@ -203,7 +219,7 @@ TEST(RunLogReader, PrefixSelectsOneRobot) {
 }
 
 TEST(RunLogReader, LogWithoutBodyStateNamesTheChannelsAndThePrefix) {
-  const fs::path dir = scratchDir();
+  const ScratchDir dir;
   {
     LogWriter log(dir / "nobody.lcmlog");
     writeTripodLog(log, "", LogContents{false, true, false, false});
@@ -229,7 +245,7 @@ TEST(RunLogReader, LogWithoutBodyStateNamesTheChannelsAndThePrefix) {
 }
 
 TEST(RunLogReader, MissingAndEmptyLogsAreClearErrors) {
-  const fs::path dir = scratchDir();
+  const ScratchDir dir;
   auto errorOf = [](const fs::path& f) -> std::string {
     try {
       readRunLog(f.string(), "");
@@ -280,7 +296,7 @@ int run(const std::string& command, const fs::path& out, const fs::path& err) {
 }
 
 TEST(WalknetAnalyse, WritesSummaryAndPictures) {
-  const fs::path dir = scratchDir();
+  const ScratchDir dir;
   {
     LogWriter log(dir / "run.lcmlog");
     writeTripodLog(log, "HEX1_");
@@ -308,7 +324,7 @@ TEST(WalknetAnalyse, WritesSummaryAndPictures) {
 }
 
 TEST(WalknetAnalyse, FailsClearlyOnAWrongPrefix) {
-  const fs::path dir = scratchDir();
+  const ScratchDir dir;
   {
     LogWriter log(dir / "run.lcmlog");
     writeTripodLog(log, "HEX1_", LogContents{true, false, false, false});
@@ -321,6 +337,22 @@ TEST(WalknetAnalyse, FailsClearlyOnAWrongPrefix) {
   EXPECT_NE(err.find("no BODY_STATE messages in"), std::string::npos) << err;
   EXPECT_NE(err.find("try --prefix HEX1_"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "result" / "summary.json"));
+}
+
+TEST(WalknetAnalyse, FailsClearlyOnABadRobotFile) {
+  const ScratchDir dir;
+  {
+    LogWriter log(dir / "run.lcmlog");
+    writeTripodLog(log, "", LogContents{true, false, false, false});
+  }
+  std::ofstream(dir / "robot.yaml") << "name: broken\n";
+  EXPECT_NE(run(std::string(WALKNET_ANALYSE) + " " + (dir / "run.lcmlog").string() + " --out " +
+                    (dir / "result").string() + " --robot " + (dir / "robot.yaml").string(),
+                dir / "stdout", dir / "stderr"),
+            0);
+  const std::string err = readText(dir / "stderr");
+  EXPECT_NE(err.find("robot.yaml"), std::string::npos) << err;
+  EXPECT_NE(err.find("body"), std::string::npos) << err;  // the missing field
 }
 
 }  // namespace
