@@ -18,6 +18,25 @@
 
 namespace {
 
+// A number of seconds that must be >= minimum (CLI11's own range check prints DBL_MAX).
+CLI::Validator secondsAtLeast(double minimum, bool inclusive) {
+  const std::string bound = (inclusive ? ">= " : "> ") + std::to_string(minimum).substr(0, 3) + " s";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double value = 0.0;
+        try {
+          std::size_t used = 0;
+          value = std::stod(text, &used);
+          if (used != text.size()) throw std::invalid_argument(text);
+        } catch (const std::exception&) {
+          return "expected a number of seconds, found \"" + text + "\"";
+        }
+        if (inclusive ? value >= minimum : value > minimum) return "";
+        return "must be " + bound + ", found " + text;
+      },
+      "SECONDS " + bound);
+}
+
 void writeFile(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
@@ -45,10 +64,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--skip", options.skip_s, "ignore the first S simulated seconds for the gait metrics [s]")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(secondsAtLeast(0.0, true));
   app.add_option("--gait-window", gait_options.window_s, "the gait diagram shows the last W simulated seconds [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(secondsAtLeast(0.0, false));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   CLI11_PARSE(app, argc, argv);

@@ -317,6 +317,16 @@ std::string humanSummary(const RunSummary& s) {
                                          fixed(s.falls.first_fall_s, 2) + " s"
                                    : std::string("no"))
       << "\n";
+  out << "phases (consistency):";
+  const GaitEvidence& e = s.coordination.evidence;
+  for (std::size_t i = 0; i < kIpsilateralPairs.size(); ++i)
+    out << " " << pairName(kIpsilateralPairs[i]) << " " << fixed(e.ipsilateral[i].phase, 2) << " ("
+        << fixed(e.ipsilateral[i].consistency, 2) << ")";
+  for (std::size_t i = 0; i < kContralateralPairs.size(); ++i)
+    out << " " << pairName(kContralateralPairs[i]) << " " << fixed(e.contralateral[i].phase, 2) << " ("
+        << fixed(e.contralateral[i].consistency, 2) << ")";
+  out << "; back-to-front wave: left " << (s.coordination.back_to_front_left ? "yes" : "no") << ", right "
+      << (s.coordination.back_to_front_right ? "yes" : "no") << "\n";
   out << "leg  steps  duty  period_s\n";
   for (const LegSummary& l : s.legs)
     out << name(l.leg) << "   " << std::setw(5) << l.steps << "  " << std::setw(4) << fixed(l.duty_factor, 2) << "  "
