@@ -10,3 +10,34 @@ target_link_libraries(walknet_sim_kinematic_core
   PRIVATE walknet::warnings)
 target_compile_definitions(walknet_sim_kinematic_core PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_library(walknet::sim_kinematic_core ALIAS walknet_sim_kinematic_core)
+
+#   walknet::sim_kinematic_messages  converters between the world's structs and lcm types.
+add_library(walknet_sim_kinematic_messages src/sim_messages.cpp)
+target_link_libraries(walknet_sim_kinematic_messages
+  PUBLIC walknet::sim_kinematic_core walknet::lcmtypes
+  PRIVATE walknet::warnings)
+add_library(walknet::sim_kinematic_messages ALIAS walknet_sim_kinematic_messages)
+
+#   walknet::sim_kinematic_node  the process's logic on an injected MessageBus and Clock.
+add_library(walknet_sim_kinematic_node src/sim_node.cpp)
+target_link_libraries(walknet_sim_kinematic_node
+  PUBLIC walknet::sim_kinematic_core walknet::message_bus
+  PRIVATE walknet::sim_kinematic_messages spdlog::spdlog walknet::warnings)
+add_library(walknet::sim_kinematic_node ALIAS walknet_sim_kinematic_node)
+
+add_executable(sim_kinematic src/main.cpp)
+target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::lcm_bus CLI11::CLI11 spdlog::spdlog
+                                            walknet::warnings)
+
+#   walknet::scripted_legs  an open-loop tripod gait on the bus, for tests and benchmarks.
+add_library(walknet_scripted_legs tools/scripted_legs.cpp)
+target_include_directories(walknet_scripted_legs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(walknet_scripted_legs
+  PUBLIC walknet::message_bus walknet::kinematics
+  PRIVATE walknet::warnings)
+add_library(walknet::scripted_legs ALIAS walknet_scripted_legs)
+
+add_executable(scripted_legs tools/scripted_legs_main.cpp)
+target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus CLI11::CLI11 spdlog::spdlog
+                                            walknet::warnings)
+target_compile_definitions(scripted_legs PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

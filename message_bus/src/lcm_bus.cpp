@@ -3,6 +3,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <cerrno>
 #include <map>
 #include <stdexcept>
 
@@ -65,6 +66,9 @@ int LcmBus::handle(std::chrono::milliseconds timeout) {
     ++handled;
     rc = impl_->lcm.handleTimeout(0);
   }
+  // A signal (SIGINT/SIGTERM asking the program to stop) interrupts LCM's select(): not
+  // an error, the caller's loop sees stopRequested() next.
+  if (rc < 0 && errno == EINTR) return handled;
   if (rc < 0) throw std::runtime_error("LCM handle failed on " + url_);
   return handled;
 }

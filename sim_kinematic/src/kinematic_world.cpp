@@ -13,6 +13,10 @@ constexpr double kGravity = 9.81;  // [m/s^2]
 constexpr double kBlockMargin = 1e-4;
 // Slips smaller than this are rounding, not slip [m].
 constexpr double kSlipCounted = 1e-6;
+// A stance foot commanded this far above its ground point (under the pose the other feet
+// give) carries no load and leaves the body fit [m]; it loses ground contact only at
+// lift_off_height, which acts as the contact sensor's hysteresis.
+constexpr double kUnloadTolerance = 1e-3;
 
 double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -23,7 +27,7 @@ struct KinematicWorld::LiftOffFit {
   bool determined = false;
   double strain = 0.0;
   std::array<bool, kLegCount> in_fit{};
-  std::array<bool, kLegCount> lifted{};
+  std::array<bool, kLegCount> unloaded{};  // commanded above the ground: not in the fit
 };
 
 KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
@@ -98,58 +102,79 @@ void KinematicWorld::moveCompliantGround(double dt) {
 }
 
 // Step 3: Kabsch fit of the commanded body-frame feet to their world points. Contact is
-// unilateral: a foot cannot pull the body down. A foot commanded more than
-// lift_off_height above its ground point under the present pose leaves the ground at
-// once; then, iteratively, the foot commanded highest above its ground point under the
-// pose the other feet give, if by more than lift_off_height, leaves too, and the rest
-// are fitted again.
+// unilateral: a foot cannot pull the body down. First the feet the legs lift (above their
+// ground points under the present pose) leave the fit; then, iteratively, the foot
+// commanded highest above its ground point under the pose the other feet give, if by
+// more than kUnloadTolerance, is unloaded and the rest are fitted again. A foot without
+// which the others could not hold the body up (fewer than three, or the centre of mass
+// outside their polygon) is unloaded only when it is above by lift_off_height: then the
+// body falls.
 KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
                                                           std::array<bool, kLegCount> in_fit,
                                                           const std::array<bool, kLegCount>& may_lift,
                                                           const Pose& fallback) const {
   std::vector<Eigen::Vector3d> body, world;
-  auto fitOf = [&](const std::array<bool, kLegCount>& feet) {
-    body.clear();
-    world.clear();
-    for (int i = 0; i < kLegCount; ++i) {
-      if (!feet[i]) continue;
-      body.push_back(body_feet[i]);
-      world.push_back(ground_point_[i]);
-    }
-    return fitBodyPose(body, world, fallback);
-  };
   LiftOffFit out;
-  for (int i = 0; i < kLegCount; ++i) {
-    if (in_fit[i] && may_lift[i] &&
-        fallback.toWorld(body_feet[i]).z() - ground_point_[i].z() > config_.lift_off_height) {
-      in_fit[i] = false;
-      out.lifted[i] = true;
+  // Feet the legs actively lift (above their ground points under the present pose)
+  // leave the fit first, highest first, as long as the others still hold the body.
+  for (;;) {
+    int highest = -1;
+    double highest_lift = kUnloadTolerance;
+    for (int i = 0; i < kLegCount; ++i) {
+      if (!in_fit[i] || !may_lift[i]) continue;
+      const double lift = fallback.toWorld(body_feet[i]).z() - ground_point_[i].z();
+      std::array<bool, kLegCount> others = in_fit;
+      others[i] = false;
+      if (lift > highest_lift && (supportMargin(fallback, others) > 0 || lift > config_.lift_off_height)) {
+        highest_lift = lift;
+        highest = i;
+      }
     }
+    if (highest < 0) break;
+    in_fit[highest] = false;
+    out.unloaded[highest] = true;
   }
   for (;;) {
     out.in_fit = in_fit;
-    const BodyFit fit = fitOf(in_fit);
+    body.clear();
+    world.clear();
+    for (int i = 0; i < kLegCount; ++i) {
+      if (!in_fit[i]) continue;
+      body.push_back(body_feet[i]);
+      world.push_back(ground_point_[i]);
+    }
+    const BodyFit fit = fitBodyPose(body, world, fallback);
     out.determined = fit.determined;
     out.pose = fit.pose;  // the fallback when not determined
     out.strain = fit.max_residual;
     if (!fit.determined) return out;
     int highest = -1;
-    double highest_lift = config_.lift_off_height;
+    double highest_lift = kUnloadTolerance;
     for (int i = 0; i < kLegCount; ++i) {
       if (!in_fit[i] || !may_lift[i]) continue;
       std::array<bool, kLegCount> others = in_fit;
       others[i] = false;
-      const BodyFit without = fitOf(others);
-      const Pose& pose = without.determined ? without.pose : fit.pose;
-      const double lift = pose.toWorld(body_feet[i]).z() - ground_point_[i].z();
-      if (lift > highest_lift) {
+      body.clear();
+      world.clear();
+      for (int j = 0; j < kLegCount; ++j) {
+        if (!others[j]) continue;
+        body.push_back(body_feet[j]);
+        world.push_back(ground_point_[j]);
+      }
+      const BodyFit without = fitBodyPose(body, world, fit.pose);
+      if (!without.determined) continue;
+      const double lift = without.pose.toWorld(body_feet[i]).z() - ground_point_[i].z();
+      // Without a foot the others cannot hold up, the body would tip onto it: it stays
+      // loaded unless it is pulled clear of the ground, and then the body falls.
+      const double needed = supportMargin(without.pose, others) > 0 ? kUnloadTolerance : config_.lift_off_height;
+      if (lift > needed && lift > highest_lift) {
         highest_lift = lift;
         highest = i;
       }
     }
     if (highest < 0) return out;
     in_fit[highest] = false;
-    out.lifted[highest] = true;
+    out.unloaded[highest] = true;
   }
 }
 
@@ -225,35 +250,42 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
   }
   moveCompliantGround(dt);
 
-  // Step 3: the body pose from the feet on the ground, with lift-off.
+  // Step 3: the body pose from the loaded feet on the ground.
   const LiftOffFit fit = fitWithLiftOff(commanded_feet, in_fit, may_lift, pose_);
   Pose pose = pose_;
-  std::array<bool, kLegCount> lifted{};
+  std::array<bool, kLegCount> unloaded{};
   body_.strain = 0.0;
   if (!fallen_) {
     if (fit.determined) pose = fit.pose;
-    lifted = fit.lifted;
+    unloaded = fit.unloaded;
     body_.strain = fit.strain;
-  } else if (fit.determined && heightAboveSurface(fit.pose) > robot_.body.rest_height &&
+  } else if (fit.determined && heightAboveSurface(fit.pose) > robot_.body.rest_height + kUnloadTolerance &&
              supportMargin(fit.pose, fit.in_fit) > 0) {
     // The legs push the body up off the ground: it stands again.
     fallen_ = false;
     ++counters_.lifts;
     pose = fit.pose;
-    lifted = fit.lifted;
+    unloaded = fit.unloaded;
     body_.strain = fit.strain;
   } else {
-    // The body keeps lying; a leg still lifts its foot if it is commanded upwards.
+    // The body keeps lying; feet commanded upwards leave the ground.
     for (int i = 0; i < kLegCount; ++i)
-      lifted[i] = may_lift[i] && pose_.toWorld(commanded_feet[i]).z() - ground_point_[i].z() > config_.lift_off_height;
-  }
-  for (int i = 0; i < kLegCount; ++i) {
-    if (!lifted[i]) continue;
-    contact_[i] = false;
-    ++counters_.lift_offs;
+      unloaded[i] = may_lift[i] && pose_.toWorld(commanded_feet[i]).z() > ground_point_[i].z() + kUnloadTolerance;
   }
   for (const BodyPull& pull : config_.pull)
     if (pull.window.contains(time_)) pose.translation += pull.velocity * dt;
+  // Unloaded feet lift off above lift_off_height; below it they hover, still touching.
+  std::array<bool, kLegCount> hovering{};
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!unloaded[i]) continue;
+    const double lift = pose.toWorld(commanded_feet[i]).z() - ground_point_[i].z();
+    if (lift > config_.lift_off_height) {
+      contact_[i] = false;
+      ++counters_.lift_offs;
+    } else {
+      hovering[i] = lift > 0;
+    }
+  }
 
   // Steps 2 and 4: swing legs move freely; feet on the ground stay put by inverse kinematics.
   body_.slip = 0.0;
@@ -275,6 +307,11 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
         out.slip = (foot.head<2>() - ground_point_[i].head<2>()).norm();
         ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), ground);
       }
+    } else if (contact_[i] && hovering[i]) {
+      // Moves as commanded, just above its ground point, which follows it.
+      angles_[i] = commanded[i];
+      const Eigen::Vector3d foot = pose.toWorld(commanded_feet[i]);
+      ground_point_[i].head<2>() = foot.head<2>();
     } else if (contact_[i]) {
       const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
       if (ik.reachable && ik.within_limits) {

@@ -1,0 +1,101 @@
+#pragma once
+// The sim_kinematic process without its main(): wires a KinematicWorld to a MessageBus.
+// Publishes BODY_STATE then the six LEG_SENSOR_<leg> for every tick, consumes
+// LEG_COMMAND_<leg>, in one of two modes (docs/simulator.md, "Tick protocol"):
+//  - realtime: one step every 1/rate s of the injected clock; a leg whose command for the
+//    last published tick has not arrived keeps its joints still for that step;
+//  - lockstep: the next step starts as soon as all six commands for this tick arrived,
+//    so a run is as fast as the agents allow and the same scenario gives the same log.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "walknet/message_bus/clock.hpp"
+#include "walknet/message_bus/message_bus.hpp"
+#include "walknet/message_bus/topics.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
+
+namespace walknet {
+
+enum class SimMode { Realtime, Lockstep };
+
+struct SimNodeOptions {
+  SimMode mode = SimMode::Realtime;
+  double duration = 0.0;         // simulated seconds to run; 0 = until stopped
+  double rate_hz = 0.0;          // realtime step rate; 0 = 1 / world dt
+  int wait_for_agents = 6;       // lockstep: legs that must announce themselves before tick 0
+  double command_timeout = 1.0;  // lockstep: a leg silent this long is treated as absent [s]
+  double republish_after = 0.2;  // lockstep: re-send a tick whose commands are incomplete [s]
+  double status_period = 1.0;    // status message and stderr line [s of the clock]
+  bool print_status = true;      // the once-a-second line on stderr
+  std::function<std::int64_t()> wall_utime = wallClockUtime;  // stamps the status messages
+};
+
+struct SimNodeStats {
+  std::int64_t ticks = 0;               // world steps taken
+  std::uint64_t commands_used = 0;      // commands that drove a step
+  std::uint64_t commands_missing = 0;   // leg-steps without a command (late, absent, e-stop)
+  std::uint64_t stale_commands = 0;     // commands for another tick, ignored
+  std::uint64_t duplicate_commands = 0; // second command of a leg for one tick, ignored
+  std::uint64_t rejected_commands = 0;  // wrong leg id or non-finite velocities: dropped
+  std::uint64_t republished_ticks = 0;  // lockstep re-sends
+  std::uint64_t absent_leg_ticks = 0;   // lockstep: leg-steps a silent leg was not waited for
+  std::uint64_t realtime_overruns = 0;  // realtime: steps that started late by a whole period
+  std::uint64_t messages_received = 0;
+};
+
+class SimNode {
+ public:
+  SimNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, const Channels& channels,
+          SimNodeOptions options);
+
+  // Runs until options.duration is reached or `stop()` returns true; prints a summary.
+  void run(const std::function<bool()>& stop);
+
+  // Lockstep, before tick 0: waits until `wait_for_agents` legs have said they are ready
+  // (process_status_t state 1 or 2 on STATUS_leg_agent_<leg>). False if stopped first.
+  bool waitForAgents(const std::function<bool()>& stop);
+  // Publishes the current tick: body state first, then the six leg sensors.
+  void publishTick();
+  // True when every leg that is not absent has answered the current tick.
+  bool commandsComplete();
+  // Steps the world with the commands received for the current tick (missing => still).
+  void stepWorld();
+
+  const SimNodeStats& stats() const { return stats_; }
+  std::string statusLine() const;
+  std::string summaryLine() const;
+  int readyAgents() const;
+
+ private:
+  void onCommand(LegId leg, const leg_command_t& msg);
+  void onStatus(const process_status_t& msg);
+  void maybeReportStatus(bool force = false);
+  bool durationReached() const;
+  double simRate() const;
+
+  MessageBus& bus_;
+  const Clock& clock_;
+  KinematicWorld& world_;
+  Channels channels_;
+  SimNodeOptions options_;
+
+  std::array<LegCommandInput, kLegCount> commands_{};
+  std::array<bool, kLegCount> answered_{};
+  std::array<bool, kLegCount> ready_{};
+  std::array<bool, kLegCount> absent_{};
+  std::array<TimePoint, kLegCount> last_heard_{};
+  bool emergency_stop_ = false;
+  bool waiting_for_agents_ = false;
+
+  TimePoint started_{};
+  TimePoint last_status_{};
+  std::int64_t ticks_at_last_status_ = 0;
+  double tick_rate_ = 0.0;
+  SimNodeStats stats_;
+  std::vector<Subscription> subscriptions_;
+};
+
+}  // namespace walknet

@@ -1,0 +1,64 @@
+// sim_kinematic: the kinematic world as a process (docs/simulator.md).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "walknet/config_file.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/process_options.hpp"
+#include "walknet/sim_kinematic/sim_node.hpp"
+
+int main(int argc, char** argv) {
+  using namespace walknet;
+  CLI::App app{"sim_kinematic: the kinematic world of Walknet. Publishes BODY_STATE and LEG_SENSOR_<leg> every tick, "
+               "consumes LEG_COMMAND_<leg>. Without --scenario: flat ground, standing start."};
+  BusOptions bus_options;
+  addBusOptions(app, bus_options);
+  std::string scenario_file, robot_file, mode = "realtime";
+  SimNodeOptions options;
+  app.add_option("--scenario", scenario_file, "scenario YAML (config/scenarios/*.yaml); default: flat ground")
+      ->check(CLI::ExistingFile);
+  app.add_option("--robot", robot_file, "robot geometry YAML, overrides the scenario's; default: " + defaultRobotFile())
+      ->check(CLI::ExistingFile);
+  app.add_option("--mode", mode,
+                 "realtime: fixed rate by the wall clock, late commands = joints still; lockstep: next tick as soon as "
+                 "all six commands arrived (deterministic)")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))
+      ->capture_default_str();
+  app.add_option("--duration", options.duration, "simulated seconds to run; 0 = until Ctrl-C")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--rate", options.rate_hz, "realtime steps per wall second; default 1/dt of the scenario")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--wait-for-agents", options.wait_for_agents,
+                 "lockstep: leg agents that must report ready (STATUS_leg_agent_<leg>) before tick 0")
+      ->check(CLI::Range(0, 6))
+      ->capture_default_str();
+  app.add_option("--command-timeout", options.command_timeout,
+                 "lockstep: a leg silent this long [s] is treated as absent (joints still) so the world does not hang")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  setUpLogging("sim_kinematic", bus_options.log_level);
+  options.mode = mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
+
+  try {
+    const WorldConfig config = scenario_file.empty() ? WorldConfig{} : loadScenario(scenario_file);
+    if (robot_file.empty()) robot_file = config.robot_file.empty() ? defaultRobotFile() : config.robot_file;
+    KinematicWorld world(loadRobotGeometry(robot_file), config);
+    LcmBus bus(bus_options.lcm_url);
+    const Channels channels(bus_options.prefix);
+    SteadyClock clock;
+    installStopHandlers();
+    spdlog::info("scenario '{}' ({}), robot {}, {} mode, dt {} s, duration {}", config.name, config.description,
+                 robot_file, mode, config.dt, options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
+    SimNode node(bus, clock, world, channels, options);
+    node.run([] { return stopRequested(); });
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_kinematic: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
