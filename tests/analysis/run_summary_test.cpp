@@ -69,6 +69,33 @@ TEST(RunSummary, PerfectBackToFrontTetrapodIsTetrapod) {
   EXPECT_FALSE(s.coordination.gait.criteria[0].met);  // never 5 legs down: not a wave gait
 }
 
+TEST(RunSummary, TetrapodWithJitteredStepsIsStillTetrapod) {
+  // The perfect tetrapod's lift-offs and touch-downs moved by up to +-40 ms each, as a
+  // real controller's would be.
+  const SyntheticRun perfect = testing::tetrapodRun();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.04, 0.04);
+  std::array<std::vector<double>, kLegCount> switches;  // lift-off, touch-down, lift-off, ...
+  for (LegId leg : kAllLegs) {
+    const testing::LegPattern& p = perfect.legs[index(leg)];
+    for (double lift = (p.offset - 1.0) * p.period_s; lift < perfect.duration_s + p.period_s; lift += p.period_s) {
+      switches[index(leg)].push_back(lift + jitter(random));
+      switches[index(leg)].push_back(lift + (1.0 - p.duty) * p.period_s + jitter(random));
+    }
+  }
+  SyntheticRun run = perfect;
+  run.stance = [&](LegId leg, double t) {
+    const auto& s = switches[index(leg)];
+    return (std::upper_bound(s.begin(), s.end(), t) - s.begin()) % 2 == 0;
+  };
+  const RunSummary s = summarise(makeRecord(run), AnalysisOptions{});
+  EXPECT_EQ(s.coordination.gait.gait, "tetrapod") << s.coordination.gait.criteria[1].why;
+  EXPECT_TRUE(s.coordination.back_to_front_left);
+  EXPECT_TRUE(s.coordination.back_to_front_right);
+  EXPECT_LT(*s.support.min_legs_in_stance, 4);  // jitter makes brief three-leg moments
+  EXPECT_GT(s.support.fraction_time_ge4_stance, 0.9);
+}
+
 TEST(RunSummary, FrontToBackWaveIsNotBackToFront) {
   SyntheticRun run = testing::tetrapodRun();
   for (LegId leg : kAllLegs) {
