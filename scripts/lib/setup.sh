@@ -52,6 +52,12 @@ walknet_build() {
     }
   fi
   walknet_log "building ($jobs jobs)"
-  cmake --build "$WALKNET_BUILD" -j "$jobs" 2>&1 | grep -E "error|warning|Error|^make.*\*\*\*" >&2
-  [ "${PIPESTATUS[0]}" -eq 0 ] || { walknet_log "build failed (errors above)"; return 1; }
+  local rc=0
+  cmake --build "$WALKNET_BUILD" -j "$jobs" >"$WALKNET_BUILD.build.log" 2>&1 || rc=$?
+  grep -E "error|warning" "$WALKNET_BUILD.build.log" >&2 || true
+  if [ "$rc" -ne 0 ]; then
+    tail -n 20 "$WALKNET_BUILD.build.log" >&2
+    walknet_log "build failed (log: $WALKNET_BUILD.build.log)"
+    return 1
+  fi
 }
