@@ -37,7 +37,6 @@ SimNode::SimNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, con
     emergency_stop_ = msg.engaged;
   }));
   started_ = last_status_ = clock_.now();
-  last_heard_.fill(started_);
 }
 
 void SimNode::onCommand(LegId leg, const leg_command_t& msg) {
@@ -49,7 +48,6 @@ void SimNode::onCommand(LegId leg, const leg_command_t& msg) {
     bus_.drops().drop(channel, "leg field is " + std::to_string(msg.leg) + ", expected " + std::to_string(i));
     return;
   }
-  last_heard_[i] = clock_.now();
   if (absent_[i]) {
     absent_[i] = false;
     spdlog::info("leg {} answers again", name(leg));
@@ -98,12 +96,15 @@ bool SimNode::waitForAgents(const std::function<bool()>& stop) {
     }
   }
   waiting_for_agents_ = false;
-  last_heard_.fill(clock_.now());
   return true;
 }
 
 void SimNode::publishTick() {
   const std::int64_t tick = world_.tick();
+  if (tick != published_tick_) {
+    published_tick_ = tick;
+    tick_published_ = clock_.now();
+  }
   const std::int64_t utime = simUtime(tick, world_.config().dt);
   bus_.publish(channels_.bodyState(), toBodyStateMessage(world_.body(), tick, utime));
   for (LegId leg : kAllLegs) bus_.publish(channels_.legSensor(leg), toLegSensorMessage(world_.leg(leg), leg, tick, utime));
@@ -115,9 +116,9 @@ bool SimNode::commandsComplete() {
   for (LegId leg : kAllLegs) {
     const int i = index(leg);
     if (answered_[i]) continue;
-    if (!absent_[i] && now - last_heard_[i] > fromSeconds(options_.command_timeout)) {
+    if (!absent_[i] && now - tick_published_ > fromSeconds(options_.command_timeout)) {
       absent_[i] = true;
-      spdlog::warn("leg {} silent for {:.1f} s: treated as absent (joints still) until it answers again", name(leg),
+      spdlog::warn("leg {} silent for {} s: treated as absent (joints still) until it answers again", name(leg),
                    options_.command_timeout);
     }
     if (!absent_[i]) complete = false;

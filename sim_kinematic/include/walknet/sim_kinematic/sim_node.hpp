@@ -59,7 +59,9 @@ class SimNode {
   bool waitForAgents(const std::function<bool()>& stop);
   // Publishes the current tick: body state first, then the six leg sensors.
   void publishTick();
-  // True when every leg that is not absent has answered the current tick.
+  // True when every leg that is not absent has answered the current tick. A leg that has
+  // not answered command_timeout after the tick was first published becomes absent: it is
+  // not waited for until it sends a command again.
   bool commandsComplete();
   // Steps the world with the commands received for the current tick (missing => still).
   void stepWorld();
@@ -86,7 +88,8 @@ class SimNode {
   std::array<bool, kLegCount> answered_{};
   std::array<bool, kLegCount> ready_{};
   std::array<bool, kLegCount> absent_{};
-  std::array<TimePoint, kLegCount> last_heard_{};
+  std::int64_t published_tick_ = -1;
+  TimePoint tick_published_{};  // first publication of the current tick
   bool emergency_stop_ = false;
   bool waiting_for_agents_ = false;
 
