@@ -41,3 +41,10 @@ add_executable(scripted_legs tools/scripted_legs_main.cpp)
 target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus CLI11::CLI11 spdlog::spdlog
                                             walknet::warnings)
 target_compile_definitions(scripted_legs PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+if(WALKNET_BUILD_BENCHMARKS)
+  add_executable(sim_kinematic_bench bench/world_bench.cpp)
+  target_link_libraries(sim_kinematic_bench PRIVATE walknet::sim_kinematic_node walknet::scripted_legs
+                                                    walknet::lcm_bus benchmark::benchmark walknet::warnings)
+  target_compile_definitions(sim_kinematic_bench PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+endif()

@@ -3,3 +3,6 @@ walknet_add_test(kinematic_world_test.cpp LIBS walknet::sim_kinematic_core)
 walknet_add_test(world_config_test.cpp LIBS walknet::sim_kinematic_core)
 walknet_add_test(sim_messages_test.cpp LIBS walknet::sim_kinematic_messages)
 walknet_add_test(sim_node_test.cpp LIBS walknet::sim_kinematic_node walknet::scripted_legs walknet::lcm_bus)
+# Starts the real programs over udpm://239.255.76.67:7791 (prefix SIMDET_).
+walknet_add_test(lockstep_determinism_test.cpp LIBS walknet::lcm_bus)
+add_dependencies(lockstep_determinism_test sim_kinematic scripted_legs)
