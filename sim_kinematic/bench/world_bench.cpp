@@ -1,4 +1,4 @@
-// Google Benchmarks of the kinematic world: one world step (us per step), and a lockstep
+// Google Benchmarks of the kinematic world: one world step (Time column = per step), and a lockstep
 // run of the sim node with scripted legs on one in-process memq bus (simulated seconds
 // per wall second). Numbers: docs/performance.md, "Simulator".
 #include <benchmark/benchmark.h>
@@ -33,8 +33,6 @@ void BM_WorldStep(benchmark::State& state) {
     ++k;
     benchmark::DoNotOptimize(world.body());
   }
-  state.counters["us_per_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_WorldStep);
 
@@ -57,9 +55,10 @@ void BM_LockstepRunScriptedLegs(benchmark::State& state) {
     simulated += world.time();
     benchmark::DoNotOptimize(world.body());
   }
+  // Rates divide by the wall time of the run (UseRealTime), i.e. simulated s per wall s.
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_LockstepRunScriptedLegs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LockstepRunScriptedLegs)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace walknet
