@@ -29,3 +29,7 @@ target_compile_definitions(walknet_analyse PRIVATE
 target_link_libraries(walknet_analyse PRIVATE
   walknet::analysis_log_reader walknet::analysis_core walknet::kinematics walknet::config_file
   walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
+
+# walknet_record: a logger with a deep queue, for complete logs of lockstep runs.
+add_executable(walknet_record app/record_main.cpp)
+target_link_libraries(walknet_record PRIVATE walknet::message_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)
