@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/motor_emulator.hpp"
@@ -31,7 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--fault", fault_name, "how it fails: none, silent (no replies), error (error code 7), overtemp (120 C)")
       ->check(CLI::IsMember({"none", "silent", "error", "overtemp"}))
       ->capture_default_str();
-  app.add_option("--fault-after", fault_after, "seconds after start when the fault begins [s]")->capture_default_str();
+  app.add_option("--fault-after", fault_after,
+                 "seconds after the motors first enter motor mode when the fault begins [s]")
+      ->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off");
   CLI11_PARSE(app, argc, argv);
   setUpLogging("motor_emulator", log_level);
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
     SteadyClock clock;
     const TimePoint start = clock.now();
     TimePoint last = start, next_status = start + std::chrono::seconds(1);
+    std::optional<TimePoint> first_motor_mode;  // the fault timer runs from the first activation
     bool fault_injected = false;
     int in_motor_mode = 0;
     std::uint64_t rx = 0, tx = 0;
@@ -81,7 +85,7 @@ int main(int argc, char** argv) {
     while (!stopRequested()) {
       ::poll(fds.data(), fds.size(), 1);
       const TimePoint now = clock.now();
-      if (faulty && !fault_injected && seconds(now - start) >= fault_after) {
+      if (faulty && !fault_injected && first_motor_mode && seconds(now - *first_motor_mode) >= fault_after) {
         faulty->injectFault(fail_id, fault);
         fault_injected = true;
         spdlog::warn("fault injected: {} id {} now {}", fail_bus, fail_id, toString(fault));
@@ -100,6 +104,7 @@ int main(int argc, char** argv) {
         // Printed for hardware-in-the-loop tests: when motors enter or leave motor mode.
         spdlog::info("motors in motor mode: {} -> {}", in_motor_mode, mode_count);
         in_motor_mode = mode_count;
+        if (!first_motor_mode && mode_count > 0) first_motor_mode = now;
       }
       if (now >= next_status) {
         spdlog::info("{} motors, {} in motor mode, rx {} tx {}", total, in_motor_mode, rx, tx);

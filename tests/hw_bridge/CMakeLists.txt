@@ -2,3 +2,19 @@
 # buses and a fake clock, the converters, and (in user-mode Linux with vcan) the programs.
 walknet_add_test(mit_motor_codec_test.cpp LIBS walknet::motor_codec)
 walknet_add_test(hardware_bridge_test.cpp LIBS walknet::hw_bridge_core walknet::kinematics)
+walknet_add_test(joint_map_test.cpp LIBS walknet::hw_bridge_core walknet::config_file)
+walknet_add_test(bridge_messages_test.cpp LIBS walknet::hw_bridge_messages)
+walknet_add_test(fake_can_bus_test.cpp LIBS walknet::can)
+
+# The scripted agents and checks of the hardware-in-the-loop test.
+add_executable(hil_driver hil_driver.cpp)
+target_link_libraries(hil_driver PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::config_file CLI11::CLI11
+  walknet::warnings)
+target_compile_definitions(hil_driver PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(hil_driver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+
+# Boots user-mode Linux with vcan and runs motor_emulator + hw_bridge + hil_driver in it.
+add_test(NAME HwBridge.UmlHardwareInTheLoop
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uml_hil_test.sh $<TARGET_FILE_DIR:hw_bridge> $<TARGET_FILE_DIR:hil_driver>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_hil)
+set_tests_properties(HwBridge.UmlHardwareInTheLoop PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)

@@ -1,0 +1,53 @@
+#!/bin/sh
+# init of the user-mode Linux VM of uml_hil_test.sh (runs as PID 1, root = host fs, ro).
+export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin
+mount -t proc proc /proc
+mount -t sysfs sys /sys
+mount -t tmpfs tmpfs /tmp
+mount -t tmpfs tmpfs /run 2>/dev/null || true
+. "$WALKNET_HIL_ENV"
+finish() { echo "UML_HIL_DONE"; halt -f; }
+K=/usr/lib/uml/modules/$(uname -r)/kernel
+for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
+  busybox insmod "$K/$m" || { echo "hil: insmod $m failed"; finish; }
+done
+for i in 0 1 2; do ip link add dev can$i type vcan && ip link set up can$i; done
+ip link set up lo
+ip route add 224.0.0.0/4 dev lo
+URL="udpm://239.255.76.67:7781?ttl=0"
+P=HIL_
+cd /tmp
+# The bridge's clear messages for a missing and a down interface, on a real CAN stack.
+"$BIN/hw_bridge" --joint-map "$SRC/tests/hw_bridge/data/joint_map_missing_bus.yaml" --lcm-url "$URL" > missing.log 2>&1
+grep -q "CAN interface can7 does not exist" missing.log && echo "HIL_CHECK missing_interface_message PASS" || { echo "HIL_CHECK missing_interface_message FAIL"; cat missing.log; }
+ip link add dev can9 type vcan
+"$BIN/hw_bridge" --joint-map "$SRC/tests/hw_bridge/data/joint_map_down_bus.yaml" --lcm-url "$URL" > down.log 2>&1
+grep -q "CAN interface can9 is down" down.log && echo "HIL_CHECK down_interface_message PASS" || { echo "HIL_CHECK down_interface_message FAIL"; cat down.log; }
+
+candump -L any > candump.log 2>&1 &
+DUMP=$!
+"$BIN/motor_emulator" --joint-map "$SRC/tests/hw_bridge/data/joint_map_hil.yaml" --fail-bus can1 --fail-id 4 --fault error --fault-after 3.0 > emulator.log 2>&1 &
+EMU=$!
+"$BIN/hw_bridge" --joint-map "$SRC/tests/hw_bridge/data/joint_map_hil.yaml" --rate 50 --lcm-url "$URL" --prefix $P > bridge.log 2>&1 &
+BRIDGE=$!
+"$TESTBIN/hil_driver" --lcm-url "$URL" --prefix $P --legs L3 --duration 30 > agent_l3.log 2>&1 &
+AGENT=$!
+sleep 0.2
+"$TESTBIN/hil_driver" --lcm-url "$URL" --prefix $P --joint-map "$SRC/tests/hw_bridge/data/joint_map_hil.yaml" --legs L1,L2,R1,R2,R3 --checks --duration 5.5 > driver.log 2>&1 &
+DRIVER=$!
+# The scenario clock of the driver starts when the bridge is active and publishing.
+n=0; until grep -q HIL_ACTIVE driver.log || [ $n -ge 200 ]; do sleep 0.1; n=$((n+1)); done
+sleep 2.0
+kill $AGENT
+echo "hil: killed the L3 agent"
+wait $DRIVER
+cat driver.log
+kill $BRIDGE $EMU $DUMP 2>/dev/null
+sleep 0.3
+echo "hil: bridge log:"; tail -n 12 bridge.log
+echo "hil: emulator log:"; tail -n 6 emulator.log
+EXITS=$(grep -c "#FFFFFFFFFFFFFFFD" candump.log)
+FRAMES=$(wc -l < candump.log)
+echo "CANDUMP frames=$FRAMES exit_frames=$EXITS"
+[ "$FRAMES" -gt 500 ] && [ "$EXITS" -ge 18 ] && echo "CANDUMP_OK"
+finish
