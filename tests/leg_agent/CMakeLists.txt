@@ -1,1 +1,3 @@
-# Tests of leg_agent (added by its issue).
+walknet_add_test(leg_nets_test.cpp LIBS walknet::leg_agent_core)
+walknet_add_test(coordination_rules_test.cpp LIBS walknet::leg_agent_core)
+walknet_add_test(target_net_test.cpp LIBS walknet::leg_agent_core)

@@ -1,0 +1,76 @@
+// Coordination rules 1-3 (Cruse et al. 1998, Fig. 2): sign, sender, window, absence.
+#include <gtest/gtest.h>
+
+#include "walknet/leg_agent/coordination_rules.hpp"
+
+namespace walknet {
+namespace {
+
+CoordinationParameters params() {
+  return loadControllerParameters(std::string(WALKNET_SOURCE_DIR) + "/config/controller.yaml").coordination;
+}
+
+CoordinationSignal signal(LegId leg, LegState state, double seconds, double step_position) {
+  CoordinationSignal s;
+  s.leg = leg;
+  s.state = state;
+  s.seconds_in_state = seconds;
+  s.step_position = step_position;
+  return s;
+}
+
+TEST(CoordinationRules, AbsentNeighboursExertNoInfluence) {
+  CoordinationRules rules(LegId::L2, params(), 0.16);
+  EXPECT_DOUBLE_EQ(rules.pepShift(Neighbours{}).total(), 0.0);
+}
+
+TEST(CoordinationRules, Rule1CaudalSwingDelaysTheRostralLeg) {
+  CoordinationRules rules(LegId::L2, params(), 0.16);
+  Neighbours n;
+  n.caudal = signal(LegId::L3, LegState::Swing, 0.1, 0.5);
+  EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_ipsilateral, 1e-12);
+  n.caudal = signal(LegId::L3, LegState::Stance, 0.05, 1.0);  // just touched down: weak
+  EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_ipsilateral * params().rule1_after_touch_down, 1e-12);
+  n.caudal = signal(LegId::L3, LegState::Stance, 1.0, 0.5);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
+}
+
+TEST(CoordinationRules, Rule1ActsBetweenFrontLegsButNotMiddleLegs) {
+  Neighbours n;
+  n.contralateral = signal(LegId::R1, LegState::Swing, 0.1, 0.5);
+  EXPECT_LT(CoordinationRules(LegId::L1, params(), 0.16).pepShift(n).rule1, 0.0);
+  n.contralateral = signal(LegId::R2, LegState::Swing, 0.1, 0.5);
+  EXPECT_DOUBLE_EQ(CoordinationRules(LegId::L2, params(), 0.16).pepShift(n).rule1, 0.0);
+}
+
+TEST(CoordinationRules, Rule2AdvancesShortlyAfterTheCaudalTouchDown) {
+  CoordinationRules rules(LegId::R1, params(), 0.16);
+  Neighbours n;
+  const double inside = 0.5 * (params().rule2_start + params().rule2_end);
+  n.caudal = signal(LegId::R2, LegState::Stance, inside, 0.9);
+  EXPECT_NEAR(rules.pepShift(n).rule2, params().rule2_ipsilateral, 1e-12);
+  n.caudal = signal(LegId::R2, LegState::Stance, params().rule2_end + 0.1, 0.8);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule2, 0.0);
+}
+
+TEST(CoordinationRules, Rule3ComesFromTheRostralLegInItsWindow) {
+  CoordinationRules rules(LegId::L3, params(), 0.16);
+  Neighbours n;
+  const double inside = 0.5 * (params().rule3_window_start + params().rule3_window_end);
+  n.rostral = signal(LegId::L2, LegState::Stance, 0.5, inside);
+  EXPECT_NEAR(rules.pepShift(n).rule3, params().rule3_ipsilateral[kHind], 1e-12);
+  n.rostral = signal(LegId::L2, LegState::Stance, 0.5, params().rule3_window_start + 0.2);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
+  n.rostral = signal(LegId::L2, LegState::Swing, 0.1, inside);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
+}
+
+TEST(CoordinationRules, WeightsScaleWithTheStepLength) {
+  Neighbours n;
+  n.caudal = signal(LegId::L3, LegState::Swing, 0.1, 0.5);
+  const double base = CoordinationRules(LegId::L2, params(), 0.16).pepShift(n).rule1;
+  EXPECT_NEAR(CoordinationRules(LegId::L2, params(), 0.32).pepShift(n).rule1, 2 * base, 1e-12);
+}
+
+}  // namespace
+}  // namespace walknet

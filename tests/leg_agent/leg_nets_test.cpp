@@ -1,0 +1,106 @@
+// SelectorNet, SwingNet and StanceNet on their own, with the shipped parameters.
+#include <gtest/gtest.h>
+
+#include "walknet/leg_agent/leg_controller.hpp"
+#include "walknet/leg_agent/selector_net.hpp"
+#include "walknet/leg_agent/stance_net.hpp"
+#include "walknet/leg_agent/swing_net.hpp"
+
+namespace walknet {
+namespace {
+
+const ControllerParameters& params() {
+  static const ControllerParameters p = loadControllerParameters(std::string(WALKNET_SOURCE_DIR) + "/config/controller.yaml");
+  return p;
+}
+
+TEST(SelectorNet, SwingsAtThePepHoldsThroughTheStarterAndStancesAtGroundContact) {
+  SelectorNet s(0.2);
+  s.reset(true);
+  s.update(false, true, 0.01);
+  EXPECT_FALSE(s.swinging());
+  s.update(true, true, 0.01);  // foot reached the PEP, still on the ground
+  EXPECT_TRUE(s.swinging());
+  for (int i = 0; i < 15; ++i) s.update(false, true, 0.01);  // within the swing starter
+  EXPECT_TRUE(s.swinging()) << "ground contact during the swing starter must not end the swing";
+  for (int i = 0; i < 20; ++i) s.update(false, false, 0.01);  // in the air: held by self-excitation
+  EXPECT_TRUE(s.swinging());
+  s.update(false, true, 0.01);  // touch-down
+  EXPECT_FALSE(s.swinging());
+  EXPECT_DOUBLE_EQ(s.ps(), 1.0);
+  for (int i = 0; i < 50; ++i) s.update(false, true, 0.01);
+  EXPECT_FALSE(s.swinging()) << "stance is held until the next PEP";
+}
+
+TEST(SwingNet, MovesTowardsTheTargetLiftingFirst) {
+  SwingNet net(params().swing);
+  const JointAngles pep(-0.3, 0.3, -0.5), aep(0.3, 0.3, -0.5);
+  const JointAngles early = net.velocity(pep, aep, {}, 0.0);
+  EXPECT_NEAR(early[0], 0.0, 1e-12) << "no protraction before the foot is lifted";
+  EXPECT_GT(early[1], 0.0) << "beta lifts at the start";
+  const JointAngles later = net.velocity(pep, aep, {}, 0.2);
+  EXPECT_GT(later[0], 0.0);
+  for (int j = 0; j < 3; ++j) EXPECT_LE(std::abs(later[j]), params().swing.max_joint_speed);
+  // The avoidance reflex: r1 retracts and lifts relative to the free swing.
+  const JointAngles blocked = net.velocity(pep, aep, {1, 0, 0, 0}, 0.2);
+  EXPECT_LT(blocked[0], later[0]);
+  EXPECT_GT(blocked[1], later[1]);
+}
+
+TEST(SwingNet, DisturbedSwingsReturnToTheTarget) {
+  // The vector-field attractor of Fig. 5: integrate from several disturbed starts.
+  SwingNet net(params().swing);
+  const JointAngles target(0.3, 0.35, -0.45);
+  for (const JointAngles& start : {JointAngles(-0.3, 0.3, -0.5), JointAngles(0.0, 0.8, -0.2), JointAngles(0.1, 0.0, -0.9)}) {
+    JointAngles q = start;
+    for (int i = 0; i < 300; ++i) q += 0.01 * net.velocity(q, target, {}, 0.01 * i);
+    EXPECT_NEAR(q[0], target[0], 0.01);
+    EXPECT_NEAR(q[1], target[1] + params().swing.beta_target_offset, 0.02) << "ends below the target: seeks the ground";
+  }
+}
+
+TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {
+  StanceNet net(LegId::L2, params().stance, 0.2);
+  const SupervisorReference walk{true, 0.2, 0.0};
+  LegSensors s;
+  s.velocity = JointAngles(0.4, 0.0, 0.0);  // the body was pulled back: the leg protracted passively
+  const JointAngles w = net.velocity(s, 0.2, BodyMotion{-0.05, 0}, walk, false);
+  EXPECT_LE(w[0], -params().stance.walking_on_velocity);
+  s.velocity = JointAngles(-0.5, 0, 0);  // normal retraction is fed back
+  EXPECT_LT(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false)[0], -0.5) << "slower than v_ref: amplified";
+  EXPECT_GT(net.velocity(s, 0.2, BodyMotion{0.4, 0}, walk, false)[0], -0.5) << "faster than v_ref: damped";
+  // Standing: alpha holds.
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{}, SupervisorReference{}, false)[0], 0.0);
+}
+
+TEST(StanceNet, HeightIsNegativeFeedbackOnBeta) {
+  StanceNet net(LegId::R1, params().stance, 0.2);
+  LegSensors s;
+  EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false)[1], 0.0) << "too low: push the foot down";
+  EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false)[1], 0.0) << "too high: lift the foot";
+}
+
+TEST(StanceNet, YawErrorActsOnFrontAndHindLegsWithOppositeSigns) {
+  const SupervisorReference turn_left{true, 0.0, 0.2};
+  LegSensors s;
+  auto alpha = [&](LegId leg) {
+    return StanceNet(leg, params().stance, 0.2).velocity(s, 0.2, BodyMotion{0, 0}, turn_left, false)[0];
+  };
+  EXPECT_GT(alpha(LegId::L1), alpha(LegId::R1)) << "left legs retract less, right legs more";
+  EXPECT_GT(alpha(LegId::L3), alpha(LegId::R3));
+  EXPECT_DOUBLE_EQ(alpha(LegId::L2), alpha(LegId::R2)) << "middle legs do not steer";
+}
+
+TEST(LegController, NonFiniteSensorsNeverGiveNonFiniteCommands) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  LegController c(robot.leg(LegId::L1), params(), std::nullopt);
+  LegInputs in;
+  in.sensors.angles = JointAngles(0.1, 0.3, -0.5);
+  in.sensors.velocity = JointAngles(std::nan(""), 0, 0);
+  in.sensors.ground_contact = true;
+  in.supervisor = SupervisorReference{true, 0.2, 0};
+  EXPECT_TRUE(c.step(in).velocity.allFinite());
+}
+
+}  // namespace
+}  // namespace walknet
