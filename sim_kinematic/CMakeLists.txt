@@ -25,9 +25,18 @@ target_link_libraries(walknet_sim_kinematic_node
   PRIVATE walknet::sim_kinematic_messages spdlog::spdlog walknet::warnings)
 add_library(walknet::sim_kinematic_node ALIAS walknet_sim_kinematic_node)
 
+#   walknet::sim_kinematic_can  CAN mode: the world as the robot's motors for hw_bridge
+#   (WorldMotors, pure; CanMotorsNode on an injected MessageBus and Clock).
+add_library(walknet_sim_kinematic_can src/can_motors.cpp src/can_motors_node.cpp)
+target_link_libraries(walknet_sim_kinematic_can
+  PUBLIC walknet::sim_kinematic_core walknet::hw_bridge_core walknet::message_bus
+  PRIVATE walknet::sim_kinematic_messages walknet::warnings)
+add_library(walknet::sim_kinematic_can ALIAS walknet_sim_kinematic_can)
+
 add_executable(sim_kinematic src/main.cpp)
-target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::lcm_bus CLI11::CLI11 spdlog::spdlog
-                                            walknet::warnings)
+target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::sim_kinematic_can walknet::lcm_bus
+                                            CLI11::CLI11 spdlog::spdlog walknet::warnings)
+target_compile_definitions(sim_kinematic PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 #   walknet::scripted_legs  an open-loop tripod gait on the bus, for tests and benchmarks.
 add_library(walknet_scripted_legs tools/scripted_legs.cpp)

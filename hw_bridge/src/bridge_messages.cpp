@@ -7,12 +7,12 @@ namespace {
 double finiteOr0(double x) { return std::isfinite(x) ? x : 0.0; }
 }  // namespace
 
-std::optional<LegCommandInput> legCommandFrom(const leg_command_t& msg, LegId leg, std::string& why) {
+std::optional<LegVelocityCommand> legCommandFrom(const leg_command_t& msg, LegId leg, std::string& why) {
   if (msg.leg != index(leg)) {
     why = "leg field " + std::to_string(msg.leg) + " on the channel of leg " + std::string(name(leg));
     return std::nullopt;
   }
-  LegCommandInput in;
+  LegVelocityCommand in;
   for (int j = 0; j < 3; ++j) {
     if (!std::isfinite(msg.velocity[j])) {
       why = std::string("non-finite ") + jointName(j) + " velocity";

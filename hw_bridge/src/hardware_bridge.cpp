@@ -151,7 +151,7 @@ void HardwareBridge::emergencyStop(bool engaged, const std::string& reason, Time
   estop_ = true;
 }
 
-bool HardwareBridge::setLegCommand(LegId leg, const LegCommandInput& command, TimePoint now) {
+bool HardwareBridge::setLegCommand(LegId leg, const LegVelocityCommand& command, TimePoint now) {
   if (!allFinite(command.velocity)) {
     ++counters_.rejected_commands;
     return false;

@@ -40,6 +40,7 @@ std::vector<ChannelInfo> Channels::table() const {
   std::vector<ChannelInfo> rows;
   rows.push_back(row(supervisorCommand()));
   rows.push_back(row(bodyState()));
+  rows.push_back(row(simGroundTruth()));
   for (LegId leg : kAllLegs) rows.push_back(row(legSensor(leg)));
   for (LegId leg : kAllLegs) rows.push_back(row(legCommand(leg)));
   for (LegId leg : kAllLegs) rows.push_back(row(legCoordination(leg)));

@@ -1,14 +1,54 @@
 // sim_kinematic: the kinematic world as a process (docs/simulator.md).
+#include <poll.h>
+
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/hw_bridge/socket_can_bus.hpp"
+#include "walknet/sim_kinematic/can_motors_node.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
+
+namespace {
+
+// --io can: the world answers the motors' CAN frames of the joint map (docs/simulator.md,
+// "CAN mode"); hw_bridge publishes BODY_STATE and the leg sensors.
+void runCanMotors(walknet::KinematicWorld& world, const std::string& joint_map_file, double rate_hz, double duration,
+                  walknet::MessageBus& bus, const walknet::Channels& channels) {
+  using namespace walknet;
+  const JointMap map = loadJointMap(joint_map_file);
+  std::vector<std::unique_ptr<SocketCanBus>> sockets;
+  std::map<std::string, CanBus*> buses;
+  std::vector<pollfd> fds;
+  for (const auto& name : map.buses()) {
+    sockets.push_back(std::make_unique<SocketCanBus>(name));
+    buses[name] = sockets.back().get();
+    fds.push_back({sockets.back()->fd(), POLLIN, 0});
+  }
+  const MitMotorCodec codec(map.host_id);
+  WorldMotors motors(world, map, codec, buses);
+  SteadyClock clock;
+  CanMotorsNodeOptions options;
+  options.rate_hz = rate_hz;
+  options.duration = duration;
+  spdlog::info("CAN mode: {} motors on {} buses ({}), {} Hz; true body state on {}", kJointCount, buses.size(),
+               joint_map_file, rate_hz, channels.simGroundTruth().channel);
+  CanMotorsNode node(bus, clock, world, motors, channels, options);
+  node.run([] { return stopRequested(); },
+           [&](Duration timeout) {
+             const auto ms = std::chrono::ceil<std::chrono::milliseconds>(timeout).count();
+             ::poll(fds.data(), fds.size(), static_cast<int>(ms));
+           });
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace walknet;
@@ -16,7 +56,8 @@ int main(int argc, char** argv) {
                "consumes LEG_COMMAND_<leg>. Without --scenario: flat ground, standing start."};
   BusOptions bus_options;
   addBusOptions(app, bus_options);
-  std::string scenario_file, robot_file, mode = "realtime";
+  std::string scenario_file, robot_file, mode = "realtime", io = "lcm";
+  std::string joint_map_file = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
   SimNodeOptions options;
   app.add_option("--scenario", scenario_file, "scenario YAML (config/scenarios/*.yaml); default: flat ground")
       ->check(CLI::ExistingFile);
@@ -40,6 +81,14 @@ int main(int argc, char** argv) {
                  "lockstep: a leg silent this long [s] is treated as absent (joints still) so the world does not hang")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--io", io,
+                 "lcm: talk to the leg agents over LCM; can: be the robot's motors on the CAN buses of --joint-map for "
+                 "hw_bridge (realtime only; the true body state goes to SIM_GROUND_TRUTH)")
+      ->check(CLI::IsMember({"lcm", "can"}))
+      ->capture_default_str();
+  app.add_option("--joint-map", joint_map_file, "--io can: the joint map whose motors the world plays")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   setUpLogging("sim_kinematic", bus_options.log_level);
   options.mode = mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
@@ -54,6 +103,13 @@ int main(int argc, char** argv) {
     installStopHandlers();
     spdlog::info("scenario '{}' ({}), robot {}, {} mode, dt {} s, duration {}", config.name, config.description,
                  robot_file, mode, config.dt, options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
+    if (io == "can") {
+      if (options.mode != SimMode::Realtime)
+        throw std::invalid_argument("--io can runs in real time only: motors on CAN do not wait for a lockstep tick");
+      runCanMotors(world, joint_map_file, options.rate_hz > 0 ? options.rate_hz : 1.0 / config.dt, options.duration,
+                   bus, channels);
+      return 0;
+    }
     SimNode node(bus, clock, world, channels, options);
     node.run([] { return stopRequested(); });
   } catch (const std::exception& e) {

@@ -18,3 +18,6 @@ add_test(NAME HwBridge.UmlHardwareInTheLoop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uml_hil_test.sh $<TARGET_FILE_DIR:hw_bridge> $<TARGET_FILE_DIR:hil_driver>
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_hil)
 set_tests_properties(HwBridge.UmlHardwareInTheLoop PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# sim_kinematic's CAN mode (the world as the robot's motors) and the bridge through it.
+walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::lcm_bus)

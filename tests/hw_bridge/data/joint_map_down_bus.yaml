@@ -30,7 +30,7 @@ bridge:
   hold_kd: 1.0             # damping while holding [N m s/rad]
   reply_timeout_s: 0.05    # a motor silent this long in motor mode is a fault
   max_temperature_c: 80    # AK series winding limit is ~100 deg C; leave a margin
-  contact_load_n: 20       # foot load above which the foot counts as on the ground [N]
+  contact_load_n: 10       # ground contact above this foot load [N]; half of 12 kg g / 6 feet
   max_tracking_error: 0.3  # the integrated target stays within this of the measured angle
   fault_policy: leg        # leg: a motor fault makes its leg safe; robot: every leg
 

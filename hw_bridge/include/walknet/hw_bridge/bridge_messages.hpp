@@ -15,7 +15,7 @@
 namespace walknet {
 
 // A leg command for `leg`, or std::nullopt with `why` set (wrong leg, non-finite velocity).
-std::optional<LegCommandInput> legCommandFrom(const leg_command_t& msg, LegId leg, std::string& why);
+std::optional<LegVelocityCommand> legCommandFrom(const leg_command_t& msg, LegId leg, std::string& why);
 // The transition a lifecycle message asks for, or std::nullopt with `why` set.
 std::optional<LifecycleTransition> transitionFrom(const lifecycle_command_t& msg, std::string& why);
 

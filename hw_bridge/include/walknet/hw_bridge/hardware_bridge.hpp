@@ -61,7 +61,7 @@ struct BridgeFault {
   std::string reason;
 };
 
-struct LegCommandInput {
+struct LegVelocityCommand {
   std::array<double, 3> velocity{};  // joint velocities alpha, beta, gamma [rad/s]
   std::int64_t tick = -1;            // world tick it answers
 };
@@ -110,7 +110,7 @@ class HardwareBridge {
   // falls back to Inactive; re-activation needs a release and an explicit activate.
   void emergencyStop(bool engaged, const std::string& reason, TimePoint now);
   // The latest command of a leg's agent; a command with non-finite values is rejected.
-  bool setLegCommand(LegId leg, const LegCommandInput& command, TimePoint now);
+  bool setLegCommand(LegId leg, const LegVelocityCommand& command, TimePoint now);
   // One control cycle: read replies, check faults and staleness, send one frame per
   // commanded motor, estimate the sensors and the body.
   CycleOutput cycle(TimePoint now);
@@ -139,7 +139,7 @@ class HardwareBridge {
   };
   struct Leg {
     LegMode mode = LegMode::Off;
-    std::optional<LegCommandInput> command;
+    std::optional<LegVelocityCommand> command;
     TimePoint last_command{};
     bool target_valid = false;
   };

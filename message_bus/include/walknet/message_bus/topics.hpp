@@ -45,6 +45,9 @@ class Channels {
 
   Topic<supervisor_command_t> supervisorCommand() const { return {prefix_ + "SUPERVISOR_COMMAND"}; }
   Topic<body_state_t> bodyState() const { return {prefix_ + "BODY_STATE"}; }
+  // The simulator's true body state while it plays the robot's motors on CAN
+  // (sim_kinematic --io can): BODY_STATE is then the bridge's odometry estimate.
+  Topic<body_state_t> simGroundTruth() const { return {prefix_ + "SIM_GROUND_TRUTH"}; }
   Topic<leg_sensor_t> legSensor(LegId leg) const { return {prefix_ + "LEG_SENSOR_" + std::string(name(leg))}; }
   Topic<leg_command_t> legCommand(LegId leg) const { return {prefix_ + "LEG_COMMAND_" + std::string(name(leg))}; }
   Topic<leg_coordination_t> legCoordination(LegId leg) const {

@@ -1,0 +1,140 @@
+#include "walknet/sim_kinematic/can_motors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace walknet {
+namespace {
+
+// The world's motors report this winding temperature: a cool motor, far from any
+// max_temperature_c [deg C].
+constexpr double kMotorTemperature = 30.0;
+
+}  // namespace
+
+double jointVelocity(const JointImpedance& c, double angle, double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("jointVelocity: dt must be > 0");
+  const double error = c.position - angle;
+  if (c.kp <= 0.0) return c.kd > 0.0 ? c.velocity : 0.0;
+  if (c.kd <= 0.0) return error / dt;
+  const double rate = c.kp / c.kd;  // [1/s]
+  return (error + c.velocity / rate) * -std::expm1(-rate * dt) / dt;
+}
+
+WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& codec,
+                         std::map<std::string, CanBus*> buses)
+    : world_(world), map_(std::move(map)), codec_(codec), buses_(std::move(buses)) {
+  std::map<std::string, std::vector<CanFilter>> filters;
+  for (std::size_t i = 0; i < motors_.size(); ++i) {
+    Motor& m = motors_[i];
+    m.config = &map_.joints[i];
+    auto it = buses_.find(m.config->bus);
+    if (it == buses_.end() || it->second == nullptr)
+      throw std::invalid_argument("the joint map puts " + m.config->label() + " on CAN interface " + m.config->bus +
+                                  ", but no bus was opened for it");
+    m.bus = it->second;
+    filters[m.config->bus].push_back({static_cast<std::uint32_t>(m.config->motor_id), 0x7FF});
+  }
+  for (auto& [name, bus] : buses_) bus->setFilters(filters[name]);
+}
+
+std::size_t WorldMotors::serviceBuses() {
+  std::size_t read = 0;
+  for (auto& [name, bus] : buses_) {
+    rx_.clear();
+    read += bus->receive(rx_);
+    for (const CanFrame& f : rx_)
+      if (!f.error) handle(*bus, f);
+  }
+  return read;
+}
+
+void WorldMotors::handle(CanBus& bus, const CanFrame& frame) {
+  const auto id = codec_.commandMotorId(frame);
+  Motor* m = nullptr;
+  if (id)
+    for (Motor& candidate : motors_)
+      if (candidate.bus == &bus && candidate.config->motor_id == *id) m = &candidate;
+  if (!m) {
+    ++counters_.unknown_frames;
+    return;
+  }
+  ++counters_.frames_received;
+  const JointConfig& c = *m->config;
+  if (const auto special = codec_.decodeSpecial(frame)) {
+    ++counters_.special_frames;
+    switch (*special) {
+      case SpecialCommand::EnterMotorMode:
+        // As the firmware: motor mode starts with no torque until the first command.
+        m->motor_mode = true;
+        m->command = JointImpedance{};
+        break;
+      case SpecialCommand::ExitMotorMode: m->motor_mode = false; break;
+      case SpecialCommand::SetZero: break;  // the joint map's zero_offset is the world's zero
+    }
+  } else if (const auto command = codec_.decodeCommand(frame, c.model.ranges)) {
+    if (!m->motor_mode) {
+      ++counters_.ignored_commands;  // the firmware obeys commands only in motor mode
+    } else {
+      ++counters_.commands;
+      // Motor side -> joint side: the gains back through the gear (JointConfig::motorGain).
+      const double g2 = c.gear_ratio * c.gear_ratio;
+      m->command = JointImpedance{c.jointAngle(command->position), c.jointVelocity(command->velocity),
+                                  command->kp * g2, command->kd * g2};
+    }
+  } else {
+    ++counters_.unknown_frames;
+    return;
+  }
+  if (bus.send(reply(*m)))
+    ++counters_.replies_sent;
+  else
+    ++counters_.send_failures;
+}
+
+CanFrame WorldMotors::reply(const Motor& m) const {
+  const JointConfig& c = *m.config;
+  const LegOutput& leg = world_.leg(c.leg);
+  MotorReply r;
+  r.motor_id = c.motor_id;
+  r.position = c.motorPosition(leg.angles[c.joint]);
+  r.velocity = c.motorVelocity(leg.velocity[c.joint]);
+  r.torque = c.motorTorque(jointTorques(c.leg)[c.joint]) / c.model.reply_torque_scale;
+  r.temperature = kMotorTemperature;
+  r.error_code = 0;
+  return codec_.encodeReply(r, c.model.ranges, true);
+}
+
+Eigen::Vector3d WorldMotors::jointTorques(LegId id) const {
+  const LegOutput& leg = world_.leg(id);
+  if (!leg.ground_contact) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d force_body = world_.body().pose.rotation.transpose() * Eigen::Vector3d(0.0, 0.0, leg.load);
+  // Static balance, the relation hw_bridge inverts for its load estimate.
+  return -world_.kinematics(id).jacobian(leg.angles).transpose() * force_body;
+}
+
+LegCommands WorldMotors::jointVelocities(double dt) const {
+  LegCommands commands;
+  for (LegId leg : kAllLegs) {
+    LegCommandInput& in = commands[static_cast<std::size_t>(index(leg))];
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const Motor& m = motors_[slot(leg, j)];
+      if (!m.motor_mode) continue;  // a motor out of motor mode gives no torque: its joint stays
+      in.velocity[j] = jointVelocity(m.command, world_.leg(leg).angles[j], dt);
+      in.valid = true;
+    }
+  }
+  return commands;
+}
+
+void WorldMotors::step(double dt) {
+  world_.step(jointVelocities(dt), dt);
+  ++counters_.steps;
+}
+
+int WorldMotors::motorsInMotorMode() const {
+  return static_cast<int>(std::count_if(motors_.begin(), motors_.end(), [](const Motor& m) { return m.motor_mode; }));
+}
+
+}  // namespace walknet

@@ -1,0 +1,108 @@
+#include "walknet/sim_kinematic/can_motors_node.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "walknet/sim_kinematic/sim_messages.hpp"
+
+namespace walknet {
+namespace {
+constexpr const char* kProcessName = "sim_kinematic";
+// How long to wait for frames at most between looks at the clock.
+constexpr Duration kMaxWait = std::chrono::milliseconds(5);
+}  // namespace
+
+CanMotorsNode::CanMotorsNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, WorldMotors& motors,
+                             const Channels& channels, CanMotorsNodeOptions options)
+    : bus_(bus), clock_(clock), world_(world), motors_(motors), channels_(channels), options_(std::move(options)) {
+  start_x_ = world_.body().pose.translation.x();
+  start_y_ = world_.body().pose.translation.y();
+  started_ = last_status_ = clock_.now();
+}
+
+void CanMotorsNode::stepWorld(double dt) {
+  motors_.step(dt);
+  bus_.publish(channels_.simGroundTruth(), toBodyStateMessage(world_.body(), world_.tick(), options_.wall_utime()));
+}
+
+void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<void(Duration)>& wait) {
+  const Duration period = fromSeconds(1.0 / options_.rate_hz);
+  started_ = last_status_ = clock_.now();
+  TimePoint last_step = started_;
+  TimePoint next_step = started_ + period;
+  while (!stop()) {
+    motors_.serviceBuses();
+    const TimePoint now = clock_.now();
+    if (options_.duration > 0 && now - started_ >= fromSeconds(options_.duration)) break;
+    if (now >= next_step) {
+      stepWorld(std::min(seconds(now - last_step), kMaxStepPeriods * seconds(period)));
+      last_step = now;
+      next_step += period;
+      if (now >= next_step) {  // a whole period late: do not run a burst of steps to catch up
+        ++overruns_;
+        next_step = now + period;
+      }
+      maybeReportStatus();
+      continue;
+    }
+    wait(std::min(next_step - now, kMaxWait));
+  }
+  maybeReportStatus(true);
+  if (options_.print_status) std::fprintf(stderr, "%s\n", summaryLine().c_str());
+}
+
+std::string CanMotorsNode::statusLine() const {
+  const BodyOutput& b = world_.body();
+  const WorldMotorsCounters& c = motors_.counters();
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "t=%.2f s  body x=%.3f y=%.3f m yaw=%.1f deg  stance=%d  %.0f steps/s  motors in motor mode %d/%d  "
+                "rx %llu tx %llu%s",
+                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * 57.29577951308232,
+                b.legs_in_stance, step_rate_, motors_.motorsInMotorMode(), kJointCount,
+                static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.replies_sent),
+                b.fallen ? "  FALLEN" : "");
+  return line;
+}
+
+std::string CanMotorsNode::summaryLine() const {
+  const BodyOutput& b = world_.body();
+  const WorldMotorsCounters& c = motors_.counters();
+  const double wall = seconds(clock_.now() - started_);
+  std::ostringstream s;
+  s.precision(4);
+  s << "sim_kinematic (CAN) done: " << c.steps << " steps, " << world_.time() << " s simulated in " << wall
+    << " s; body at x=" << b.pose.translation.x() << " y=" << b.pose.translation.y() << " m, moved "
+    << std::hypot(b.pose.translation.x() - start_x_, b.pose.translation.y() - start_y_) << " m; falls "
+    << world_.counters().falls << ", touch-downs " << world_.counters().touch_downs << "; frames " << c.frames_received
+    << " (commands " << c.commands << ", ignored " << c.ignored_commands << ", special " << c.special_frames
+    << "), replies " << c.replies_sent << " (" << c.send_failures << " failed), unknown " << c.unknown_frames
+    << ", late steps " << overruns_;
+  return s.str();
+}
+
+void CanMotorsNode::maybeReportStatus(bool force) {
+  const TimePoint now = clock_.now();
+  const double elapsed = seconds(now - last_status_);
+  if (!force && elapsed < options_.status_period) return;
+  const std::uint64_t steps = motors_.counters().steps;
+  if (elapsed > 0) step_rate_ = static_cast<double>(steps - steps_at_last_status_) / elapsed;
+  steps_at_last_status_ = steps;
+  last_status_ = now;
+  process_status_t status{};
+  status.utime = options_.wall_utime();
+  status.source = kProcessName;
+  status.state = world_.body().fallen ? 3 : 2;
+  status.tick = world_.tick();
+  status.rate_hz = step_rate_;
+  status.messages_received = static_cast<int64_t>(motors_.counters().frames_received);
+  status.messages_dropped = static_cast<int64_t>(motors_.counters().unknown_frames);
+  status.controller_state = -1;
+  status.detail = statusLine();
+  bus_.publish(channels_.status(kProcessName), status);
+  if (options_.print_status && !force) std::fprintf(stderr, "%s\n", status.detail.c_str());
+}
+
+}  // namespace walknet

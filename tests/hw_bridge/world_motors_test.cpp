@@ -1,0 +1,261 @@
+// sim_kinematic's CAN mode: the kinematic world as the robot's motors. The PD-to-velocity
+// law, the motor side of the protocol (replies, motor mode, direction), the synthesised
+// stance torques, and the whole chain in one process: HardwareBridge -> fake CAN ->
+// WorldMotors -> KinematicWorld -> fake CAN -> HardwareBridge, on a fake clock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/hw_bridge/hardware_bridge.hpp"
+#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/sim_kinematic/can_motors.hpp"
+#include "walknet/sim_kinematic/can_motors_node.hpp"
+
+namespace walknet {
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kDt = 0.02;  // the 50 Hz of the hardware-in-the-loop test
+
+JointMap shippedMap() { return loadJointMap(std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml"); }
+RobotGeometry robot() { return loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml"); }
+
+TEST(JointVelocity, PdWithoutInertiaIntegratesExactly) {
+  // q' = v* + (kp/kd)(p* - q) from q = 0: q(dt) = (p* + v* kd/kp)(1 - exp(-dt kp/kd)).
+  const JointImpedance c{0.1, 0.5, 40.0, 1.0};
+  const double dq = (0.1 + 0.5 / 40.0) * (1.0 - std::exp(-40.0 * kDt));
+  EXPECT_NEAR(jointVelocity(c, 0.0, kDt), dq / kDt, 1e-12);
+  // Stable at any step: a long step lands on p* + v* kd/kp, never beyond.
+  EXPECT_NEAR(jointVelocity(c, 0.0, 10.0) * 10.0, 0.1 + 0.5 / 40.0, 1e-9);
+  // At the target with no velocity: still.
+  EXPECT_DOUBLE_EQ(jointVelocity({0.3, 0.0, 40.0, 1.0}, 0.3, kDt), 0.0);
+}
+
+TEST(JointVelocity, HoldLimpAndStiff) {
+  EXPECT_DOUBLE_EQ(jointVelocity({0.7, 0.0, 0.0, 1.0}, 0.2, kDt), 0.0);   // the bridge's hold: damping only
+  EXPECT_DOUBLE_EQ(jointVelocity({0.7, 0.4, 0.0, 1.0}, 0.2, kDt), 0.4);   // damping tracks v*
+  EXPECT_DOUBLE_EQ(jointVelocity({0.7, 0.4, 0.0, 0.0}, 0.2, kDt), 0.0);   // no gains: no torque
+  EXPECT_NEAR(jointVelocity({0.7, 0.0, 40.0, 0.0}, 0.2, kDt), 0.5 / kDt, 1e-12);  // stiffness only: there in one step
+  EXPECT_THROW(jointVelocity({}, 0.0, 0.0), std::invalid_argument);
+}
+
+// The world's motors on three fake buses, with a host endpoint per bus to talk to them.
+class WorldMotorsTest : public ::testing::Test {
+ protected:
+  WorldMotorsTest() : world_(robot(), WorldConfig{}), map_(shippedMap()) {
+    std::map<std::string, CanBus*> motor_side, host_side;
+    for (const auto& name : map_.buses()) {
+      networks_[name] = std::make_unique<FakeCanNetwork>(name);
+      motor_side[name] = &networks_[name]->endpoint();
+      host_side[name] = &networks_[name]->endpoint();
+    }
+    host_ = host_side;
+    motors_ = std::make_unique<WorldMotors>(world_, map_, codec_, motor_side);
+  }
+
+  std::vector<CanFrame> exchange(const JointConfig& c, const CanFrame& frame) {
+    host_.at(c.bus)->send(frame);
+    motors_->serviceBuses();
+    std::vector<CanFrame> replies;
+    host_.at(c.bus)->receive(replies);
+    return replies;
+  }
+  MotorReply decode(const JointConfig& c, const CanFrame& frame) {
+    const auto r = codec_.decodeReply(frame, c.model.ranges);
+    EXPECT_TRUE(r.has_value());
+    return r.value_or(MotorReply{});
+  }
+  CanFrame command(const JointConfig& c, double joint_target, double joint_velocity) {
+    const MotorCommand m{c.motorPosition(joint_target), c.motorVelocity(joint_velocity), c.motorGain(c.kp),
+                         c.motorGain(c.kd), 0.0};
+    return codec_.encodeCommand(c.motor_id, m, c.model.ranges).value();
+  }
+
+  KinematicWorld world_;
+  JointMap map_;
+  MitMotorCodec codec_;
+  std::map<std::string, std::unique_ptr<FakeCanNetwork>> networks_;
+  std::map<std::string, CanBus*> host_;
+  std::unique_ptr<WorldMotors> motors_;
+};
+
+TEST_F(WorldMotorsTest, EveryFrameGetsOneReplyWithTheWorldsAngleInMotorCoordinates) {
+  for (const JointConfig& c : map_.joints) {
+    const auto replies = exchange(c, codec_.encodeSpecial(c.motor_id, SpecialCommand::EnterMotorMode));
+    ASSERT_EQ(replies.size(), 1u) << c.label();
+    const MotorReply r = decode(c, replies[0]);
+    EXPECT_EQ(r.motor_id, c.motor_id);
+    // 16 bits over 25 rad: 0.4 mrad resolution.
+    EXPECT_NEAR(c.jointAngle(r.position), world_.leg(c.leg).angles[c.joint], 5e-4) << c.label();
+    EXPECT_EQ(r.error_code.value_or(-1), 0);
+  }
+  EXPECT_EQ(motors_->motorsInMotorMode(), kJointCount);
+  // R2.gamma turns the other way round: its motor position is the negated joint angle.
+  const JointConfig& r2g = map_.joint(LegId::R2, 2);
+  ASSERT_EQ(r2g.direction, -1.0);
+  const MotorReply r = decode(r2g, exchange(r2g, codec_.encodeSpecial(r2g.motor_id, SpecialCommand::EnterMotorMode))[0]);
+  EXPECT_NEAR(r.position, -world_.leg(LegId::R2).angles[2], 5e-4);
+  // A frame for an id no motor of that bus has is not answered.
+  EXPECT_TRUE(exchange(r2g, codec_.encodeSpecial(0x55, SpecialCommand::EnterMotorMode)).empty());
+  EXPECT_EQ(motors_->counters().unknown_frames, 0u);  // filtered out on the bus, never seen
+}
+
+TEST_F(WorldMotorsTest, CommandsMoveTheJointOnlyInMotorMode) {
+  // L1 beta lifts the front-left foot: a swing movement, so the world moves it as commanded.
+  const JointConfig& c = map_.joint(LegId::L1, 1);
+  const double start = world_.leg(LegId::L1).angles[1];
+  exchange(c, command(c, start + 0.2, 0.0));  // not in motor mode: ignored
+  motors_->step(kDt);
+  EXPECT_DOUBLE_EQ(world_.leg(LegId::L1).angles[1], start);
+  EXPECT_EQ(motors_->counters().ignored_commands, 1u);
+
+  exchange(c, codec_.encodeSpecial(c.motor_id, SpecialCommand::EnterMotorMode));
+  motors_->step(kDt);  // motor mode without a command: no torque, the joint stays
+  EXPECT_DOUBLE_EQ(world_.leg(LegId::L1).angles[1], start);
+  exchange(c, command(c, start + 0.2, 0.0));
+  for (int i = 0; i < 25; ++i) motors_->step(kDt);
+  // kp/kd = 60 per s: after 0.5 s the error is 0.2 exp(-30), i.e. gone (16-bit scaling aside).
+  EXPECT_NEAR(world_.leg(LegId::L1).angles[1], start + 0.2, 1e-3);
+  EXPECT_FALSE(world_.leg(LegId::L1).ground_contact);
+
+  exchange(c, codec_.encodeSpecial(c.motor_id, SpecialCommand::ExitMotorMode));
+  exchange(c, command(c, start, 0.0));  // ignored again
+  const double held = world_.leg(LegId::L1).angles[1];
+  for (int i = 0; i < 5; ++i) motors_->step(kDt);
+  EXPECT_DOUBLE_EQ(world_.leg(LegId::L1).angles[1], held);
+  EXPECT_FALSE(motors_->inMotorMode(LegId::L1, 1));
+}
+
+TEST_F(WorldMotorsTest, StanceTorquesCarryTheBodyWeight) {
+  // Standing on six feet: f = J^-T(-tau) recovers the vertical mass g / 6 on every foot.
+  for (LegId leg : kAllLegs) {
+    ASSERT_TRUE(world_.leg(leg).ground_contact);
+    const Eigen::Matrix3d jac = world_.kinematics(leg).jacobian(world_.leg(leg).angles);
+    const Eigen::Vector3d f = -jac.transpose().inverse() * motors_->jointTorques(leg);
+    EXPECT_NEAR(f.z(), 12.0 * kG / 6.0, 1e-6) << name(leg);
+    EXPECT_NEAR(f.x(), 0.0, 1e-6);
+    EXPECT_NEAR(f.y(), 0.0, 1e-6);
+  }
+}
+
+// The full chain on one fake clock: the bridge cycles, the motors answer, the world steps.
+class FullLoopTest : public WorldMotorsTest {
+ protected:
+  FullLoopTest() : bridge_(map_, robot(), codec_, host_) {
+    EXPECT_TRUE(bridge_.transition(LifecycleTransition::Configure, clock_.now()).ok);
+  }
+
+  CycleOutput cycle(const std::array<std::array<double, 3>, kLegCount>& velocity) {
+    clock_.advance(fromSeconds(kDt));
+    for (LegId leg : kAllLegs) bridge_.setLegCommand(leg, {velocity[static_cast<std::size_t>(index(leg))], tick_}, clock_.now());
+    CycleOutput out = bridge_.cycle(clock_.now());
+    motors_->serviceBuses();
+    motors_->step(kDt);
+    ++tick_;
+    return out;
+  }
+
+  FakeClock clock_;
+  HardwareBridge bridge_;
+  std::int64_t tick_ = 0;
+};
+
+TEST_F(FullLoopTest, ALiftedLegLosesItsLoadAndTheOthersTakeIt) {
+  ASSERT_TRUE(bridge_.transition(LifecycleTransition::Activate, clock_.now()).ok);
+  const std::array<std::array<double, 3>, kLegCount> still{};
+  CycleOutput out;
+  for (int i = 0; i < 3; ++i) out = cycle(still);
+  for (LegId leg : kAllLegs) {
+    const LegSensorState& s = out.legs[static_cast<std::size_t>(index(leg))];
+    ASSERT_TRUE(s.measured) << name(leg);
+    EXPECT_NEAR(s.load, 12.0 * kG / 6.0, 0.5) << name(leg);  // torque fields are 12 bit over 36 N m
+    EXPECT_TRUE(s.ground_contact);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(s.angle[j], world_.leg(leg).angles[j], 5e-4);
+  }
+  EXPECT_EQ(out.body.feet_in_contact, 6);
+
+  // L1 beta at +0.5 rad/s for 0.4 s: the foot lifts by 0.2 rad of beta.
+  auto lift = still;
+  lift[0][1] = 0.5;
+  const double beta0 = world_.leg(LegId::L1).angles[1];
+  for (int i = 0; i < 20; ++i) out = cycle(lift);
+  for (int i = 0; i < 5; ++i) out = cycle(still);
+  EXPECT_NEAR(world_.leg(LegId::L1).angles[1] - beta0, 0.2, 0.02);
+  EXPECT_FALSE(world_.leg(LegId::L1).ground_contact);
+  const LegSensorState& l1 = out.legs[0];
+  EXPECT_NEAR(l1.angle[1], world_.leg(LegId::L1).angles[1], 5e-4);
+  EXPECT_NEAR(l1.load, 0.0, 0.5);
+  EXPECT_FALSE(l1.ground_contact);
+  for (LegId leg : {LegId::L2, LegId::L3, LegId::R1, LegId::R2, LegId::R3}) {
+    EXPECT_NEAR(out.legs[static_cast<std::size_t>(index(leg))].load, 12.0 * kG / 5.0, 0.5) << name(leg);
+    EXPECT_TRUE(out.legs[static_cast<std::size_t>(index(leg))].ground_contact);
+  }
+  EXPECT_EQ(out.body.feet_in_contact, 5);
+}
+
+TEST_F(FullLoopTest, StanceLegsMoveTheBodyAndTheEmergencyStopFreezesEveryJoint) {
+  ASSERT_TRUE(bridge_.transition(LifecycleTransition::Activate, clock_.now()).ok);
+  // All six legs retract (alpha backwards) as one stance: the body moves forward. The
+  // right legs' alpha is + = protraction as well (foot forward on both sides).
+  std::array<std::array<double, 3>, kLegCount> retract{};
+  for (auto& v : retract) v[0] = -0.2;
+  const double x0 = world_.body().pose.translation.x();
+  CycleOutput out;
+  for (int i = 0; i < 25; ++i) out = cycle(retract);
+  const double moved = world_.body().pose.translation.x() - x0;
+  EXPECT_GT(moved, 0.02);
+  EXPECT_FALSE(world_.body().fallen);
+  // The bridge's odometry (the same stance-foot fit) sees the same motion.
+  EXPECT_NEAR(out.body.pose.translation.x() - x0, moved, 0.01);
+
+  bridge_.emergencyStop(true, "test", clock_.now());
+  motors_->serviceBuses();
+  EXPECT_EQ(motors_->motorsInMotorMode(), 0);
+  const KinematicWorld before = world_;
+  for (int i = 0; i < 10; ++i) cycle(retract);
+  // Still up to the rounding of the world's body re-fit each step.
+  for (LegId leg : kAllLegs)
+    EXPECT_LT((world_.leg(leg).angles - before.leg(leg).angles).norm(), 1e-9) << name(leg);
+  EXPECT_LT((world_.body().pose.translation - before.body().pose.translation).norm(), 1e-9);
+}
+
+TEST(CanMotorsNode, StepsAtItsRateAndPublishesTheTruthOnItsOwnChannel) {
+  KinematicWorld world(robot(), WorldConfig{});
+  const JointMap map = shippedMap();
+  std::map<std::string, std::unique_ptr<FakeCanNetwork>> networks;
+  std::map<std::string, CanBus*> buses;
+  for (const auto& name : map.buses()) {
+    networks[name] = std::make_unique<FakeCanNetwork>(name);
+    buses[name] = &networks[name]->endpoint();
+  }
+  const MitMotorCodec codec;
+  WorldMotors motors(world, map, codec, buses);
+  LcmBus bus("memq://");
+  const Channels channels("CANNODE_");
+  std::vector<std::int64_t> truth_ticks;
+  int body_states = 0;
+  auto truth = bus.subscribe<body_state_t>(channels.simGroundTruth(), [&](const body_state_t& b) { truth_ticks.push_back(b.tick); });
+  auto body = bus.subscribe<body_state_t>(channels.bodyState(), [&](const body_state_t&) { ++body_states; });
+  FakeClock clock;
+  CanMotorsNodeOptions options;
+  options.rate_hz = 50.0;
+  options.duration = 1.0;
+  options.print_status = false;
+  CanMotorsNode node(bus, clock, world, motors, channels, options);
+  node.run([] { return false; }, [&](Duration timeout) { clock.advance(timeout); });
+  bus.handle(std::chrono::milliseconds(0));
+  // 1 s at 50 Hz: 49 or 50 steps (the last may fall on the end), each on SIM_GROUND_TRUTH,
+  // none on BODY_STATE (hw_bridge's channel).
+  EXPECT_GE(truth_ticks.size(), 49u);
+  EXPECT_LE(truth_ticks.size(), 50u);
+  for (std::size_t i = 0; i < truth_ticks.size(); ++i) EXPECT_EQ(truth_ticks[i], static_cast<std::int64_t>(i) + 1);
+  EXPECT_EQ(body_states, 0);
+  EXPECT_NEAR(world.time(), 0.02 * static_cast<double>(truth_ticks.size()), 1e-9);
+  EXPECT_EQ(node.overruns(), 0u);
+}
+
+}  // namespace
+}  // namespace walknet
