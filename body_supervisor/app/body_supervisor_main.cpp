@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   double v_ref = 0.2, yaw_rate = 0.0, rate = 20.0;
   bool stand = false;
   std::string profile_file;
+  walknet::HealthPolicy health;
   walknet::BusOptions bus_options;
   CLI::App app{
       "The body supervisor: publishes walking_on, v_ref and yaw_rate_ref for the leg agents, once per world\n"
@@ -22,6 +23,18 @@ int main(int argc, char** argv) {
                  "YAML file with a 'supervisor: {profile: [{t, walking_on, v_ref, yaw_rate_ref}, ...]}' section "
                  "(a scenario file); overrides --v-ref, --yaw-rate and --stand");
   app.add_option("--rate", rate, "publishing rate when no world is heard [Hz]")->capture_default_str()->check(CLI::Range(0.5, 1000.0));
+  app.add_option("--min-legs", health.min_legs,
+                 "stop walking (walking_on false, fault 702) while fewer leg agents than this answer; 0 disables")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 6));
+  app.add_option("--heartbeat-timeout", health.heartbeat_timeout,
+                 "a leg agent silent (no status, no LEG_COORD) this long is gone [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--max-tick-lag", health.max_tick_lag,
+                 "while a world runs, a leg agent whose LEG_COORD is this many ticks behind BODY_STATE is not answering")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   walknet::addBusOptions(app, bus_options);
   CLI11_PARSE(app, argc, argv);
   walknet::setUpLogging("body_supervisor", bus_options.log_level);
@@ -31,7 +44,7 @@ int main(int argc, char** argv) {
                                            : walknet::loadSetpointProfile(profile_file);
     walknet::LcmBus bus(bus_options.lcm_url);
     walknet::SteadyClock clock;
-    walknet::SupervisorNode node(bus, clock, walknet::Channels(bus_options.prefix), profile, rate);
+    walknet::SupervisorNode node(bus, clock, walknet::Channels(bus_options.prefix), profile, rate, health);
     walknet::installStopHandlers();
     const auto& first = profile.setpoints().front();
     spdlog::info("{} setpoint(s); first: walking_on {}, v_ref {} m/s, yaw_rate_ref {} rad/s", profile.setpoints().size(),

@@ -1,5 +1,7 @@
 #include "walknet/body_supervisor/supervisor_node.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 
 namespace walknet {
@@ -9,14 +11,58 @@ constexpr auto kWorldTimeout = std::chrono::milliseconds(500);
 }  // namespace
 
 SupervisorNode::SupervisorNode(MessageBus& bus, const Clock& clock, const Channels& channels, SetpointProfile profile,
-                               double free_running_rate_hz)
+                               double free_running_rate_hz, HealthPolicy health_policy)
     : bus_(bus),
       clock_(clock),
       channels_(channels),
       profile_(std::move(profile)),
       period_(fromSeconds(1.0 / free_running_rate_hz)),
-      started_(clock.now()) {
+      started_(clock.now()),
+      health_(health_policy) {
   body_subscription_ = bus_.subscribe<body_state_t>(channels_.bodyState(), [this](const body_state_t& m) { onBody(m); });
+  health_subscriptions_.push_back(
+      bus_.subscribe<process_status_t>(channels_.anyStatus(), [this](const process_status_t& m) { onStatus(m); }));
+  for (LegId leg : kAllLegs)
+    health_subscriptions_.push_back(bus_.subscribe<leg_coordination_t>(
+        channels_.legCoordination(leg), [this, leg](const leg_coordination_t& m) { onCoordination(leg, m); }));
+}
+
+void SupervisorNode::onStatus(const process_status_t& msg) {
+  static const std::string kAgentPrefix = "leg_agent_";
+  if (msg.source.rfind(kAgentPrefix, 0) != 0) return;  // other processes' status is not the agents' health
+  const auto leg = parseLeg(msg.source.substr(kAgentPrefix.size()));
+  const std::string channel = channels_.status(msg.source).channel;
+  if (!leg) return bus_.drops().drop(channel, "unknown leg agent '" + msg.source + "'");
+  if (msg.state < 0 || msg.state > 5) return bus_.drops().drop(channel, "state " + std::to_string(msg.state) + " is not 0..5");
+  health_.onStatus(*leg, msg.state, msg.controller_state, std::isfinite(msg.rate_hz) ? msg.rate_hz : 0.0,
+                   seconds(clock_.now().time_since_epoch()));
+}
+
+void SupervisorNode::onCoordination(LegId leg, const leg_coordination_t& msg) {
+  const std::string& channel = channels_.legCoordination(leg).channel;
+  if (msg.leg != index(leg)) return bus_.drops().drop(channel, "leg field " + std::to_string(msg.leg) + " on another leg's channel");
+  if (msg.tick < 0) return bus_.drops().drop(channel, "negative tick");
+  health_.onCoordination(leg, msg.tick, seconds(clock_.now().time_since_epoch()));
+}
+
+void SupervisorNode::checkHealth() {
+  for (const HealthEvent& e : health_.evaluate(seconds(clock_.now().time_since_epoch()))) {
+    fault_t f{};
+    f.utime = wallClockUtime();
+    f.source = "body_supervisor";
+    f.leg = static_cast<int8_t>(e.leg ? index(*e.leg) : -1);
+    f.joint = -1;
+    f.code = static_cast<int16_t>(e.code);
+    f.severity = static_cast<int8_t>(e.severity);
+    f.active = e.active;
+    f.reason = e.reason;
+    bus_.publish(channels_.fault(), f);
+    ++faults_published_;
+    if (e.active)
+      spdlog::warn("fault {} raised: {}", e.code, e.reason);
+    else
+      spdlog::info("fault {} cleared: {}", e.code, e.reason);
+  }
 }
 
 void SupervisorNode::onBody(const body_state_t& msg) {
@@ -27,6 +73,8 @@ void SupervisorNode::onBody(const body_state_t& msg) {
   world_heard_ = true;
   last_world_ = clock_.now();
   last_world_time_ = msg.utime * 1e-6;
+  health_.onWorldTick(msg.tick, seconds(last_world_.time_since_epoch()));
+  checkHealth();
   publish(last_world_time_, msg.tick, msg.utime);
 }
 
@@ -36,7 +84,7 @@ void SupervisorNode::publish(double profile_time, int64_t tick, int64_t utime) {
   c.utime = utime;
   c.seq = ++seq_;
   c.tick = tick;
-  c.walking_on = s.walking_on;
+  c.walking_on = s.walking_on && !health_.report().policy_tripped;
   c.v_ref = s.v_ref;
   c.yaw_rate_ref = s.yaw_rate_ref;
   bus_.publish(channels_.supervisorCommand(), c);
@@ -46,20 +94,23 @@ void SupervisorNode::publish(double profile_time, int64_t tick, int64_t utime) {
 void SupervisorNode::poll() {
   const TimePoint now = clock_.now();
   const bool world_alive = world_heard_ && now - last_world_ < kWorldTimeout;
+  if (!world_alive) health_.onWorldSilent();
+  checkHealth();
   if (!world_alive && now - last_sent_ >= period_) publish(seconds(now - started_), -1, wallClockUtime());
   if (now - last_status_ >= std::chrono::seconds(1)) {
     process_status_t st{};
     st.utime = wallClockUtime();
     st.source = "body_supervisor";
-    st.state = 2;
+    st.state = health_.report().policy_tripped ? 3 : 2;
     st.tick = -1;
     st.messages_dropped = static_cast<int64_t>(bus_.drops().total());
     st.controller_state = -1;
     const Setpoint& s = profile_.at(world_alive ? last_world_time_ : seconds(now - started_));
     st.detail = std::string(world_alive ? "following the world clock" : "free-running") +
-                ", walking_on " + (s.walking_on ? "true" : "false") + ", v_ref " + std::to_string(s.v_ref) +
-                " m/s, yaw_rate_ref " + std::to_string(s.yaw_rate_ref) + " rad/s";
+                ", walking_on " + (s.walking_on && !health_.report().policy_tripped ? "true" : "false") + ", v_ref " + std::to_string(s.v_ref) +
+                " m/s, yaw_rate_ref " + std::to_string(s.yaw_rate_ref) + " rad/s; " + health_.summary();
     bus_.publish(channels_.status("body_supervisor"), st);
+    spdlog::info("{}", st.detail);
     last_status_ = now;
   }
 }

@@ -3,9 +3,13 @@
 // follows its clock: one command per world tick, tagged with that tick and computed for the
 // tick's simulated time, so the profile lands on the same tick in every run. Without a world
 // it publishes at a fixed rate on its own clock, tagged tick -1.
+// It also watches the leg agents (HealthMonitor, fed from STATUS_leg_agent_* and
+// LEG_COORD_*): while fewer than policy.min_legs answer, walking_on is false, and every
+// fault raised or cleared is published on FAULT.
 
 #include <optional>
 
+#include "walknet/body_supervisor/health_monitor.hpp"
 #include "walknet/body_supervisor/setpoint_profile.hpp"
 #include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/message_bus.hpp"
@@ -15,15 +19,21 @@ namespace walknet {
 class SupervisorNode {
  public:
   SupervisorNode(MessageBus& bus, const Clock& clock, const Channels& channels, SetpointProfile profile,
-                 double free_running_rate_hz);
+                 double free_running_rate_hz, HealthPolicy health_policy = HealthPolicy{});
   // Call after every bus.handle(): publishes on the own clock when no world is heard.
   void poll();
   int64_t published() const { return seq_; }
   double lastWorldTime() const { return last_world_time_; }
+  const HealthMonitor& health() const { return health_; }
+  int64_t faultsPublished() const { return faults_published_; }
 
  private:
   void onBody(const body_state_t& msg);
   void publish(double profile_time, int64_t tick, int64_t utime);
+  void onStatus(const process_status_t& msg);
+  void onCoordination(LegId leg, const leg_coordination_t& msg);
+  // Re-evaluates the agents' health and publishes the faults it raised or cleared.
+  void checkHealth();
 
   MessageBus& bus_;
   const Clock& clock_;
@@ -38,6 +48,9 @@ class SupervisorNode {
   int64_t seq_ = 0;
   TimePoint last_status_{};
   Subscription body_subscription_;
+  HealthMonitor health_;
+  int64_t faults_published_ = 0;
+  std::vector<Subscription> health_subscriptions_;
 };
 
 }  // namespace walknet
