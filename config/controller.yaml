@@ -8,7 +8,7 @@ step:
   stance_width: 0.243        # foot distance from the insertion, sideways, at the AEP [m]
   aep_x: {front: 0.12, middle: 0.08, hind: 0.00}   # AEP along the body, from the insertion [m]
   step_length: 0.16          # PEP = AEP - step_length [m]
-  posterior_limit: 0.06      # rule 1 may hold a leg in stance this far behind its PEP [m]
+  posterior_limit: 0.06      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m]
   min_stance_travel: 0.04    # rules 2/3 never move the PEP closer than this to the AEP [m]
 
 selector:
@@ -34,17 +34,19 @@ stance:
   feedback_gain: 1.0         # positive velocity feedback on alpha [-]
   gamma_feedback_gain: 0.0   # on gamma [-]; the paper uses 1, see docs/controller.md ("open") tuned
   walking_on_velocity: 0.05  # alpha always retracts at least this fast when walking [rad/s]
-  speed_gain: 3.0            # speed factor = clamp(1 + speed_gain * (v_ref - v)) [s/m] tuned
+  speed_gain: 10.0            # speed factor = clamp(1 + speed_gain * (v_ref - v)) [s/m] tuned
   speed_factor_min: 0.8      # [-] tuned
-  speed_factor_max: 1.2      # [-] tuned
+  speed_factor_max: 1.5      # [-] tuned
   yaw_gain: 1.0              # front/hind alpha velocity per rad/s yaw error [-] tuned
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
+  ground_search_velocity: 0.5  # a stance foot without ground contact is lowered this fast [rad/s] tuned
   max_joint_speed: 6.2       # [rad/s]
 
 coordination:
   reference_step_length: 0.16   # the weights below are for this step; scaled to step.length
   rule1_ipsilateral: -0.2       # caudal -> rostral, while the sender swings [m]
-  rule1_contralateral: -0.13    # front <-> front and hind <-> hind [m]
+  rule1_contralateral: -0.13    # between the two legs of a segment [m]
+  rule1_rostral: -0.2           # rostral -> caudal: no two neighbours swing at once [m] (added here)
   rule1_after_touch_down: 0.25  # sender activity just after its touch-down [-]
   rule1_hold: 0.1               # ... for this long [s]
   rule2_ipsilateral: 0.08       # caudal -> rostral, shortly after the sender's touch-down [m]

@@ -8,7 +8,7 @@
 #include "walknet/message_bus/process_options.hpp"
 
 int main(int argc, char** argv) {
-  double v_ref = 0.2, yaw_rate = 0.0, rate = 20.0;
+  double v_ref = 0.15, yaw_rate = 0.0, rate = 20.0;
   bool stand = false;
   std::string profile_file;
   walknet::HealthPolicy health;

@@ -31,9 +31,12 @@ PepShift CoordinationRules::pepShift(const Neighbours& n) const {
     shift.rule1 += p_.rule1_ipsilateral * rule1Activity(*n.caudal);
     shift.rule2 += p_.rule2_ipsilateral * rule2Activity(*n.caudal);
   }
-  if (n.rostral) shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral);
+  if (n.rostral) {
+    shift.rule1 += p_.rule1_rostral * rule1Activity(*n.rostral);
+    shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral);
+  }
   if (n.contralateral) {
-    if (seg != kMiddle) shift.rule1 += p_.rule1_contralateral * rule1Activity(*n.contralateral);
+    shift.rule1 += p_.rule1_contralateral * rule1Activity(*n.contralateral);
     shift.rule2 += p_.rule2_contralateral * rule2Activity(*n.contralateral);
     shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral);
   }

@@ -25,6 +25,17 @@ LegController::LegController(const LegGeometry& g, const ControllerParameters& p
   aep_angles_ = ik.angles;
 }
 
+bool LegController::yieldsToNeighbour(const Neighbours& n) const {
+  const LegId me = leg();
+  for (const auto* other : {&n.rostral, &n.caudal, &n.contralateral}) {
+    if (!*other || !(*other)->lift_off) continue;
+    const double theirs = (*other)->step_position;
+    if (theirs < lift_off_step_position_ || (theirs == lift_off_step_position_ && index((*other)->leg) < index(me)))
+      return true;
+  }
+  return false;
+}
+
 LegOutputs LegController::step(const LegInputs& in) {
   const LegGeometry& g = kinematics_.geometry();
   const LegSensors& s = in.sensors;
@@ -34,9 +45,13 @@ LegOutputs LegController::step(const LegInputs& in) {
   const bool walking = in.supervisor && in.supervisor->walking_on;
 
   last_shift_ = walking ? rules_.pepShift(in.neighbours) : PepShift{};
-  const double shifted_pep = std::clamp(pep_x_ + last_shift_.total(), pep_x_ - p_.step.posterior_limit,
-                                        aep_x_ - p_.step.min_stance_travel);
+  // Rules 2 and 3 may move the PEP forward only so far; rule 1 may move it back without
+  // bound, but the foot stops at the posterior limit of the workspace and waits there,
+  // holding its leg, until the inhibition ends — lifting it regardless could take away
+  // the last support of a tripod.
+  const double shifted_pep = std::min(pep_x_ + last_shift_.total(), aep_x_ - p_.step.min_stance_travel);
   const bool behind_pep = walking && s.ground_contact && foot_x <= shifted_pep;
+  const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit;
 
   if (!started_) {
     selector_.reset(s.ground_contact);
@@ -44,21 +59,36 @@ LegOutputs LegController::step(const LegInputs& in) {
     started_ = true;
   }
   selector_.update(behind_pep, s.ground_contact, in.dt);
-  const bool swinging = selector_.swinging();
-  const bool lift_off = swinging && !was_swinging_;
+  bool swinging = selector_.swinging();
+  bool lift_off = swinging && !was_swinging_;
+  // Neighbours decide from each other's previous tick, so two of them can decide to lift
+  // at the same tick. The lift-off tick therefore only announces the swing (the foot does
+  // not move yet); if a rule-1 neighbour announced one at the same tick, the leg further
+  // from the end of its stance gives way and stays in stance (ties: the lower leg index
+  // wins), so two neighbours never leave the ground together.
+  if (swinging && ticks_in_swing_ == 1 && yieldsToNeighbour(in.neighbours)) {
+    selector_.reset(true);
+    swinging = false;
+    seconds_in_state_ = kLongInState;
+    was_swinging_ = false;
+  }
+  if (lift_off) lift_off_step_position_ = (foot_x - pep_x_) / p_.step.step_length;
   const bool touch_down = !swinging && was_swinging_;
+  lift_off = swinging && !was_swinging_;
   seconds_in_state_ = (lift_off || touch_down) ? 0.0 : seconds_in_state_ + in.dt;
+  ticks_in_swing_ = swinging ? ticks_in_swing_ + 1 : 0;
   was_swinging_ = swinging;
 
   LegOutputs out;
   if (swinging) {
     JointAngles target = aep_angles_;
     if (target_net_ && in.neighbours.rostral) target = g.clampToLimits(target_net_->target(in.neighbours.rostral->angles));
-    out.velocity = swing_net_.velocity(s.angles, target, s.obstacle, seconds_in_state_);
+    out.velocity = lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, s.obstacle, seconds_in_state_);
     out.state = LegState::Swing;
   } else {
     const SupervisorReference stand{};
     out.velocity = stance_net_.velocity(s, height, in.body, walking ? *in.supervisor : stand, touch_down);
+    if (at_posterior_limit) out.velocity[0] = std::max(out.velocity[0], 0.0);
     out.state = walking ? LegState::Stance : LegState::Standing;
   }
   if (!out.velocity.allFinite()) out.velocity.setZero();  // NaN never reaches an actuator

@@ -50,7 +50,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
 
   const ConfigNode stance = root["stance"];
   stance.allowOnly({"feedback_gain", "gamma_feedback_gain", "walking_on_velocity", "speed_gain", "speed_factor_min", "speed_factor_max",
-                    "yaw_gain", "height_gain", "max_joint_speed"});
+                    "yaw_gain", "height_gain", "ground_search_velocity", "max_joint_speed"});
   p.stance.feedback_gain = stance["feedback_gain"].numberIn(0, 5);
   p.stance.gamma_feedback_gain = stance["gamma_feedback_gain"].numberIn(0, 5);
   p.stance.walking_on_velocity = stance["walking_on_velocity"].numberIn(0, 2);
@@ -59,15 +59,17 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.stance.speed_factor_max = stance["speed_factor_max"].numberIn(1, 5);
   p.stance.yaw_gain = stance["yaw_gain"].number();
   p.stance.height_gain = stance["height_gain"].number();
+  p.stance.ground_search_velocity = stance["ground_search_velocity"].numberIn(0, 10);
   p.stance.max_joint_speed = stance["max_joint_speed"].positive();
 
   const ConfigNode c = root["coordination"];
-  c.allowOnly({"reference_step_length", "rule1_ipsilateral", "rule1_contralateral", "rule1_after_touch_down",
+  c.allowOnly({"reference_step_length", "rule1_ipsilateral", "rule1_contralateral", "rule1_rostral", "rule1_after_touch_down",
                "rule1_hold", "rule2_ipsilateral", "rule2_contralateral", "rule2_start", "rule2_end",
                "rule3_ipsilateral", "rule3_contralateral", "rule3_window_start", "rule3_window_end"});
   p.coordination.reference_step_length = c["reference_step_length"].positive();
   p.coordination.rule1_ipsilateral = c["rule1_ipsilateral"].number();
   p.coordination.rule1_contralateral = c["rule1_contralateral"].number();
+  p.coordination.rule1_rostral = c["rule1_rostral"].number();
   p.coordination.rule1_after_touch_down = c["rule1_after_touch_down"].numberIn(0, 1);
   p.coordination.rule1_hold = c["rule1_hold"].numberIn(0, 5);
   p.coordination.rule2_ipsilateral = c["rule2_ipsilateral"].number();

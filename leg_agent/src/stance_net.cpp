@@ -11,8 +11,9 @@ double StanceNet::speedFactor(double v_ref, double v) const {
 JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const BodyMotion& body,
                                 const SupervisorReference& reference, bool first_tick) const {
   JointAngles w = JointAngles::Zero();
-  // beta: the body-height controller, active also when standing.
-  w[1] = p_.height_gain * (height - reference_height_);
+  // beta: the body-height controller, active also when standing; a stance foot that has
+  // lost the ground (the body rolled away from it, soft ground gave way) searches for it.
+  w[1] = sensors.ground_contact ? p_.height_gain * (height - reference_height_) : -p_.ground_search_velocity;
   if (reference.walking_on) {
     // The swing's last velocity is not a movement the stance should continue.
     const JointAngles measured = first_tick ? JointAngles::Zero() : sensors.velocity;

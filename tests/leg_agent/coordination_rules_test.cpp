@@ -35,12 +35,15 @@ TEST(CoordinationRules, Rule1CaudalSwingDelaysTheRostralLeg) {
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
 }
 
-TEST(CoordinationRules, Rule1ActsBetweenFrontLegsButNotMiddleLegs) {
+TEST(CoordinationRules, Rule1ActsBetweenTheLegsOfASegmentAndFromTheRostralLeg) {
   Neighbours n;
   n.contralateral = signal(LegId::R1, LegState::Swing, 0.1, 0.5);
-  EXPECT_LT(CoordinationRules(LegId::L1, params(), 0.16).pepShift(n).rule1, 0.0);
+  EXPECT_NEAR(CoordinationRules(LegId::L1, params(), 0.16).pepShift(n).rule1, params().rule1_contralateral, 1e-12);
   n.contralateral = signal(LegId::R2, LegState::Swing, 0.1, 0.5);
-  EXPECT_DOUBLE_EQ(CoordinationRules(LegId::L2, params(), 0.16).pepShift(n).rule1, 0.0);
+  EXPECT_NEAR(CoordinationRules(LegId::L2, params(), 0.16).pepShift(n).rule1, params().rule1_contralateral, 1e-12);
+  Neighbours r;
+  r.rostral = signal(LegId::L2, LegState::Swing, 0.1, 0.5);
+  EXPECT_NEAR(CoordinationRules(LegId::L3, params(), 0.16).pepShift(r).rule1, params().rule1_rostral, 1e-12);
 }
 
 TEST(CoordinationRules, Rule2AdvancesShortlyAfterTheCaudalTouchDown) {

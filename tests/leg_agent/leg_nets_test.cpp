@@ -76,8 +76,13 @@ TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {
 TEST(StanceNet, HeightIsNegativeFeedbackOnBeta) {
   StanceNet net(LegId::R1, params().stance, 0.2);
   LegSensors s;
+  s.ground_contact = true;
   EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false)[1], 0.0) << "too low: push the foot down";
   EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false)[1], 0.0) << "too high: lift the foot";
+  s.ground_contact = false;
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false)[1],
+                   -params().stance.ground_search_velocity)
+      << "a stance foot that lost the ground searches for it";
 }
 
 TEST(StanceNet, YawErrorActsOnFrontAndHindLegsWithOppositeSigns) {
@@ -89,6 +94,34 @@ TEST(StanceNet, YawErrorActsOnFrontAndHindLegsWithOppositeSigns) {
   EXPECT_GT(alpha(LegId::L1), alpha(LegId::R1)) << "left legs retract less, right legs more";
   EXPECT_GT(alpha(LegId::L3), alpha(LegId::R3));
   EXPECT_DOUBLE_EQ(alpha(LegId::L2), alpha(LegId::R2)) << "middle legs do not steer";
+}
+
+// Two neighbours that decide to lift at the same tick: the lift-off tick only announces
+// the swing, and the one further from the end of its stance gives way.
+TEST(LegController, OfTwoNeighboursLiftingAtOneTickTheLessUrgentGivesWay) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  auto liftingController = [&](LegId leg, double foot_x_from_insertion, LegInputs& in) {
+    LegController c(robot.leg(leg), params(), std::nullopt);
+    LegKinematics k(robot.leg(leg));
+    const auto& g = robot.leg(leg);
+    in.sensors.angles =
+        k.inverse(g.insertion + Eigen::Vector3d(foot_x_from_insertion, sideSign(leg) * 0.243, -0.2)).angles;
+    in.sensors.ground_contact = true;
+    in.supervisor = SupervisorReference{true, 0.15, 0};
+    return c;
+  };
+  LegInputs in_l, in_r;
+  // Both hind legs behind their PEP (-0.16 m); L3 further back, so R3 must give way.
+  LegController l3 = liftingController(LegId::L3, -0.19, in_l);
+  LegController r3 = liftingController(LegId::R3, -0.17, in_r);
+  const LegOutputs a = l3.step(in_l), b = r3.step(in_r);
+  ASSERT_TRUE(a.coordination.lift_off);
+  ASSERT_TRUE(b.coordination.lift_off);
+  EXPECT_TRUE(a.velocity.isZero()) << "the lift-off tick only announces the swing";
+  in_l.neighbours.contralateral = b.coordination;
+  in_r.neighbours.contralateral = a.coordination;
+  EXPECT_EQ(l3.step(in_l).state, LegState::Swing);
+  EXPECT_NE(r3.step(in_r).state, LegState::Swing);
 }
 
 TEST(LegController, NonFiniteSensorsNeverGiveNonFiniteCommands) {

@@ -2,7 +2,8 @@
 // CoordinationRules 1-3 (Cruse et al. 1998, Fig. 2b-d): the shift of this leg's PEP caused by
 // its neighbours. Rule 4 (targeting) is the TargetNet.
 //  1: the caudal neighbour's swing (and just after its touch-down, weakly) delays this leg's
-//     swing — PEP backwards; also between the front legs and between the hind legs.
+//     swing — PEP backwards; also between the two legs of a segment and, in this project,
+//     from the rostral leg, so that no two neighbours swing at once (docs/controller.md).
 //  2: the caudal (and contralateral) neighbour's touch-down, shortly after, advances it.
 //  3: the rostral (and contralateral) neighbour being in a window of its stance advances it.
 // A neighbour that is absent exerts no influence.

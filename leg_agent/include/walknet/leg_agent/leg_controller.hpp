@@ -32,6 +32,12 @@ class LegController {
   const PepShift& lastPepShift() const { return last_shift_; }
 
  private:
+  // True if a neighbour announced a lift-off at the same tick as this leg and is nearer
+  // the end of its stance.
+  bool yieldsToNeighbour(const Neighbours& neighbours) const;
+  // seconds_in_state after an abandoned lift-off: long enough in stance for no rule to act.
+  static constexpr double kLongInState = 1.0;
+
   LegKinematics kinematics_;
   ControllerParameters p_;
   SelectorNet selector_;
@@ -45,6 +51,8 @@ class LegController {
   bool started_ = false;
   bool was_swinging_ = false;
   double seconds_in_state_ = 0.0;
+  int ticks_in_swing_ = 0;
+  double lift_off_step_position_ = 0.0;
   PepShift last_shift_;
 };
 

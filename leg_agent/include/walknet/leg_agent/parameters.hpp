@@ -14,7 +14,7 @@ struct StepParameters {
   double stance_width = 0;      // lateral foot distance from the insertion at touch-down [m]
   std::array<double, 3> aep_x{};  // anterior extreme position per segment, relative to the insertion [m]
   double step_length = 0;       // |AEP - PEP| without coordination [m]
-  double posterior_limit = 0;   // how far behind the PEP the rules may push the end of stance [m]
+  double posterior_limit = 0;   // a stance foot stops retracting this far behind the PEP [m]
   double min_stance_travel = 0; // the shifted PEP stays at least this far behind the AEP [m]
 };
 
@@ -49,6 +49,7 @@ struct StanceParameters {
   double speed_factor_max = 0;
   double yaw_gain = 0;           // alpha velocity of front and hind legs per rad/s of yaw error [-]
   double height_gain = 0;        // beta velocity per m of height error [rad/(s m)]
+  double ground_search_velocity = 0;  // beta lowers the foot this fast while a stance leg has lost the ground [rad/s]
   double max_joint_speed = 0;    // [rad/s]
 };
 
@@ -56,6 +57,7 @@ struct StanceParameters {
 // a 0.16 m step and are scaled with StepParameters::step_length.
 struct CoordinationParameters {
   double rule1_ipsilateral = 0, rule1_contralateral = 0;  // while the sender swings (< 0)
+  double rule1_rostral = 0;  // the same from the rostral leg: no two neighbours swing at once (< 0)
   double rule1_after_touch_down = 0;   // activity for `rule1_hold` after the sender's touch-down [-]
   double rule1_hold = 0;               // [s]
   double rule2_ipsilateral = 0, rule2_contralateral = 0;  // shortly after the sender's touch-down (> 0)

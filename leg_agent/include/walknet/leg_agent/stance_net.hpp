@@ -9,7 +9,8 @@
 //   paper's max() is a min());
 // - yaw: the error yaw_rate_ref - yaw_rate adds to the alpha velocity of front and hind legs,
 //   with opposite signs on the two sides;
-// - beta: negative feedback of the leg's own height towards the reference height.
+// - beta: negative feedback of the leg's own height towards the reference height; a stance
+//   leg whose foot has lost the ground lowers it until it touches again.
 
 #include <optional>
 
