@@ -4,3 +4,13 @@ walknet_add_test(walk_multiprocess_test.cpp LIBS nlohmann_json::nlohmann_json)
 # squeezed by other multi-process tests on two cores.
 add_dependencies(walk_multiprocess_test sim_kinematic leg_agent body_supervisor walknet_analyse walknet_record)
 set_property(DIRECTORY APPEND PROPERTY LABELS integration)
+
+walknet_add_test(eight_components_memq_test.cpp
+  LIBS walknet::sim_kinematic_node walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
+
+if(WALKNET_BUILD_BENCHMARKS)
+  add_executable(closed_loop_benchmark closed_loop_benchmark.cpp)
+  target_link_libraries(closed_loop_benchmark PRIVATE walknet::sim_kinematic_node walknet::leg_agent_node
+    walknet::body_supervisor_node walknet::lcm_bus walknet::config_file benchmark::benchmark walknet::warnings)
+  target_compile_definitions(closed_loop_benchmark PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
