@@ -5,10 +5,13 @@ add_library(walknet_analysis_core
   src/gait_timeline.cpp
   src/coordination_metrics.cpp
   src/run_summary.cpp
+  src/behaviour_metrics.cpp
+  src/expectations.cpp
+  src/sweep_plot.cpp
   src/plots.cpp)
 target_include_directories(walknet_analysis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_analysis_core
-  PUBLIC Eigen3::Eigen walknet::legs walknet::kinematics nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen walknet::legs walknet::kinematics walknet::config_file nlohmann_json::nlohmann_json
   PRIVATE walknet::warnings)
 add_library(walknet::analysis_core ALIAS walknet_analysis_core)
 
@@ -28,7 +31,13 @@ target_compile_definitions(walknet_analyse PRIVATE
   WALKNET_DEFAULT_ROBOT="${PROJECT_SOURCE_DIR}/config/robots/stick_insect.yaml")
 target_link_libraries(walknet_analyse PRIVATE
   walknet::analysis_log_reader walknet::analysis_core walknet::kinematics walknet::config_file
-  walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
+  walknet::sim_kinematic_core walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
+
+# walknet_behaviour: the behaviour scenarios' helper for scripts/walk and scripts/behaviour
+# (run defaults of a scenario, its expect: claims against summary.json, sweep tables and plots).
+add_executable(walknet_behaviour app/behaviour_main.cpp)
+target_link_libraries(walknet_behaviour PRIVATE
+  walknet::analysis_core walknet::config_file CLI11::CLI11 nlohmann_json::nlohmann_json walknet::warnings)
 
 # walknet_record: a logger with a deep queue, for complete logs of lockstep runs.
 add_executable(walknet_record app/record_main.cpp)

@@ -15,6 +15,7 @@
 #include "walknet/config_file.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/sim_kinematic/world_config.hpp"
 
 namespace {
 
@@ -37,6 +38,20 @@ CLI::Validator secondsAtLeast(double minimum, bool inclusive) {
       "SECONDS " + bound);
 }
 
+// The disturbances of the run's scenario, which the recovery and pull metrics look at.
+std::vector<walknet::analysis::Perturbation> perturbationsOf(const walknet::WorldConfig& world) {
+  using walknet::analysis::Perturbation;
+  using walknet::analysis::PerturbationKind;
+  std::vector<Perturbation> out;
+  for (const auto& w : world.block_stance)
+    out.push_back({PerturbationKind::BlockStance, w.leg, w.window.from, w.window.to, Eigen::Vector3d::Zero()});
+  for (const auto& w : world.clamp_foot)
+    out.push_back({PerturbationKind::ClampFoot, w.leg, w.window.from, w.window.to, Eigen::Vector3d::Zero()});
+  for (const auto& p : world.pull)
+    out.push_back({PerturbationKind::Pull, walknet::LegId::L1, p.window.from, p.window.to, p.velocity});
+  return out;
+}
+
 void writeFile(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
@@ -50,9 +65,9 @@ int main(int argc, char** argv) {
   using namespace walknet::analysis;
 
   CLI::App app{"Summarise one walknet run from its LCM log (lcm-logger): writes summary.json, "
-               "gait_diagram.svg (Cruse et al. 1998, Fig. 1 style) and trajectory.svg (Fig. 6 style) "
+               "gait_diagram.svg (Cruse et al. 1998, Fig. 1 style), trajectory.svg (Fig. 6 style) and body_height.svg "
                "to --out and prints a short summary. Metrics: docs/analysis.md."};
-  std::string log_path, out_dir, prefix, log_level = "info";
+  std::string log_path, out_dir, prefix, log_level = "info", scenario_file;
   std::string robot_file = WALKNET_DEFAULT_ROBOT;
   AnalysisOptions options;
   GaitDiagramOptions gait_options;
@@ -60,8 +75,14 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "directory for summary.json, gait_diagram.svg, trajectory.svg (created if missing)")
       ->required();
   app.add_option("--prefix", prefix, "channel prefix the run used (its programs' --prefix, e.g. HEX1_)");
-  app.add_option("--robot", robot_file, "robot geometry, for the foot positions of the trajectory picture")
-      ->capture_default_str();
+  auto* robot_option =
+      app.add_option("--robot", robot_file,
+                     "robot geometry, for the foot positions (default: the --scenario's robot, else this)")
+          ->capture_default_str();
+  app.add_option("--scenario", scenario_file,
+                 "the scenario file the run used: its block_stance, clamp_foot and pull windows get recovery and "
+                 "pull metrics, and its robot is the default --robot")
+      ->check(CLI::ExistingFile);
   app.add_option("--skip", options.skip_s, "ignore the first S simulated seconds for the gait metrics [s]")
       ->capture_default_str()
       ->check(secondsAtLeast(0.0, true));
@@ -75,7 +96,13 @@ int main(int argc, char** argv) {
   installStopHandlers();
 
   try {
+    if (!scenario_file.empty()) {
+      const WorldConfig world = loadScenario(scenario_file);
+      options.perturbations = perturbationsOf(world);
+      if (robot_option->count() == 0 && !world.robot_file.empty()) robot_file = world.robot_file;
+    }
     const RobotGeometry robot = loadRobotGeometry(robot_file);
+    options.robot = robot;
     // Status about once a second while a long log is read.
     auto last_status = std::chrono::steady_clock::now();
     const RunLog log = readRunLog(log_path, prefix, [&](std::uint64_t events) {
@@ -97,9 +124,11 @@ int main(int argc, char** argv) {
     writeFile(out / "summary.json", toJson(summary).dump(2) + "\n");
     writeFile(out / "gait_diagram.svg", gaitDiagramSvg(timeline, gait_options));
     writeFile(out / "trajectory.svg", trajectorySvg(log.record, robot, TrajectoryOptions{}));
+    writeFile(out / "body_height.svg", bodyHeightSvg(log.record, options.perturbations, HeightPlotOptions{}));
 
     std::cout << humanSummary(summary) << "wrote " << (out / "summary.json").string() << ", "
-              << (out / "gait_diagram.svg").string() << ", " << (out / "trajectory.svg").string() << "\n";
+              << (out / "gait_diagram.svg").string() << ", " << (out / "trajectory.svg").string() << ", "
+              << (out / "body_height.svg").string() << "\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "walknet_analyse: error: " << e.what() << "\n";

@@ -70,4 +70,16 @@ RunRecord RunRecordBuilder::build() && {
   return std::move(record_);
 }
 
+std::vector<const SupervisorSample*> commandsInForce(const RunRecord& record) {
+  std::vector<const SupervisorSample*> in_force(record.body.size(), nullptr);
+  std::size_t next = 0;
+  const SupervisorSample* current = nullptr;
+  for (std::size_t i = 0; i < record.body.size(); ++i) {
+    while (next < record.supervisor.size() && record.supervisor[next].from_tick <= record.body[i].tick)
+      current = &record.supervisor[next++];
+    in_force[i] = current;
+  }
+  return in_force;
+}
+
 }  // namespace walknet::analysis

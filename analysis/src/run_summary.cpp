@@ -81,6 +81,17 @@ CoordinationSummary summariseCoordination(const std::array<LegSteps, kLegCount>&
   return c;
 }
 
+LegMeans legMeans(const std::array<LegSummary, kLegCount>& legs) {
+  std::vector<double> duty, period, stance, swing;
+  for (const LegSummary& l : legs) {
+    if (l.duty_factor) duty.push_back(*l.duty_factor);
+    if (l.step_period_s) period.push_back(*l.step_period_s);
+    if (l.stance_duration_s) stance.push_back(*l.stance_duration_s);
+    if (l.swing_duration_s) swing.push_back(*l.swing_duration_s);
+  }
+  return {meanOf(duty), meanOf(period), meanOf(stance), meanOf(swing)};
+}
+
 // Numbers in summary.json: rounded to a micro-unit so that the file reads well; missing
 // values as null.
 nlohmann::ordered_json number(double value) {
@@ -95,6 +106,97 @@ nlohmann::ordered_json phaseJson(const PhaseEstimate& p) {
           {"phase", number(p.phase)},
           {"phase_consistency", number(p.consistency)},
           {"samples", p.samples}};
+}
+
+nlohmann::ordered_json optionalInt(const std::optional<int>& value) {
+  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json();
+}
+
+nlohmann::ordered_json perturbationJson(const Perturbation& p) {
+  nlohmann::ordered_json j = {{"kind", toString(p.kind)}};
+  if (p.kind != PerturbationKind::Pull) j["leg"] = std::string(name(p.leg));
+  j["from_s"] = number(p.from_s);
+  j["to_s"] = number(p.to_s);
+  if (p.kind == PerturbationKind::Pull)
+    j["velocity_mps"] = {number(p.pull_velocity.x()), number(p.pull_velocity.y()), number(p.pull_velocity.z())};
+  return j;
+}
+
+nlohmann::ordered_json behaviourJson(const RunSummary& s) {
+  using json = nlohmann::ordered_json;
+  json j;
+  j["leg_means"] = {{"duty_factor", number(s.leg_means.duty_factor)},
+                    {"step_period_s", number(s.leg_means.step_period_s)},
+                    {"stance_duration_s", number(s.leg_means.stance_duration_s)},
+                    {"swing_duration_s", number(s.leg_means.swing_duration_s)}};
+  const TurningSummary& t = s.turning;
+  json per_second = json::array();
+  for (double h : t.heading_per_second_deg) per_second.push_back(number(h));
+  j["turning"] = {{"heading_change_deg", number(t.heading_change_deg)},
+                  {"heading_rate_deg_per_s", number(t.heading_rate_deg_per_s)},
+                  {"yaw_rate_ref_rad_per_s", number(t.yaw_rate_ref_rad_per_s)},
+                  {"path_length_m", number(t.path_length_m)},
+                  {"curvature_per_m", number(t.curvature_per_m)},
+                  {"radius_m", number(t.radius_m)},
+                  {"direction", t.direction},
+                  {"lateral_drift_m", number(t.lateral_drift_m)},
+                  {"heading_per_second_deg", per_second}};
+  j["body_height"] = {{"min_m", number(s.body_height.min_m)},
+                      {"mean_m", number(s.body_height.mean_m)},
+                      {"max_m", number(s.body_height.max_m)},
+                      {"min_upright_m", number(s.body_height.min_upright_m)}};
+  json recoveries = json::array();
+  for (const RecoverySummary& r : s.recoveries) {
+    json pairs = json::array();
+    for (const PairPhaseChange& p : r.pairs)
+      pairs.push_back({{"reference", std::string(name(p.reference))},
+                       {"phase_before", number(p.phase_before)},
+                       {"consistency_before", number(p.consistency_before)},
+                       {"samples_before", p.samples_before}});
+    json after = json::array();
+    for (const StepAfterPerturbation& a : r.steps_after) {
+      json phases = json::array();
+      for (const auto& p : a.phases) phases.push_back(number(p));
+      after.push_back({{"lift_off_s", number(a.lift_off_s)}, {"phases", phases}, {"normal", a.normal}});
+    }
+    recoveries.push_back({{"perturbation", perturbationJson(r.perturbation)},
+                          {"steps_to_recover", optionalInt(r.steps_to_recover)},
+                          {"recovery_time_s", number(r.recovery_time_s)},
+                          {"pairs", pairs},
+                          {"steps_after", after},
+                          {"note", r.note}});
+  }
+  j["recovery"] = recoveries;
+  j["recovery_thresholds"] = {{"phase_tolerance", RecoveryThresholds::kPhaseTolerance},
+                              {"confirm_steps", RecoveryThresholds::kConfirmSteps},
+                              {"min_reference_samples", RecoveryThresholds::kMinReferenceSamples}};
+  json pulls = json::array();
+  for (const PullSummary& p : s.pulls)
+    pulls.push_back({{"perturbation", perturbationJson(p.perturbation)},
+                     {"min_forward_speed_during_mps", number(p.min_forward_speed_during_mps)},
+                     {"min_forward_speed_after_mps", number(p.min_forward_speed_after_mps)},
+                     {"displacement_during_m", number(p.displacement_during_m)},
+                     {"backward_after_m", number(p.backward_after_m)},
+                     {"after_s", kAfterPullSeconds}});
+  j["pulls"] = pulls;
+  j["start"] = {{"walking_on_s", number(s.start.walking_on_s)},
+                {"started_from_standing", s.start.started_from_standing},
+                {"displacement_before_m", number(s.start.displacement_before_m)},
+                {"time_to_walk_s", number(s.start.time_to_walk_s)},
+                {"time_to_first_lift_off_s", number(s.start.time_to_first_lift_off_s)},
+                {"start_distance_m", kStartDistanceM}};
+  j["stand_up"] = {{"last_stand_up_s", number(s.stand_up.last_stand_up_s)},
+                   {"fallen_at_end", s.stand_up.fallen_at_end},
+                   {"distance_after_stand_up_m", number(s.stand_up.distance_after_stand_up_m)},
+                   {"steps_after_stand_up", s.stand_up.steps_after_stand_up}};
+  if (s.feet) {
+    json by_leg = json::object();
+    for (LegId leg : kAllLegs) by_leg[std::string(name(leg))] = number(s.feet->max_stance_height_m[index(leg)]);
+    j["stance_foot_height"] = {{"max_m", number(s.feet->max_m)}, {"max_by_leg_m", by_leg}};
+  } else {
+    j["stance_foot_height"] = nullptr;
+  }
+  return j;
 }
 
 std::string fixed(const std::optional<double>& value, int digits) {
@@ -123,16 +225,13 @@ MotionSummary summariseMotion(const RunRecord& record, const TimeWindow& window)
   m.heading_change_deg = yaw_change * 180.0 / kPi;
   if (window.duration() > 0.0) m.mean_speed_mps = window_path / window.duration();
 
-  // The command in force at a tick is the last one applying from that tick or earlier.
-  const auto& commands = record.supervisor;
-  std::size_t next = 0;
-  const SupervisorSample* in_force = nullptr;
+  const std::vector<const SupervisorSample*> commands = commandsInForce(record);
   double v_ref_sum = 0.0;
   int walking_ticks = 0, window_ticks = 0;
-  for (const BodySample& b : body) {
-    while (next < commands.size() && commands[next].from_tick <= b.tick) in_force = &commands[next++];
-    if (!window.contains(record.secondsSinceStart(b.utime))) continue;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    if (!window.contains(record.secondsSinceStart(body[i].utime))) continue;
     ++window_ticks;
+    const SupervisorSample* in_force = commands[i];
     if (in_force && in_force->walking_on) {
       v_ref_sum += in_force->v_ref;
       ++walking_ticks;
@@ -218,6 +317,23 @@ RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
                            " has neither LEG_SENSOR nor LEG_COMMAND messages: its swing/stance is unknown");
   }
   s.coordination = summariseCoordination(steps, s.legs, s.support);
+  s.leg_means = legMeans(s.legs);
+  const MetricWindow window{s.window.start_s, s.window.end_s};
+  s.turning = summariseTurning(record, window);
+  s.body_height = summariseHeight(record, window);
+  for (const Perturbation& p : options.perturbations) {
+    if (p.kind == PerturbationKind::Pull) {
+      s.pulls.push_back(summarisePull(record, p));
+    } else {
+      s.recoveries.push_back(summariseRecovery(record, steps, p));
+      if (!s.recoveries.back().steps_to_recover)
+        s.warnings.push_back("recovery after " + toString(p.kind) + " of " + std::string(name(p.leg)) + ": " +
+                             s.recoveries.back().note);
+    }
+  }
+  s.start = summariseStart(record, timeline);
+  s.stand_up = summariseStandUp(record, timeline);
+  if (options.robot) s.feet = summariseFootHeights(record, *options.robot);
   if (s.missing_ticks > 0)
     s.warnings.push_back(std::to_string(s.missing_ticks) +
                          " world ticks are missing from the log (did lcm-logger drop messages?); "
@@ -260,7 +376,7 @@ nlohmann::ordered_json toJson(const RunSummary& s) {
                            {"tripod_max_mean_duty_factor", T::kTripodMaxMeanDuty},
                            {"min_phase_consistency", T::kMinPhaseConsistency}};
 
-  return {
+  json out = {
       {"format", "walknet_run_summary/1"},
       {"ticks", s.ticks},
       {"missing_ticks", s.missing_ticks},
@@ -298,8 +414,11 @@ nlohmann::ordered_json toJson(const RunSummary& s) {
       {"active_fault_count", s.active_fault_count},
       {"duplicate_ticks_dropped", s.duplicate_ticks},
       {"rejected_samples", s.rejected_samples},
-      {"warnings", s.warnings},
   };
+  const json behaviour = behaviourJson(s);
+  for (auto it = behaviour.begin(); it != behaviour.end(); ++it) out[it.key()] = *it;
+  out["warnings"] = s.warnings;
+  return out;
 }
 
 std::string humanSummary(const RunSummary& s) {
@@ -331,6 +450,19 @@ std::string humanSummary(const RunSummary& s) {
   for (const LegSummary& l : s.legs)
     out << name(l.leg) << "   " << std::setw(5) << l.steps << "  " << std::setw(4) << fixed(l.duty_factor, 2) << "  "
         << fixed(l.step_period_s, 2) << "\n";
+  out << "turning: " << s.turning.direction << ", heading " << fixed(s.turning.heading_change_deg, 1) << " deg ("
+      << fixed(s.turning.heading_rate_deg_per_s, 2) << " deg/s), radius " << fixed(s.turning.radius_m, 2)
+      << " m; body height " << fixed(s.body_height.min_m, 3) << " / " << fixed(s.body_height.mean_m, 3) << " / "
+      << fixed(s.body_height.max_m, 3) << " m (min/mean/max)\n";
+  for (const RecoverySummary& r : s.recoveries)
+    out << "recovery after " << toString(r.perturbation.kind) << " " << name(r.perturbation.leg) << ": "
+        << (r.steps_to_recover ? std::to_string(*r.steps_to_recover) + " step(s), " + fixed(r.recovery_time_s, 2) + " s"
+                               : "not recovered")
+        << "\n";
+  for (const PullSummary& p : s.pulls)
+    out << "pull " << fixed(p.perturbation.from_s, 2) << ".." << fixed(p.perturbation.to_s, 2)
+        << " s: min forward speed after " << fixed(p.min_forward_speed_after_mps, 3) << " m/s, backward after "
+        << fixed(p.backward_after_m, 3) << " m\n";
   for (const std::string& w : s.warnings) out << "warning: " << w << "\n";
   return out.str();
 }

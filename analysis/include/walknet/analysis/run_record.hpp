@@ -76,6 +76,10 @@ struct RunRecord {
   }
 };
 
+// The supervisor command in force at each body tick (index as record.body): the last one
+// applying from that tick or earlier; nullptr before the first.
+std::vector<const SupervisorSample*> commandsInForce(const RunRecord& record);
+
 // Collects samples in any order, then sorts each series by tick and keeps the first copy
 // of a republished tick (the world resends a tick in lockstep mode until every agent has
 // answered; the copies are identical). Samples with NaN or infinite values where a

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "walknet/analysis/behaviour_metrics.hpp"
 #include "walknet/analysis/coordination_metrics.hpp"
 #include "walknet/analysis/gait_timeline.hpp"
 #include "walknet/analysis/run_record.hpp"
@@ -19,6 +20,11 @@ namespace walknet::analysis {
 
 struct AnalysisOptions {
   double skip_s = 2.0;  // the first seconds (start-up) are left out of the gait metrics
+  // The disturbances of the run's scenario: each leg perturbation gets a recovery
+  // summary, each pull a pull summary.
+  std::vector<Perturbation> perturbations;
+  // The robot's geometry, for the stance-foot heights (none without it).
+  std::optional<RobotGeometry> robot;
 };
 
 // The part of the run the gait metrics look at: from skip_s after the first tick to the last.
@@ -73,6 +79,11 @@ struct CoordinationSummary {
   GaitDecision gait;
 };
 
+// Means over the legs that have complete cycles: the numbers a speed sweep tabulates.
+struct LegMeans {
+  std::optional<double> duty_factor, step_period_s, stance_duration_s, swing_duration_s;
+};
+
 struct RunSummary {
   AnalysisOptions options;
   std::size_t ticks = 0;
@@ -84,7 +95,15 @@ struct RunSummary {
   FallSummary falls;
   SupportSummary support;
   std::array<LegSummary, kLegCount> legs{};
+  LegMeans leg_means;
   CoordinationSummary coordination;
+  TurningSummary turning;
+  HeightSummary body_height;
+  std::vector<RecoverySummary> recoveries;  // one per leg perturbation of the options
+  std::vector<PullSummary> pulls;           // one per pull of the options
+  StartSummary start;
+  StandUpSummary stand_up;
+  std::optional<FootHeightSummary> feet;    // with options.robot
   int active_fault_count = 0;
   std::uint64_t duplicate_ticks = 0;
   std::uint64_t rejected_samples = 0;
