@@ -110,7 +110,9 @@ int main(int argc, char** argv) {
   check_cmd->add_option("summary", summary, "summary.json of the run (walknet_analyse)")->required();
   auto* sweep_cmd = app.add_subcommand("sweep", "print a markdown table of summary fields and optionally plot them against --x");
   sweep_cmd->add_option("--x", x_field, "summary field of the x axis, e.g. mean_speed_mps")->required();
-  sweep_cmd->add_option("--y", y_fields, "summary fields to tabulate and plot, e.g. leg_means.stance_duration_s")->required();
+  sweep_cmd->add_option("--y", y_fields, "summary field to tabulate and plot, e.g. leg_means.stance_duration_s (repeat --y for more)")
+      ->required()
+      ->allow_extra_args(false);
   sweep_cmd->add_option("--plot", plot_file, "write an SVG plot here");
   sweep_cmd->add_option("--title", plot.title, "title of the plot");
   sweep_cmd->add_option("--x-label", plot.x_label, "x axis label (default: --x)");

@@ -197,7 +197,7 @@ PullSummary summarisePull(const RunRecord& record, const Perturbation& pull) {
   const std::size_t start = firstTickAtOrAfter(record, from);
   const std::size_t end = firstTickAtOrAfter(record, to);
   if (start >= body.size()) return s;
-  for (std::size_t i = start; i < end && i < body.size(); ++i)
+  for (std::size_t i = start + 1; i <= end && i < body.size(); ++i)
     s.min_forward_speed_during_mps = s.min_forward_speed_during_mps
                                          ? std::min(*s.min_forward_speed_during_mps, body[i].forward_speed)
                                          : body[i].forward_speed;
@@ -206,7 +206,9 @@ PullSummary summarisePull(const RunRecord& record, const Perturbation& pull) {
       headingOf(body[start]).dot(body[last_during].position.head<2>() - body[start].position.head<2>());
   if (end >= body.size()) return s;
   const Eigen::Vector2d heading = headingOf(body[end]);
-  for (std::size_t i = end; i < body.size() && timeOf(record, body[i]) <= to + kAfterPullSeconds; ++i) {
+  // A tick's forward speed is that of the step that led to it, so the speeds after the
+  // pull start one tick after its end.
+  for (std::size_t i = end + 1; i < body.size() && timeOf(record, body[i]) <= to + kAfterPullSeconds; ++i) {
     s.min_forward_speed_after_mps =
         s.min_forward_speed_after_mps ? std::min(*s.min_forward_speed_after_mps, body[i].forward_speed)
                                       : body[i].forward_speed;

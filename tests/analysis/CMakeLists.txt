@@ -6,3 +6,4 @@ walknet_add_test(run_log_reader_test.cpp
 add_dependencies(run_log_reader_test walknet_analyse)
 target_compile_definitions(run_log_reader_test PRIVATE WALKNET_ANALYSE="$<TARGET_FILE:walknet_analyse>")
 walknet_add_test(plots_test.cpp LIBS walknet::analysis_core walknet::kinematics)
+walknet_add_test(behaviour_metrics_test.cpp LIBS walknet::analysis_core walknet::kinematics walknet::config_file)

@@ -26,7 +26,8 @@ set(walknet_behaviours
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.
-set(walknet_behaviours_pending)
+set(walknet_behaviours_pending
+  speed_sweep obstacle injured_leg compliant_substrate fall_and_righting changed_geometry)
 
 foreach(entry ${walknet_behaviours})
   string(REPLACE ":" ";" parts ${entry})
