@@ -10,7 +10,7 @@ WALKNET_PACKAGES=(
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless libjchart2d-java
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  can-utils user-mode-linux busybox-static iproute2 nftables
+  can-utils user-mode-linux busybox-static iproute2 nftables jq
 )
 
 walknet_log() { printf '[walknet] %s\n' "$*" >&2; }
