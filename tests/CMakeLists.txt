@@ -1,7 +1,8 @@
 # One GoogleTest executable per test file, registered with gtest_discover_tests.
-# walknet_add_test(<source.cpp> LIBS <targets...>)
+# walknet_add_test(<source.cpp> LIBS <targets...> [PROPERTIES <test properties...>])
+# PROPERTIES go to every discovered test, e.g. RUN_SERIAL TRUE TIMEOUT 120.
 function(walknet_add_test source)
-  cmake_parse_arguments(arg "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(arg "" "" "LIBS;PROPERTIES" ${ARGN})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main GTest::gmock walknet::warnings)
@@ -9,7 +10,11 @@ function(walknet_add_test source)
     WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WALKNET_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  if(arg_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES ${arg_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  endif()
 endfunction()
 
 add_subdirectory(message_bus)

@@ -90,7 +90,13 @@ Deployment fromConfig(const ConfigNode& root, const std::string& default_bin_dir
     if (!d.hosts.count(p.host)) n["host"].fail("no host '" + p.host + "' under 'hosts'");
     if (auto args = n.optional("args"))
       for (const auto& a : args->elements()) p.args.push_back(a.text());
-    p.bus = n.booleanOr("bus", true);
+    if (auto bus = n.optional("bus")) {
+      const std::string b = bus->text();
+      if (b == "true") p.bus = ProcessSpec::BusArguments::UrlAndPrefix;
+      else if (b == "url") p.bus = ProcessSpec::BusArguments::UrlOnly;
+      else if (b == "false") p.bus = ProcessSpec::BusArguments::None;
+      else bus->fail("expected true (add --lcm-url and --prefix), url (only --lcm-url) or false, found '" + b + "'");
+    }
     if (auto r = n.optional("restart")) p.restart = parseRestart(*r);
     p.ends_run = n.booleanOr("ends_run", false);
     p.start_delay = n.has("start_delay") ? n["start_delay"].numberIn(0, 3600) : 0.0;
@@ -119,10 +125,8 @@ std::vector<std::string> programCommand(const Deployment& d, const ProcessSpec& 
   const HostSpec& h = d.hosts.at(p.host);
   std::vector<std::string> cmd{p.program[0] == '/' ? p.program : h.bin_dir + "/" + p.program};
   cmd.insert(cmd.end(), p.args.begin(), p.args.end());
-  if (p.bus) {
-    cmd.insert(cmd.end(), {"--lcm-url", d.lcm_url});
-    if (!d.prefix.empty()) cmd.insert(cmd.end(), {"--prefix", d.prefix});
-  }
+  if (p.bus != ProcessSpec::BusArguments::None) cmd.insert(cmd.end(), {"--lcm-url", d.lcm_url});
+  if (p.bus == ProcessSpec::BusArguments::UrlAndPrefix && !d.prefix.empty()) cmd.insert(cmd.end(), {"--prefix", d.prefix});
   return cmd;
 }
 

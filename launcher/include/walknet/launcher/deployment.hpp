@@ -28,8 +28,8 @@ struct ProcessSpec {
   std::string name;                // unique, e.g. leg_agent_L1
   std::string host;                // a key of Deployment::hosts
   std::string program;             // a program in the host's bin_dir, or an absolute path
-  std::vector<std::string> args;   // the launcher adds --lcm-url and --prefix (unless bus: false)
-  bool bus = true;                 // takes --lcm-url and --prefix
+  std::vector<std::string> args;   // the launcher adds --lcm-url and --prefix, see BusArguments
+  enum class BusArguments { UrlAndPrefix, UrlOnly, None } bus = BusArguments::UrlAndPrefix;  // bus: true | url | false
   RestartPolicy restart = RestartPolicy::Never;
   bool ends_run = false;           // when it exits by itself, the launcher stops everything
   double start_delay = 0;          // seconds after the launcher starts [s]

@@ -1,0 +1,170 @@
+// Several machines on one: hosts built from network namespaces (veth pairs on a bridge
+// that lives in its own namespace, so no traffic touches this machine's own network), the
+// agents spread over three hosts, the simulator and the supervisor on a fourth, a recorder
+// on a fifth as the observer. walknet_launch starts every process in its host with
+// `ip netns exec`; the robot must walk across them — also with packet loss injected by
+// nftables inside every robot host.
+//
+// DISABLED_LossSweep is a measurement, not a check: run it with
+//   build/tests/netns_walk_test --gtest_also_run_disabled_tests --gtest_filter='*LossSweep*'
+// for the table in docs/operations.md.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "ops_harness.hpp"
+
+namespace walknet::ops_test {
+namespace {
+
+int sh(const std::string& cmd) {
+  const int rc = std::system((cmd + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Hosts <tag>h1..<tag>hN and a switch namespace <tag>sw; removed again when destroyed.
+class NamespaceHosts {
+ public:
+  NamespaceHosts(int hosts, int udp_port) : tag_("wn" + std::to_string(getpid() % 100000)), port_(udp_port) {
+    cleanUp(hosts);
+    ok_ = sh("ip netns add " + sw()) == 0 && sh("ip -n " + sw() + " link add br0 type bridge mcast_snooping 0") == 0 &&
+          sh("ip -n " + sw() + " link set br0 up") == 0;
+    for (int i = 1; ok_ && i <= hosts; ++i) {
+      const std::string h = host(i), a = std::to_string(i);
+      ok_ = sh("ip netns add " + h) == 0 && sh("ip -n " + h + " link set lo up") == 0 &&
+            sh("ip -n " + h + " link add eth0 type veth peer name p" + a + " netns " + sw()) == 0 &&
+            sh("ip -n " + sw() + " link set p" + a + " master br0 up") == 0 &&
+            sh("ip -n " + h + " addr add 10.213.0." + a + "/24 dev eth0") == 0 &&
+            sh("ip -n " + h + " link set eth0 up") == 0 &&
+            // LCM multicast leaves through eth0 (platform notes).
+            sh("ip -n " + h + " route add 224.0.0.0/4 dev eth0") == 0;
+    }
+    hosts_ = hosts;
+  }
+  ~NamespaceHosts() { cleanUp(hosts_); }
+  bool ok() const { return ok_; }
+  std::string host(int i) const { return tag_ + "h" + std::to_string(i); }
+  std::string sw() const { return tag_ + "sw"; }
+
+  // Drops `percent` % of the LCM packets arriving at host i, at random (nftables numgen).
+  bool dropIncoming(int i, int percent) {
+    const std::string n = "ip netns exec " + host(i) + " nft ";
+    return sh(n + "add table inet walknet_loss") == 0 &&
+           sh(n + "'add chain inet walknet_loss input { type filter hook input priority 0; }'") == 0 &&
+           sh(n + "add rule inet walknet_loss input udp dport " + std::to_string(port_) + " numgen random mod 100 \\< " +
+              std::to_string(percent) + " drop") == 0;
+  }
+
+ private:
+  void cleanUp(int hosts) {
+    for (int i = 1; i <= hosts; ++i) sh("ip netns del " + host(i));
+    sh("ip netns del " + sw());
+  }
+  std::string tag_;
+  int port_;
+  int hosts_ = 0;
+  bool ok_ = false;
+};
+
+struct WalkResult {
+  nlohmann::json summary;
+  std::string sim_log;
+};
+
+// Agents L1 R1 on host 1, L2 R2 on host 2, L3 R3 on host 3; simulator and supervisor on
+// host 4; the recorder alone on host 5 (no loss there, so the log is complete).
+WalkResult walkAcross(const std::string& name, int loss_percent, int port, double seconds) {
+  if (geteuid() != 0) {
+    ADD_FAILURE() << "network namespaces need root: run this test as root (CI does)";
+    return {};
+  }
+  NamespaceHosts net(5, port);
+  if (!net.ok()) {
+    ADD_FAILURE() << "could not build the namespace hosts (ip netns, veth, bridge)";
+    return {};
+  }
+  for (int i = 1; i <= 4 && loss_percent > 0; ++i)
+    if (!net.dropIncoming(i, loss_percent)) {
+      ADD_FAILURE() << "nft could not add the loss rule in " << net.host(i) << " (is nftables installed?)";
+      return {};
+    }
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=1";
+  const std::string prefix = "NETNS" + std::to_string(port) + "_";
+  const fs::path dir = fs::temp_directory_path() / ("walknet_netns_" + name + "_" + std::to_string(getpid()));
+  const fs::path log = dir / "run.lcmlog";
+  std::string y = "lcm_url: \"" + url + "\"\nprefix: " + prefix + "\nhosts:\n";
+  for (int i = 1; i <= 5; ++i) y += "  h" + std::to_string(i) + ": {netns: " + net.host(i) + "}\n";
+  y += "processes:\n"
+       "  - {name: recorder, host: h5, program: walknet_record, args: [" + log.string() + "], bus: url}\n"
+       "  - {name: body_supervisor, host: h4, program: body_supervisor, args: [--v-ref, \"0.2\"]}\n";
+  const char* legs[3][2] = {{"L1", "R1"}, {"L2", "R2"}, {"L3", "R3"}};
+  for (int h = 0; h < 3; ++h)
+    for (const char* leg : legs[h])
+      y += std::string("  - {name: leg_agent_") + leg + ", host: h" + std::to_string(h + 1) +
+           ", program: leg_agent, args: [--leg, " + leg + "]}\n";
+  char duration[32];
+  std::snprintf(duration, sizeof duration, "%.1f", seconds);
+  y += std::string("  - {name: sim_kinematic, host: h4, program: sim_kinematic, args: [--mode, realtime, --duration, \"") +
+       duration + "\"], ends_run: true, start_delay: 1.5}\n";
+  Launch launch(dir, y);
+  const int rc = launch.waitForExit(std::chrono::seconds(static_cast<int>(seconds) + 30));
+  EXPECT_EQ(rc, 0) << launch.transcript();
+  WalkResult run;
+  run.sim_log = launch.log("sim_kinematic");
+  const std::string analyse = binDir() + "/walknet_analyse '" + log.string() + "' --out '" + (dir / "analysis").string() +
+                              "' --prefix " + prefix + " > '" + (dir / "analyse.txt").string() + "' 2>&1";
+  EXPECT_EQ(std::system(analyse.c_str()), 0) << slurp(dir / "analyse.txt");
+  const std::string s = slurp(dir / "analysis" / "summary.json");
+  if (s.empty()) {
+    ADD_FAILURE() << "no summary.json; the launcher said:\n" << launch.transcript() << "\nsim:\n" << run.sim_log;
+    return run;
+  }
+  run.summary = nlohmann::json::parse(s);
+  // Every agent ran in its own host and handled ticks.
+  for (int h = 0; h < 3; ++h)
+    for (const char* leg : legs[h])
+      EXPECT_NE(launch.log(std::string("leg_agent_") + leg).find("ready on"), std::string::npos) << leg;
+  fs::remove(log);  // keep the analysis, drop the big log
+  return run;
+}
+
+void expectWalked(const WalkResult& run, double min_speed_fraction, int min_steps) {
+  const auto& s = run.summary;
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["fell"], false) << run.sim_log;
+  ASSERT_TRUE(s["mean_speed_mps"].is_number()) << s.dump(2);
+  EXPECT_GT(s["mean_speed_mps"].get<double>(), min_speed_fraction * 0.2) << s.dump(2);
+  for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"}) EXPECT_GE(s["legs"][leg]["steps"].get<int>(), min_steps) << leg;
+}
+
+TEST(NetnsWalk, WalksWithItsProcessesOnFourHosts) {
+  const WalkResult run = walkAcross("clean", 0, 7966, 15.0);
+  expectWalked(run, 0.6, 6);
+  if (!run.summary.is_null()) {
+    EXPECT_EQ(run.summary["missing_ticks"], 0) << "the observer host lost no packets";
+  }
+}
+
+TEST(NetnsWalk, KeepsWalkingWithTenPercentPacketLoss) {
+  const WalkResult run = walkAcross("loss10", 10, 7967, 15.0);
+  expectWalked(run, 0.4, 4);
+}
+
+TEST(NetnsWalk, DISABLED_LossSweep) {
+  std::printf("loss%%  fell  distance_m  mean_speed_mps  mean_step_period_s  steps(min leg)  min_legs_in_stance\n");
+  int port = 7968;
+  for (int loss : {0, 10, 20, 30, 40}) {
+    const WalkResult run = walkAcross("sweep" + std::to_string(loss), loss, port++, 20.0);
+    if (run.summary.is_null()) continue;
+    const auto& s = run.summary;
+    int min_steps = 1 << 30;
+    for (const auto& [leg, l] : s["legs"].items()) min_steps = std::min(min_steps, l["steps"].get<int>());
+    std::printf("%4d  %5s  %10.2f  %14s  %18s  %14d  %18s\n", loss, s["fell"].get<bool>() ? "yes" : "no",
+                s["distance_m"].get<double>(), s["mean_speed_mps"].dump().c_str(),
+                s.contains("mean") ? s["mean"].dump().c_str() : "-", min_steps, s["min_legs_in_stance"].dump().c_str());
+  }
+}
+
+}  // namespace
+}  // namespace walknet::ops_test
