@@ -125,8 +125,12 @@ int main(int argc, char** argv) {
           std::this_thread::sleep_until(next);
         }
       }
+      // Whatever arrived while waiting or while the process was descheduled, the e-stop
+      // above all, is handled before the cycle: a late bridge must not send a cycle of
+      // commands on top of a stop request that is already here.
+      bus.handle(std::chrono::milliseconds(0));
       const TimePoint now = clock.now();
-      if (now - next > 5 * period) next = now;  // after a stall, do not run a burst of cycles
+      if (now - next > period) next = now;  // after a stall, no burst of catch-up cycles
       const CycleOutput out = bridge.cycle(now);
       ++cycles_since_status;
       const std::int64_t utime = wallClockUtime();

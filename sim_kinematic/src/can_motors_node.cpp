@@ -10,8 +10,6 @@
 namespace walknet {
 namespace {
 constexpr const char* kProcessName = "sim_kinematic";
-// How long to wait for frames at most between looks at the clock.
-constexpr Duration kMaxWait = std::chrono::milliseconds(5);
 }  // namespace
 
 CanMotorsNode::CanMotorsNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, WorldMotors& motors,
@@ -47,7 +45,7 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
       maybeReportStatus();
       continue;
     }
-    wait(std::min(next_step - now, kMaxWait));
+    wait(next_step - now);  // returns early when a frame arrives
   }
   maybeReportStatus(true);
   if (options_.print_status) std::fprintf(stderr, "%s\n", summaryLine().c_str());

@@ -13,11 +13,25 @@ target_link_libraries(hil_driver PRIVATE walknet::hw_bridge_core walknet::lcm_bu
 target_compile_definitions(hil_driver PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(hil_driver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
+# The checks of the full loop (agents -> hw_bridge -> CAN -> sim_kinematic --io can).
+add_executable(hil_loop_checker hil_loop_checker.cpp)
+target_link_libraries(hil_loop_checker PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::config_file CLI11::CLI11
+  walknet::warnings)
+target_compile_definitions(hil_loop_checker PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(hil_loop_checker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+
 # Boots user-mode Linux with vcan and runs motor_emulator + hw_bridge + hil_driver in it.
 add_test(NAME HwBridge.UmlHardwareInTheLoop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uml_hil_test.sh $<TARGET_FILE_DIR:hw_bridge> $<TARGET_FILE_DIR:hil_driver>
-          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_hil)
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_hil uml_hil_init.sh)
 set_tests_properties(HwBridge.UmlHardwareInTheLoop PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# The same VM with the whole system walking through CAN: sim_kinematic --io can +
+# hw_bridge + body_supervisor + six leg_agent + hil_loop_checker + candump.
+add_test(NAME HwBridge.UmlFullLoop
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uml_hil_test.sh $<TARGET_FILE_DIR:hw_bridge> $<TARGET_FILE_DIR:hil_loop_checker>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_loop uml_loop_init.sh)
+set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 
 # sim_kinematic's CAN mode (the world as the robot's motors) and the bridge through it.
 walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::lcm_bus)

@@ -7,8 +7,6 @@
 //   (the emulator fails R2.alpha with an error code 3 s after activation) a fault for R2;
 //   4.5 s emergency stop: every motor gets "exit motor mode" within one cycle.
 // Prints "HIL_CHECK <name> PASS|FAIL <detail>" per check and "HIL_RESULT PASS|FAIL".
-#include <sys/socket.h>
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -23,26 +21,11 @@
 #include "walknet/hw_bridge/socket_can_bus.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "hil_checks.hpp"
 
 using namespace walknet;
+using walknet::hil::Checks;
 
-namespace {
-
-struct Checks {
-  bool all_ok = true;
-  void check(const std::string& name, bool ok, const std::string& detail) {
-    std::printf("HIL_CHECK %s %s %s\n", name.c_str(), ok ? "PASS" : "FAIL", detail.c_str());
-    std::fflush(stdout);
-    all_ok = all_ok && ok;
-  }
-};
-
-struct SeenFrame {
-  std::string bus;
-  CanFrame frame;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hil_driver: scripted leg agents and checks for the hardware-in-the-loop test"};
@@ -134,28 +117,21 @@ int main(int argc, char** argv) {
   }));
 
   // --- CAN watch (checks only) ---
-  std::vector<std::unique_ptr<SocketCanBus>> watch;
-  std::vector<SeenFrame> seen;
-  if (checks_enabled)
-    for (const auto& name : map.buses()) {
-      watch.push_back(std::make_unique<SocketCanBus>(name));
-      // This process may be starved for a while in the VM; the kernel must keep the frames.
-      const int bytes = 8 << 20;
-      setsockopt(watch.back()->fd(), SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes);
-    }
+  std::unique_ptr<hil::CanWatch> watch;
+  if (checks_enabled) watch = std::make_unique<hil::CanWatch>(map);
+  const std::vector<hil::SeenFrame> nothing_seen;
+  const std::vector<hil::SeenFrame>& seen = watch ? watch->seen : nothing_seen;
   auto readCan = [&] {
-    for (auto& w : watch) {
-      std::vector<CanFrame> frames;
-      w->receive(frames);
-      for (auto& f : frames) seen.push_back({w->name(), f});
-    }
+    if (watch) watch->read();
   };
 
   Checks checks;
   bool sanity_done = false, estop_sent = false;
   TimePoint last_activate{};
   const TimePoint launched = clock.now();
-  std::int64_t estop_utime = 0, last_estop_utime = 0;
+  // Publication times of the numbered e-stop requests; the bridge's fault 608 names the one it acted on.
+  std::vector<std::int64_t> estop_requests;
+  std::int64_t last_estop_utime = 0;
   double angle_before = 0.0;
   while (!stopRequested() && elapsed() < duration && seconds(clock.now() - launched) < duration + 20) {
     bus.handle(std::chrono::milliseconds(2));
@@ -222,11 +198,11 @@ int main(int argc, char** argv) {
     if (t > 4.5 && !estop_confirmed && (!estop_sent || wallClockUtime() - last_estop_utime > 100000)) {
       emergency_stop_t e{};
       last_estop_utime = wallClockUtime();
-      if (!estop_sent) estop_utime = last_estop_utime;
+      estop_requests.push_back(last_estop_utime);
       e.utime = last_estop_utime;
       e.source = "hil_driver";
       e.engaged = true;
-      e.reason = "hil test";
+      e.reason = hil::estopReason(estop_requests.size());
       bus.publish(channels.emergencyStop(), e);
       estop_sent = true;
     }
@@ -258,45 +234,11 @@ int main(int argc, char** argv) {
   checks.check("emulator_fault_reported", motor != nullptr && motor->reason.find("error code 7") != std::string::npos,
                motor ? motor->reason : "no fault 601 for R2");
 
-  // E-stop: an exit frame to every one of the 18 motors, back to back (within one cycle),
-  // after at most the one cycle of commands that was under way when the request came, and
-  // nothing after them. The latency from the request is printed, not checked: in the VM it
-  // is how long the loaded host takes to schedule the bridge.
-  // Per bus, in the order that bus delivered its frames.
-  std::set<std::pair<std::string, std::uint32_t>> exited;
-  std::map<std::string, bool> bus_exiting;
-  std::int64_t first_exit = 0, last_exit = 0;
-  int commands_before = 0, commands_after = 0;
-  for (const auto& f : seen) {
-    if (f.frame.timestamp_us < estop_utime || f.frame.id == map.host_id || f.frame.error) continue;
-    if (codec.decodeSpecial(f.frame) == SpecialCommand::ExitMotorMode) {
-      bus_exiting[f.bus] = true;
-      if (first_exit == 0 || f.frame.timestamp_us < first_exit) first_exit = f.frame.timestamp_us;
-      if (exited.insert({f.bus, f.frame.id}).second) last_exit = std::max(last_exit, f.frame.timestamp_us);
-    } else if (!bus_exiting[f.bus]) {
-      ++commands_before;
-    } else {
-      ++commands_after;
-    }
-  }
-  std::printf("hil_driver: %zu CAN frames seen; e-stop requested at %lld us\n", seen.size(),
-              static_cast<long long>(estop_utime));
-  // One cycle as the bridge actually ran them (user-mode Linux on a loaded host is several
-  // times slower than the nominal rate): the median interval of its body states.
-  std::vector<std::int64_t> intervals;
-  for (std::size_t i = 1; i < body_utimes.size(); ++i) intervals.push_back(body_utimes[i] - body_utimes[i - 1]);
-  std::sort(intervals.begin(), intervals.end());
-  const double cycle_ms = intervals.empty() ? 0.0 : intervals[intervals.size() / 2] / 1000.0;
-  const double latency_ms = (last_exit - estop_utime) / 1000.0;
-  const double spread_ms = (last_exit - first_exit) / 1000.0;
-  checks.check("estop_every_motor_within_one_cycle",
-               exited.size() == static_cast<std::size_t>(kJointCount) && commands_before <= kJointCount &&
-                   commands_after == 0 && spread_ms < cycle_ms,
-               std::to_string(exited.size()) + " motors got exit frames within " + std::to_string(spread_ms) +
-                   " ms, " + std::to_string(latency_ms) + " ms after the request (one cycle: " +
-                   std::to_string(cycle_ms) + " ms); " + std::to_string(commands_before) +
-                   " commands of the cycle under way before them, " + std::to_string(commands_after) + " after");
   const fault_t* estop = faultFor(bridge_fault::kEmergencyStop, -1);
+  const std::int64_t acted_on = estop ? hil::estopRequestActedOn(estop->reason, estop_requests) : 0;
+  std::printf("hil_driver: %zu CAN frames seen; %zu e-stop requests, the bridge acted on the one at %lld us\n", seen.size(),
+              estop_requests.size(), static_cast<long long>(acted_on));
+  hil::checkEmergencyStopOnWire(checks, seen, map, codec, acted_on);
   checks.check("estop_fault_published", estop != nullptr, estop ? estop->reason : "no fault 608");
   std::printf("HIL_RESULT %s\n", checks.all_ok ? "PASS" : "FAIL");
   return checks.all_ok ? 0 : 1;

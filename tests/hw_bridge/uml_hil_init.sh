@@ -1,22 +1,8 @@
 #!/bin/sh
 # init of the user-mode Linux VM of uml_hil_test.sh (runs as PID 1, root = host fs, ro).
-export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin
-mount -t proc proc /proc
-mount -t sysfs sys /sys
-mount -t tmpfs tmpfs /tmp
-mount -t tmpfs tmpfs /run 2>/dev/null || true
-. "$WALKNET_HIL_ENV"
-finish() { echo "UML_HIL_DONE"; halt -f; }
-K=/usr/lib/uml/modules/$(uname -r)/kernel
-for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
-  busybox insmod "$K/$m" || { echo "hil: insmod $m failed"; finish; }
-done
-for i in 0 1 2; do ip link add dev can$i type vcan && ip link set up can$i; done
-ip link set up lo
-ip route add 224.0.0.0/4 dev lo
+. "$(dirname "$0")/uml_vm_setup.sh"
 URL="udpm://239.255.76.67:7781?ttl=0"
 P=HIL_
-cd /tmp
 # The bridge's clear messages for a missing and a down interface, on a real CAN stack.
 "$BIN/hw_bridge" --joint-map "$SRC/tests/hw_bridge/data/joint_map_missing_bus.yaml" --lcm-url "$URL" > missing.log 2>&1
 grep -q "CAN interface can7 does not exist" missing.log && echo "HIL_CHECK missing_interface_message PASS" || { echo "HIL_CHECK missing_interface_message FAIL"; cat missing.log; }

@@ -2,10 +2,12 @@
 # Hardware-in-the-loop test of hw_bridge on a real kernel CAN stack. This host's kernel has
 # no SocketCAN (docs/platform-notes.md), so it boots user-mode Linux with the host
 # filesystem as root (read-only), loads the CAN modules, creates can0..can2 as vcan buses
-# and runs motor_emulator, hw_bridge, the scripted agents (hil_driver) and candump in it.
-# Usage: uml_hil_test.sh <bin dir> <test bin dir> <source dir> <work dir>
+# and runs the init script <init> of this directory as PID 1 in it: uml_hil_init.sh
+# (motor_emulator, hw_bridge, scripted agents, candump) or uml_loop_init.sh (the whole
+# system walking through CAN).
+# Usage: uml_hil_test.sh <bin dir> <test bin dir> <source dir> <work dir> <init>
 set -eu
-BIN=$1 TESTBIN=$2 SRC=$3 WORK=$4
+BIN=$1 TESTBIN=$2 SRC=$3 WORK=$4 INIT=$5
 command -v linux.uml >/dev/null || { echo "linux.uml not found: install the Debian package user-mode-linux"; exit 1; }
 MODULES=$(ls -d /usr/lib/uml/modules/*/kernel/net/can 2>/dev/null | head -n1)
 [ -n "$MODULES" ] || { echo "no CAN modules under /usr/lib/uml/modules: reinstall user-mode-linux"; exit 1; }
@@ -17,10 +19,10 @@ SRC=$SRC
 ENV
 LOG="$WORK/console.log"
 # Unknown key=value kernel parameters reach init as environment variables.
-timeout 120 linux.uml mem=384M rootfstype=hostfs rootflags=/ ro init="$SRC/tests/hw_bridge/uml_hil_init.sh" \
+timeout 120 linux.uml mem=384M rootfstype=hostfs rootflags=/ ro init="$SRC/tests/hw_bridge/$INIT" \
   WALKNET_HIL_ENV="$WORK/env.sh" con0=fd:0,fd:1 con=null quiet </dev/null >"$LOG" 2>&1 || true
 # linux.uml exits 0 whatever happens inside: the markers say what happened.
-grep -E "HIL_CHECK|HIL_RESULT|CANDUMP|hil:" "$LOG" || true
+grep -E "HIL_CHECK|HIL_RESULT|CANDUMP|hil:|hil_loop_checker:|sim_kinematic \(CAN\) done" "$LOG" || true
 if ! grep -q "UML_HIL_DONE" "$LOG"; then
   echo "the VM did not finish; console log: $LOG"; tail -n 40 "$LOG"; exit 1
 fi

@@ -31,7 +31,7 @@ bridge:
   command_timeout_s: 0.3   # 5 cycles at 100 Hz without a leg command: hold with damping
   passive_timeout_s: 1.2   # 0.5 s without: leave motor mode (the leg goes limp)
   hold_kd: 1.0             # damping while holding [N m s/rad]
-  reply_timeout_s: 0.5     # a motor silent this long in motor mode is a fault
+  reply_timeout_s: 1.0     # a motor silent this long in motor mode is a fault (the VM stalls for 0.5 s at times)
   max_temperature_c: 80    # AK series winding limit is ~100 deg C; leave a margin
   contact_load_n: 10       # ground contact above this foot load [N]; half of 12 kg g / 6 feet
   max_tracking_error: 0.3  # the integrated target stays within this of the measured angle
