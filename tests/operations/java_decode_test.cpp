@@ -4,6 +4,7 @@
 // every channel by name and with the values the C++ side sent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -57,13 +58,16 @@ std::vector<double> numbers(std::string text) {  // "[1.0, 2.5]" -> {1, 2.5}
 
 TEST(JavaDecode, EveryChannelOfARunDecodesInJavaWithTheCppValues) {
   const std::string url = "udpm://239.255.76.67:7969?ttl=0", prefix = "OPSJAVA_";
-  const std::string java = std::string(WALKNET_JAVA) + " -cp '" LCM_JAVA_CLASSPATH ":" WALKNET_TYPES_JAR ":" +
-                           std::string(WALKNET_JAVA_DECODER_DIR) + "' DecodeChannels '" + url + "' 9 2>&1";
+  const fs::path java_errors = fs::temp_directory_path() / ("walknet_ops_java_" + std::to_string(getpid()) + ".stderr");
+  const std::string java = std::string(WALKNET_JAVA) + " -cp '" LCM_JAVA_CLASSPATH ":/usr/share/java/jchart2d.jar:" WALKNET_TYPES_JAR ":" +
+                           std::string(WALKNET_JAVA_DECODER_DIR) + "' DecodeChannels '" + url + "' 9 2>'" + java_errors.string() + "'";
   FILE* decoder = popen(java.c_str(), "r");
   ASSERT_NE(decoder, nullptr);
   char buf[4096];
-  ASSERT_NE(fgets(buf, sizeof buf, decoder), nullptr) << "the Java decoder did not start";
-  ASSERT_EQ(std::string(buf), "LISTENING\n") << buf;
+  // lcm-spy's class scan reports what it cannot load (it scans lcm.jar too) before it listens.
+  std::string preamble;
+  while (fgets(buf, sizeof buf, decoder) && std::string(buf) != "LISTENING\n") preamble += buf;
+  ASSERT_EQ(std::string(buf), "LISTENING\n") << "the Java decoder did not start: " << preamble << slurp(java_errors);
 
   // The C++ side: the real programs, plus the operator's messages from this (C++) test.
   Observer obs(url, prefix);
@@ -92,7 +96,7 @@ TEST(JavaDecode, EveryChannelOfARunDecodesInJavaWithTheCppValues) {
   l.transition = 2;
   l.reason = "deactivate for the test";
   bus.publish(channels.lifecycleCommand(), l);
-  while (launch.running() && obs.now() < 15.0) {
+  while (launch.process("sim_kinematic")["state"] != "exited" && obs.now() < 8.0) {
     obs.runUntil(obs.now() + 0.2);
     bus.handle(std::chrono::milliseconds(0));
   }
@@ -107,15 +111,17 @@ TEST(JavaDecode, EveryChannelOfARunDecodesInJavaWithTheCppValues) {
 
   std::string out;
   while (fgets(buf, sizeof buf, decoder)) out += buf;
-  EXPECT_EQ(pclose(decoder), 0) << out;
+  EXPECT_EQ(pclose(decoder), 0) << out << slurp(java_errors);
   std::vector<std::string> undecoded;
   const auto seen = parseJavaOutput(out, undecoded);
+  undecoded.erase(std::remove(undecoded.begin(), undecoded.end(), "LCM_SELF_TEST"), undecoded.end());  // LCM's own
   EXPECT_TRUE(undecoded.empty()) << "channels lcm-spy could not decode: " << ::testing::PrintToString(undecoded);
 
   // Every channel of the table (docs/channels.md) that this run has, under its type's name.
   int checked = 0;
   for (const auto& row : channels.table()) {
-    if (row.channel == prefix + "STATUS_hw_bridge") continue;  // no bridge in a simulated run
+    // No bridge in a simulated run, and the ground truth exists only in the simulator's CAN mode.
+    if (row.channel == prefix + "STATUS_hw_bridge" || row.channel == prefix + "SIM_GROUND_TRUTH") continue;
     const auto it = seen.find(row.channel);
     if (it == seen.end()) {
       ADD_FAILURE() << row.channel << " (" << row.type_name << ") was not seen by Java";
