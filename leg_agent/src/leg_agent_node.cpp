@@ -31,6 +31,11 @@ LegAgentNode::LegAgentNode(MessageBus& bus, const Clock& clock, const Channels& 
     const LegId sender = *neighbour_legs_[slot];
     subscriptions_.push_back(bus_.subscribe<leg_coordination_t>(
         channels_.legCoordination(sender), [this, slot, sender](const leg_coordination_t& m) { onNeighbour(slot, sender, m); }));
+    // A neighbour that has announced itself is waited for from its first tick on, so the
+    // first ticks of a lockstep run are as reproducible as the others.
+    subscriptions_.push_back(bus_.subscribe<process_status_t>(
+        channels_.status("leg_agent_" + std::string(name(sender))),
+        [this, slot](const process_status_t& m) { onNeighbourStatus(slot, m); }));
   }
 }
 
@@ -84,6 +89,11 @@ void LegAgentNode::onNeighbour(int slot, LegId sender, const leg_coordination_t&
   if (pending_) tryCompute(false);
 }
 
+void LegAgentNode::onNeighbourStatus(int slot, const process_status_t& msg) {
+  ++received_;
+  if (msg.state >= 1 && msg.state <= 3) neighbours_[slot].heard(clock_.now());
+}
+
 void LegAgentNode::resetForRestartedWorld() {
   spdlog::info("the world restarted (tick went back from {}): starting over", last_tick_);
   controller_ = initial_controller_;
@@ -103,14 +113,19 @@ bool LegAgentNode::tryCompute(bool give_up_waiting) {
   const BodyMotion* body = body_.atOrBefore(k);
   const bool body_ready = body && body_.newestTick() >= k;
   // What a live tick-tagged sender computed for k-1 must be there; silent senders are not
-  // waited for.
+  // waited for. An agent that itself skipped tick k-1 (a real-time world moved on while it
+  // waited) does not wait either: its neighbours likely skipped it too, and waiting for
+  // each other would stall them all until the input timeout.
+  const bool contiguous = last_tick_ == k - 1;
   auto previousTickReady = [&](const auto& history, Duration timeout) {
-    if (k == 0 || !history.live(now, timeout)) return true;
-    return history.newestTick() >= k - 1 || history.newestTick() < 0;
+    if (k == 0 || !contiguous || !history.live(now, timeout)) return true;
+    return history.newestTick() >= k - 1;
   };
   const Duration neighbour_timeout = fromSeconds(timing_.neighbour_timeout);
   const Duration supervisor_timeout = fromSeconds(timing_.supervisor_timeout);
-  bool ready = body_ready && previousTickReady(supervisor_, supervisor_timeout);
+  // A free-running supervisor (tick -1: no world clock to follow) is never waited for.
+  const bool supervisor_free_running = !supervisor_.empty() && supervisor_.newestTick() < 0;
+  bool ready = body_ready && (supervisor_free_running || previousTickReady(supervisor_, supervisor_timeout));
   for (const auto& n : neighbours_) ready = ready && previousTickReady(n, neighbour_timeout);
   if (!ready && !give_up_waiting) return false;
 

@@ -26,6 +26,11 @@ class TickHistory {
     last_heard_ = now;
     heard_ = true;
   }
+  // The sender spoke (a status message counts) without a tick's data.
+  void heard(TimePoint now) {
+    last_heard_ = now;
+    heard_ = true;
+  }
   bool live(TimePoint now, Duration timeout) const { return heard_ && now - last_heard_ <= timeout; }
   bool empty() const { return by_tick_.empty(); }
   int64_t newestTick() const { return by_tick_.empty() ? INT64_MIN : by_tick_.rbegin()->first; }
@@ -63,6 +68,7 @@ class LegAgentNode {
   void onBody(const body_state_t& msg);
   void onSupervisor(const supervisor_command_t& msg);
   void onNeighbour(int slot, LegId sender, const leg_coordination_t& msg);
+  void onNeighbourStatus(int slot, const process_status_t& msg);
   void reject(const std::string& channel, const std::string& why);
   // Computes the pending tick if it is ready; `give_up_waiting` uses whatever is there.
   bool tryCompute(bool give_up_waiting);

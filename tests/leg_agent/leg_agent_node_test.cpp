@@ -1,0 +1,169 @@
+// LegAgentNode on one memq:// bus with a fake clock: the tick rule (sensors of k,
+// neighbours of k-1), silent neighbours, re-sent ticks, skipped ticks, bad messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "walknet/leg_agent/leg_agent_node.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
+
+namespace walknet {
+namespace {
+
+using std::chrono::milliseconds;
+const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
+
+class LegAgentNodeTest : public ::testing::Test {
+ protected:
+  LegAgentNodeTest()
+      : robot_(loadRobotGeometry(kConfig + "robots/stick_insect.yaml")),
+        params_(loadControllerParameters(kConfig + "controller.yaml")),
+        node_(bus_, clock_, channels_, LegController(robot_.leg(LegId::L2), params_, std::nullopt), params_.timing) {
+    commands_sub_ = bus_.subscribe<leg_command_t>(channels_.legCommand(LegId::L2),
+                                                  [this](const leg_command_t& c) { commands_.push_back(c); });
+  }
+  void deliver() {
+    bus_.handle(milliseconds(5));
+    node_.poll();
+  }
+  void sendWorld(int64_t tick, double alpha = 0.0) {
+    body_state_t b{};
+    b.tick = tick;
+    b.utime = tick * 10000;
+    bus_.publish(channels_.bodyState(), b);
+    leg_sensor_t s{};
+    s.tick = tick;
+    s.utime = tick * 10000;
+    s.leg = static_cast<int8_t>(index(LegId::L2));
+    s.angle[0] = alpha;
+    s.angle[1] = 0.39;
+    s.angle[2] = -0.48;
+    s.ground_contact = true;
+    bus_.publish(channels_.legSensor(LegId::L2), s);
+  }
+  void sendNeighbour(LegId leg, int64_t tick) {
+    leg_coordination_t c{};
+    c.tick = tick;
+    c.leg = static_cast<int8_t>(index(leg));
+    c.state = 0;
+    c.step_position = 0.5;
+    bus_.publish(channels_.legCoordination(leg), c);
+  }
+  void sendSupervisor(int64_t tick) {
+    supervisor_command_t c{};
+    c.tick = tick;
+    c.walking_on = true;
+    c.v_ref = 0.15;
+    bus_.publish(channels_.supervisorCommand(), c);
+  }
+  // The neighbours announce themselves (status "ready") and the supervisor speaks.
+  void neighboursAndSupervisorAt(int64_t tick) {
+    for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) {
+      process_status_t st{};
+      st.source = "leg_agent_" + std::string(name(leg));
+      st.state = 1;
+      bus_.publish(channels_.status(st.source), st);
+    }
+    sendSupervisor(tick);
+  }
+
+  LcmBus bus_{"memq://"};
+  FakeClock clock_;
+  Channels channels_{"NODE_"};
+  RobotGeometry robot_;
+  ControllerParameters params_;
+  LegAgentNode node_;
+  std::vector<leg_command_t> commands_;
+  Subscription commands_sub_;
+};
+
+TEST_F(LegAgentNodeTest, TickKWaitsForTheNeighboursTickKMinus1WhateverTheArrivalOrder) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0);
+  deliver();
+  ASSERT_EQ(commands_.size(), 1u) << "tick 0 needs nothing from anybody";
+  EXPECT_EQ(commands_[0].tick, 0);
+  sendWorld(1);  // the world's tick 1 arrives before the neighbours' tick 0
+  deliver();
+  EXPECT_EQ(commands_.size(), 1u) << "must wait for the live neighbours' tick 0";
+  sendNeighbour(LegId::L1, 0);
+  sendNeighbour(LegId::L3, 0);
+  sendSupervisor(0);
+  deliver();
+  EXPECT_EQ(commands_.size(), 1u) << "R2 is still missing";
+  sendNeighbour(LegId::R2, 0);
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u);
+  EXPECT_EQ(commands_[1].tick, 1);
+}
+
+TEST_F(LegAgentNodeTest, ASilentNeighbourIsNotWaitedFor) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0);
+  deliver();
+  clock_.advance(std::chrono::seconds(1));  // longer than neighbour_timeout: all silent now
+  sendSupervisor(0);
+  sendWorld(1);
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u);
+  EXPECT_EQ(commands_[1].tick, 1);
+}
+
+TEST_F(LegAgentNodeTest, AReSentTickGetsTheSameAnswer) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0, 0.05);
+  deliver();
+  sendWorld(0, 0.05);
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u);
+  EXPECT_EQ(commands_[0].tick, commands_[1].tick);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(commands_[0].velocity[j], commands_[1].velocity[j]);
+  EXPECT_EQ(node_.ticksComputed(), 1);
+}
+
+TEST_F(LegAgentNodeTest, AfterASkippedTickItDoesNotWaitForNeighboursWhoSkippedItToo) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0);
+  deliver();
+  sendWorld(2);  // a real-time world moved on: tick 1 never reached this agent
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u) << "waiting for tick 1 of the others would stall everyone";
+  EXPECT_EQ(commands_[1].tick, 2);
+}
+
+TEST_F(LegAgentNodeTest, InputsThatNeverCompleteAreGivenUpAfterTheInputTimeout) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0);
+  deliver();
+  sendWorld(1);  // neighbours alive but their tick 0 never comes
+  deliver();
+  EXPECT_EQ(commands_.size(), 1u);
+  clock_.advance(fromSeconds(params_.timing.input_timeout));
+  node_.poll();
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u);
+  EXPECT_EQ(commands_[1].tick, 1);
+}
+
+TEST_F(LegAgentNodeTest, NonFiniteSensorsAreCountedAndDropped) {
+  neighboursAndSupervisorAt(-1);
+  leg_sensor_t s{};
+  s.leg = static_cast<int8_t>(index(LegId::L2));
+  s.angle[1] = std::nan("");
+  bus_.publish(channels_.legSensor(LegId::L2), s);
+  deliver();
+  EXPECT_TRUE(commands_.empty());
+  EXPECT_EQ(node_.dropped(), 1u);
+}
+
+TEST_F(LegAgentNodeTest, WithoutASupervisorTheLegStands) {
+  sendWorld(0);
+  deliver();
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(commands_[0].state, static_cast<int8_t>(LegState::Standing));
+  EXPECT_EQ(commands_[0].velocity[0], 0.0);
+}
+
+}  // namespace
+}  // namespace walknet
