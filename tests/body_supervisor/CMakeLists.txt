@@ -1,1 +1,2 @@
-# Tests of body_supervisor (added by its issue).
+walknet_add_test(setpoint_profile_test.cpp LIBS walknet::body_supervisor_core walknet::config_file)
+walknet_add_test(supervisor_node_test.cpp LIBS walknet::body_supervisor_node walknet::lcm_bus)
