@@ -3,6 +3,8 @@
 walknet_add_test(health_monitor_test.cpp LIBS walknet::body_supervisor_core)
 walknet_add_test(supervisor_health_test.cpp LIBS walknet::body_supervisor_node walknet::lcm_bus)
 walknet_add_test(deployment_test.cpp LIBS walknet::launcher_core walknet::config_file)
+walknet_add_test(launcher_test.cpp LIBS walknet::lcm_bus nlohmann_json::nlohmann_json)
+add_dependencies(launcher_test walknet_launch)
 
 # Real processes through walknet_launch: kill -9 of an agent, of the supervisor, a
 # restarted simulator. Each runs about 20 s of wall time; alone, so two cores suffice.
