@@ -40,3 +40,8 @@ if(WALKNET_TYPES_JAR AND Java_JAVA_EXECUTABLE)
 else()
   message(WARNING "walknet: no JDK, so java_decode_test (C++ messages decoded in Java) is not built")
 endif()
+
+# Record with lcm-logger, replay with lcm-logplayer, analyse both (about 15 s).
+walknet_add_test(record_replay_test.cpp LIBS walknet::lcm_bus nlohmann_json::nlohmann_json
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 90)
+add_dependencies(record_replay_test walknet_launch sim_kinematic leg_agent body_supervisor walknet_analyse walknet_record)

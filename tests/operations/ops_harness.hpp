@@ -186,14 +186,15 @@ class Observer {
 
 // The system on one machine: supervisor, six agents, the simulator in realtime mode.
 inline std::string oneMachineDeployment(const std::string& url, const std::string& prefix, const std::string& agent_restart,
-                                        const std::string& sim_restart, const std::string& sim_args = "[--mode, realtime]") {
+                                        const std::string& sim_restart, const std::string& sim_args = "[--mode, realtime]",
+                                        const std::string& sim_extra = "") {
   std::string y = "lcm_url: \"" + url + "\"\nprefix: " + prefix + "\nhosts:\n  here: {local: true}\nprocesses:\n";
   y += "  - {name: body_supervisor, host: here, program: body_supervisor, args: [--v-ref, \"0.2\"]}\n";
   for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"})
     y += std::string("  - {name: leg_agent_") + leg + ", host: here, program: leg_agent, args: [--leg, " + leg +
          "], restart: " + agent_restart + "}\n";
   y += "  - {name: sim_kinematic, host: here, program: sim_kinematic, args: " + sim_args + ", restart: " + sim_restart +
-       ", start_delay: 1.0}\n";
+       ", start_delay: 1.0" + sim_extra + "}\n";
   return y;
 }
 
