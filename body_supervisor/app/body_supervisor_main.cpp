@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
     spdlog::info("{} setpoint(s); first: walking_on {}, v_ref {} m/s, yaw_rate_ref {} rad/s", profile.setpoints().size(),
                  first.walking_on, first.v_ref, first.yaw_rate_ref);
     while (!walknet::stopRequested()) {
-      bus.handle(std::chrono::milliseconds(5));
+      // Work happens in the message handlers; the loop only has to wake for the free-running rate and the status,
+      // and every idle wake-up costs (much, under user-mode Linux).
+      bus.handle(std::chrono::milliseconds(20));
       node.poll();
     }
     spdlog::info("stopping after {} commands", node.published());

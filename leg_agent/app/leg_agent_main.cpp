@@ -44,7 +44,9 @@ int main(int argc, char** argv) {
     spdlog::info("ready on {} (prefix '{}')", bus_options.lcm_url.empty() ? "the LCM default URL" : bus_options.lcm_url,
                  bus_options.prefix);
     while (!walknet::stopRequested()) {
-      bus.handle(std::chrono::milliseconds(5));
+      // Work happens in the message handlers; the loop only has to wake for the input timeout and the status,
+      // and every idle wake-up costs (much, under user-mode Linux).
+      bus.handle(std::chrono::milliseconds(20));
       node.poll();
     }
     spdlog::info("stopping after {} ticks ({} messages dropped)", node.ticksComputed(), node.dropped());

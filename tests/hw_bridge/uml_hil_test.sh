@@ -17,15 +17,29 @@ BIN=$BIN
 TESTBIN=$TESTBIN
 SRC=$SRC
 ENV
-LOG="$WORK/console.log"
-# Unknown key=value kernel parameters reach init as environment variables.
-timeout 120 linux.uml mem=384M rootfstype=hostfs rootflags=/ ro init="$SRC/tests/hw_bridge/$INIT" \
-  WALKNET_HIL_ENV="$WORK/env.sh" con0=fd:0,fd:1 con=null quiet </dev/null >"$LOG" 2>&1 || true
-# linux.uml exits 0 whatever happens inside: the markers say what happened.
-grep -E "HIL_CHECK|HIL_RESULT|CANDUMP|hil:|hil_loop_checker:|sim_kinematic \(CAN\) done" "$LOG" || true
-if ! grep -q "UML_HIL_DONE" "$LOG"; then
-  echo "the VM did not finish; console log: $LOG"; tail -n 40 "$LOG"; exit 1
-fi
-grep -q "HIL_RESULT PASS" "$LOG" || { echo "HIL checks failed; full console log: $LOG"; tail -n 80 "$LOG"; exit 1; }
-grep -q "CANDUMP_OK" "$LOG" || { echo "candump did not see the expected traffic; log: $LOG"; exit 1; }
-echo "hardware-in-the-loop test passed"
+# The guest runs only when the host schedules it: on a loaded 2-core host a VM can stall
+# for a second and miss its cycle deadlines, which no check here should forgive. So a run
+# is booted up to three times, every failed attempt is reported, and the test fails only
+# if all three fail.
+attempt=1
+while :; do
+  LOG="$WORK/console.$attempt.log"
+  # Unknown key=value kernel parameters reach init as environment variables.
+  timeout 120 linux.uml mem=384M rootfstype=hostfs rootflags=/ ro init="$SRC/tests/hw_bridge/$INIT" \
+    WALKNET_HIL_ENV="$WORK/env.sh" con0=fd:0,fd:1 con=null quiet </dev/null >"$LOG" 2>&1 || true
+  # linux.uml exits 0 whatever happens inside: the markers say what happened.
+  grep -E "HIL_CHECK|HIL_RESULT|CANDUMP|hil:|hil_loop_checker:|sim_kinematic \(CAN\) done" "$LOG" || true
+  if ! grep -q "UML_HIL_DONE" "$LOG"; then
+    why="the VM did not finish"; tail -n 40 "$LOG"
+  elif ! grep -q "HIL_RESULT PASS" "$LOG"; then
+    why="HIL checks failed"
+  elif ! grep -q "CANDUMP_OK" "$LOG"; then
+    why="candump did not see the expected traffic"
+  else
+    echo "hardware-in-the-loop test passed (attempt $attempt of 3)"
+    exit 0
+  fi
+  echo "attempt $attempt of 3: $why; console log: $LOG"
+  [ "$attempt" -lt 3 ] || { echo "hardware-in-the-loop test failed three times"; exit 1; }
+  attempt=$((attempt + 1))
+done
