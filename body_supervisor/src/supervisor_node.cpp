@@ -106,9 +106,11 @@ void SupervisorNode::poll() {
     st.messages_dropped = static_cast<int64_t>(bus_.drops().total());
     st.controller_state = -1;
     const Setpoint& s = profile_.at(world_alive ? last_world_time_ : seconds(now - started_));
-    st.detail = std::string(world_alive ? "following the world clock" : "free-running") +
-                ", walking_on " + (s.walking_on && !health_.report().policy_tripped ? "true" : "false") + ", v_ref " + std::to_string(s.v_ref) +
-                " m/s, yaw_rate_ref " + std::to_string(s.yaw_rate_ref) + " rad/s; " + health_.summary();
+    // Health first: it is what an operator looks for, and what the launcher's view shows.
+    st.detail = health_.summary() + "; walking_on " +
+                (s.walking_on && !health_.report().policy_tripped ? "true" : "false") + ", v_ref " +
+                std::to_string(s.v_ref) + " m/s, yaw_rate_ref " + std::to_string(s.yaw_rate_ref) + " rad/s, " +
+                (world_alive ? "following the world clock" : "free-running");
     bus_.publish(channels_.status("body_supervisor"), st);
     spdlog::info("{}", st.detail);
     last_status_ = now;

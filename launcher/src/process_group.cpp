@@ -26,7 +26,13 @@ std::string lastLine(const std::string& file) {
   while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
   const auto nl = tail.find_last_of('\n');
   std::string line = nl == std::string::npos ? tail : tail.substr(nl + 1);
-  if (line.size() > 90) line = line.substr(0, 87) + "...";
+  // "[12:59:41.830] [body_supervisor] [info] text": the view already says when and who.
+  for (int group = 0; group < 3 && !line.empty() && line[0] == '['; ++group) {
+    const auto close = line.find("] ");
+    if (close == std::string::npos) break;
+    line = line.substr(close + 2);
+  }
+  if (line.size() > 200) line = line.substr(0, 197) + "...";
   return line;
 }
 
@@ -188,8 +194,9 @@ std::string ProcessGroup::statusTable() const {
     const double up = p.state == ProcessState::Running ? std::chrono::duration<double>(now - p.started).count() : 0.0;
     const std::string last = p.state == ProcessState::Running || p.last_exit.empty() ? lastLine(p.log_file)
                                                                                      : p.last_exit + "; " + lastLine(p.log_file);
-    std::snprintf(line, sizeof line, "  %-18s %-12s %-10s %8d %6.0f %4d  %s\n", p.spec.name.c_str(), p.spec.host.c_str(),
-                  stateName(p.state), static_cast<int>(p.pid), up, p.restarts, last.c_str());
+    const std::string pid = p.pid > 0 ? std::to_string(p.pid) : "-";
+    std::snprintf(line, sizeof line, "  %-18s %-12s %-10s %8s %6.0f %4d  %s\n", p.spec.name.c_str(), p.spec.host.c_str(),
+                  stateName(p.state), pid.c_str(), up, p.restarts, last.c_str());
     out << line;
   }
   return out.str();
