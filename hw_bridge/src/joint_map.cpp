@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "walknet/config_file.hpp"
 
@@ -186,6 +187,14 @@ JointMap jointMapFrom(const ConfigNode& root) {
 JointMap loadJointMap(const std::string& file) { return jointMapFrom(ConfigNode::loadFile(file)); }
 JointMap parseJointMap(const std::string& yaml_text, const std::string& origin) {
   return jointMapFrom(ConfigNode::parse(yaml_text, origin));
+}
+
+CanBus* busOf(const JointConfig& joint, const std::map<std::string, CanBus*>& buses) {
+  auto it = buses.find(joint.bus);
+  if (it == buses.end() || it->second == nullptr)
+    throw std::invalid_argument("the joint map puts " + joint.label() + " on CAN interface " + joint.bus +
+                                ", but no bus was opened for it");
+  return it->second;
 }
 
 }  // namespace walknet

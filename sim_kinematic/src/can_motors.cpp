@@ -29,11 +29,7 @@ WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& 
   for (std::size_t i = 0; i < motors_.size(); ++i) {
     Motor& m = motors_[i];
     m.config = &map_.joints[i];
-    auto it = buses_.find(m.config->bus);
-    if (it == buses_.end() || it->second == nullptr)
-      throw std::invalid_argument("the joint map puts " + m.config->label() + " on CAN interface " + m.config->bus +
-                                  ", but no bus was opened for it");
-    m.bus = it->second;
+    m.bus = busOf(*m.config, buses_);
     filters[m.config->bus].push_back({static_cast<std::uint32_t>(m.config->motor_id), 0x7FF});
   }
   for (auto& [name, bus] : buses_) bus->setFilters(filters[name]);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,11 @@ struct JointMap {
   // The distinct CAN interfaces, in order of first use.
   std::vector<std::string> buses() const;
 };
+
+class CanBus;
+// The opened bus a joint is wired to; throws std::invalid_argument naming the joint and
+// the interface if it was not opened.
+CanBus* busOf(const JointConfig& joint, const std::map<std::string, CanBus*>& buses);
 
 class ConfigNode;
 JointMap jointMapFrom(const ConfigNode& root);
