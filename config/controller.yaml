@@ -9,7 +9,7 @@ step:
   aep_x: {front: 0.12, middle: 0.08, hind: 0.00}   # AEP along the body, from the insertion [m]
   step_length: 0.16          # PEP = AEP - step_length [m]
   posterior_limit: 0.06      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m]
-  min_stance_travel: 0.04    # rules 2/3 never move the PEP closer than this to the AEP [m]
+  min_stance_travel: 0.10    # rules 2/3 never move the PEP closer than this to the AEP [m] tuned
 
 selector:
   swing_starter: 0.2         # ground contact is ignored this long after lift-off [s]
