@@ -4,8 +4,9 @@
 export PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin
 mount -t proc proc /proc
 mount -t sysfs sys /sys
-mount -t tmpfs tmpfs /tmp
-mount -t tmpfs tmpfs /run 2>/dev/null || true
+# Scratch space on /run, not /tmp: a tmpfs over /tmp would hide the host's /tmp, where a
+# clone of the repository (its build, its env.sh) may well live.
+mount -t tmpfs tmpfs /run
 . "$WALKNET_HIL_ENV"
 finish() { echo "UML_HIL_DONE"; halt -f; }
 K=/usr/lib/uml/modules/$(uname -r)/kernel
@@ -15,4 +16,5 @@ done
 for i in 0 1 2; do ip link add dev can$i type vcan && ip link set up can$i; done
 ip link set up lo
 ip route add 224.0.0.0/4 dev lo
-cd /tmp
+mkdir -p /run/walknet-hil
+cd /run/walknet-hil
