@@ -164,6 +164,7 @@ TEST(JavaDecode, EveryChannelOfARunDecodesInJavaWithTheCppValues) {
   const auto& stop = seen.at(prefix + "EMERGENCY_STOP").fields;
   EXPECT_EQ(stop.at("engaged"), "false");
   EXPECT_EQ(stop.at("source"), "java_decode_test");
+  fs::remove(java_errors);
 }
 
 }  // namespace

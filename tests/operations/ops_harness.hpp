@@ -57,7 +57,14 @@ class Launch {
       _exit(127);
     }
   }
-  ~Launch() { stop(); }
+  // Keeps its folder (logs, status, deployment) only when the test failed, to look into.
+  ~Launch() {
+    stop();
+    if (!::testing::Test::HasFailure()) {
+      std::error_code ec;
+      fs::remove_all(dir_, ec);
+    }
+  }
 
   // SIGTERM, as Ctrl-C would; returns the launcher's exit code (-1 if it had to be killed).
   int stop(std::chrono::seconds patience = std::chrono::seconds(15)) {

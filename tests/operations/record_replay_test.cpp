@@ -27,7 +27,7 @@ TEST(RecordReplay, AReplayedLcmLoggerLogAnalysesAsTheRunItself) {
   deployment += "  - {name: lcm_logger, host: here, program: /usr/bin/lcm-logger, args: [\"--lcm-url=" + url + "\", -f, " +
                 original.string() + "], bus: false}\n";
   {
-    Launch launch(dir, deployment);
+    Launch launch(dir / "launch", deployment);  // its folder goes when it ends; the logs stay in dir
     EXPECT_EQ(launch.waitForExit(std::chrono::seconds(40)), 0) << launch.transcript();
   }
   const auto a = analyse(original, dir / "a", prefix);
