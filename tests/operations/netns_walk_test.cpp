@@ -182,6 +182,84 @@ TEST(NetnsWalk, KeepsWalkingWithTenPercentPacketLoss) {
   EXPECT_GE(steps, 3) << "the legs still step";
 }
 
+// A real ssh host: sshd in host 1 (its own keys and config in a scratch folder, port 2222,
+// reachable only inside the namespaces), the launcher in host 2. The six agents are started
+// over ssh; when the run ends, none may be left behind on host 1. One agent's ssh client
+// is killed mid-run: the connection drops, the remote agent must stop with it (the stop
+// script), and the launcher restarts it.
+TEST(NetnsWalk, AgentsStartedOverSshWalkAndLeaveNothingBehind) {
+  ASSERT_EQ(geteuid(), 0u) << "network namespaces need root: run this test as root (CI does)";
+  ASSERT_EQ(sh("command -v /usr/sbin/sshd && command -v ssh && command -v ssh-keygen"), 0)
+      << "openssh-server and openssh-client are needed (scripts/lib/setup.sh installs them)";
+  const int port = 7974;
+  NamespaceHosts net(2, port);
+  ASSERT_TRUE(net.ok());
+  const fs::path dir = fs::temp_directory_path() / ("walknet_netns_ssh_" + std::to_string(getpid()));
+  const fs::path keys = dir / "keys";
+  fs::remove_all(dir);
+  fs::create_directories(keys);
+  fs::create_directories("/run/sshd");  // sshd's privilege separation folder
+  ASSERT_EQ(sh("ssh-keygen -q -t ed25519 -N '' -f " + (keys / "host").string()), 0);
+  ASSERT_EQ(sh("ssh-keygen -q -t ed25519 -N '' -f " + (keys / "client").string()), 0);
+  fs::copy_file(keys / "client.pub", keys / "authorized_keys");
+  std::ofstream(keys / "sshd_config") << "ListenAddress 10.213.0.1\nPort 2222\nHostKey " << (keys / "host").string()
+                                      << "\nAuthorizedKeysFile " << (keys / "authorized_keys").string()
+                                      << "\nPermitRootLogin prohibit-password\nPasswordAuthentication no\nUsePAM no\n"
+                                         "StrictModes no\nPidFile "
+                                      << (keys / "sshd.pid").string() << "\n";
+  ASSERT_EQ(sh("ip netns exec " + net.host(1) + " /usr/sbin/sshd -f " + (keys / "sshd_config").string() + " -E " +
+               (keys / "sshd.log").string()),
+            0);
+  struct StopSshd {
+    fs::path pid_file;
+    ~StopSshd() { sh("kill $(cat " + pid_file.string() + ")"); }
+  } stop_sshd{keys / "sshd.pid"};
+
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=1";
+  const std::string prefix = "NETSSH_";
+  const fs::path log = dir / "run.lcmlog";
+  std::string y = "lcm_url: \"" + url + "\"\nprefix: " + prefix +
+                  "\nhosts:\n  brain: {local: true}\n"
+                  "  legs: {ssh: root@10.213.0.1, bin_dir: " + binDir() + ", ssh_options: [-p, \"2222\", -i, " +
+                  (keys / "client").string() +
+                  ", -o, StrictHostKeyChecking=no, -o, UserKnownHostsFile=/dev/null, -o, LogLevel=ERROR]}\n"
+                  "processes:\n"
+                  "  - {name: recorder, host: brain, program: walknet_record, args: [" + log.string() + "], bus: url}\n"
+                  "  - {name: body_supervisor, host: brain, program: body_supervisor, args: [--v-ref, \"0.2\"]}\n";
+  for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"})
+    y += std::string("  - {name: leg_agent_") + leg + ", host: legs, program: leg_agent, args: [--leg, " + leg +
+         "], restart: on-failure}\n";
+  y += "  - {name: sim_kinematic, host: brain, program: sim_kinematic, args: [--mode, realtime, --duration, \"14\"], "
+       "ends_run: true, start_delay: 2.0}\n";
+  auto agentsOnHost1 = [&] {
+    return sh("ip netns pids " + net.host(1) + " | xargs -r -I{} ps -o cmd= -p {} | grep -q '[l]eg_agent'") == 0;
+  };
+  {
+    Launch launch(dir / "launch", y, {"--restart-delay", "1"}, {"ip", "netns", "exec", net.host(2)});
+    std::this_thread::sleep_for(std::chrono::seconds(6));
+    EXPECT_TRUE(agentsOnHost1()) << "the agents run on the ssh host\n" << launch.transcript();
+    // Drop one agent's connection: kill its ssh client on the launcher's side.
+    const int ssh_client = launch.pidOf("leg_agent_R2");
+    ASSERT_GT(ssh_client, 0);
+    ASSERT_EQ(kill(ssh_client, SIGKILL), 0);
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    EXPECT_EQ(sh("ip netns pids " + net.host(1) + " | xargs -r -I{} ps -o cmd= -p {} | grep -c '[l]eg_agent --leg R2' | grep -qx 1"), 0)
+        << "exactly one R2 agent after the reconnect: the old one stopped with its connection";
+    EXPECT_EQ(launch.process("leg_agent_R2")["restarts"], 1);
+    EXPECT_EQ(launch.waitForExit(std::chrono::seconds(40)), 0) << launch.transcript();
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_FALSE(agentsOnHost1()) << "an agent was left behind on the ssh host";
+  const std::string analyse = binDir() + "/walknet_analyse '" + log.string() + "' --out '" + (dir / "analysis").string() +
+                              "' --prefix " + prefix + " > '" + (dir / "analyse.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(analyse.c_str()), 0) << slurp(dir / "analyse.txt");
+  const auto s = nlohmann::json::parse(slurp(dir / "analysis" / "summary.json"));
+  EXPECT_EQ(s["fell"], false);
+  EXPECT_GT(s["distance_m"].get<double>(), 0.5) << s.dump(2);
+  for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"}) EXPECT_GE(s["legs"][leg]["steps"].get<int>(), 3) << leg;
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
 TEST(NetnsWalk, DISABLED_LossSweep) {
   std::printf("loss%%  fell  distance_m  mean_speed_mps  steps(min leg)  min_legs_in_stance  sim: commands missing\n");
   int port = 7968;

@@ -38,13 +38,17 @@ inline std::string slurp(const fs::path& file) {
 // walknet_launch on a deployment written to `dir`/deployment.yaml.
 class Launch {
  public:
-  Launch(const fs::path& dir, const std::string& deployment_yaml, std::vector<std::string> extra = {}) : dir_(dir) {
+  // `run_in` goes in front of the launcher's command, e.g. {"ip", "netns", "exec", NS}.
+  Launch(const fs::path& dir, const std::string& deployment_yaml, std::vector<std::string> extra = {},
+         std::vector<std::string> run_in = {})
+      : dir_(dir) {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "deployment.yaml") << deployment_yaml;
-    std::vector<std::string> args{binDir() + "/walknet_launch", (dir_ / "deployment.yaml").string(),
+    std::vector<std::string> args = run_in;
+    args.insert(args.end(), {binDir() + "/walknet_launch", (dir_ / "deployment.yaml").string(),
                                   "--log-dir", (dir_ / "logs").string(), "--status-file", (dir_ / "status.json").string(),
-                                  "--status-period", "0.2", "--quiet"};
+                                  "--status-period", "0.2", "--quiet"});
     args.insert(args.end(), extra.begin(), extra.end());
     pid_ = fork();
     if (pid_ == 0) {
@@ -53,7 +57,7 @@ class Launch {
       std::vector<char*> argv;
       for (auto& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
-      execv(argv[0], argv.data());
+      execvp(argv[0], argv.data());
       _exit(127);
     }
   }
