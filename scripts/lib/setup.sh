@@ -10,7 +10,7 @@ WALKNET_PACKAGES=(
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless default-jre libjchart2d-java
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  can-utils user-mode-linux busybox-static iproute2 nftables jq
+  can-utils user-mode-linux busybox-static iproute2 nftables jq openssh-client openssh-server
 )
 
 walknet_log() { printf '[walknet] %s\n' "$*" >&2; }
