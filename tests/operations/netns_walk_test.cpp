@@ -210,10 +210,15 @@ TEST(NetnsWalk, AgentsStartedOverSshWalkAndLeaveNothingBehind) {
   ASSERT_EQ(sh("ip netns exec " + net.host(1) + " /usr/sbin/sshd -f " + (keys / "sshd_config").string() + " -E " +
                (keys / "sshd.log").string()),
             0);
+  // sshd daemonises; its pid file says which process to stop when the test ends, however it ends.
+  int sshd_pid = 0;
+  for (int i = 0; i < 50 && !(std::ifstream(keys / "sshd.pid") >> sshd_pid); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GT(sshd_pid, 0) << slurp(keys / "sshd.log");
   struct StopSshd {
-    fs::path pid_file;
-    ~StopSshd() { sh("kill $(cat " + pid_file.string() + ")"); }
-  } stop_sshd{keys / "sshd.pid"};
+    int pid;
+    ~StopSshd() { kill(pid, SIGTERM); }
+  } stop_sshd{sshd_pid};
 
   const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=1";
   const std::string prefix = "NETSSH_";
