@@ -267,7 +267,7 @@ TEST(NetnsWalk, AgentsStartedOverSshWalkAndLeaveNothingBehind) {
 
 TEST(NetnsWalk, DISABLED_LossSweep) {
   std::printf("loss%%  fell  distance_m  mean_speed_mps  steps(min leg)  min_legs_in_stance  sim: commands missing\n");
-  int port = 7968;
+  int port = 7980;  // 7980..7984, apart from every other test's port
   for (int loss : {0, 10, 20, 30, 40}) {
     const WalkResult run = walkAcross("sweep" + std::to_string(loss), loss, port++, 20.0);
     if (run.summary.is_null()) continue;
