@@ -57,7 +57,7 @@ std::vector<double> numbers(std::string text) {  // "[1.0, 2.5]" -> {1, 2.5}
 }
 
 TEST(JavaDecode, EveryChannelOfARunDecodesInJavaWithTheCppValues) {
-  const std::string url = "udpm://239.255.76.67:7969?ttl=0", prefix = "OPSJAVA_";
+  const std::string url = "udpm://239.255.76.67:7725?ttl=0", prefix = "OPSJAVA_";
   const fs::path java_errors = fs::temp_directory_path() / ("walknet_ops_java_" + std::to_string(getpid()) + ".stderr");
   const std::string java = std::string(WALKNET_JAVA) + " -cp '" LCM_JAVA_CLASSPATH ":/usr/share/java/jchart2d.jar:" WALKNET_TYPES_JAR ":" +
                            std::string(WALKNET_JAVA_DECODER_DIR) + "' DecodeChannels '" + url + "' 9 2>'" + java_errors.string() + "'";

@@ -11,7 +11,7 @@ namespace {
 std::string program(const std::string& name, const std::string& script, const std::string& extra = "") {
   return "  - {name: " + name + ", host: here, program: /bin/sh, args: [-c, \"" + script + "\"], bus: false" + extra + "}\n";
 }
-const std::string kHead = "lcm_url: \"udpm://239.255.76.67:7970?ttl=0\"\nhosts:\n  here: {local: true}\nprocesses:\n";
+const std::string kHead = "lcm_url: \"udpm://239.255.76.67:7726?ttl=0\"\nhosts:\n  here: {local: true}\nprocesses:\n";
 
 TEST(Launcher, RestartsByPolicyAndEndsTheRunWhenTold) {
   Launch launch(fs::temp_directory_path() / ("walknet_launcher_a_" + std::to_string(getpid())),

@@ -159,7 +159,7 @@ void expectWalked(const WalkResult& run, double min_speed_fraction, int min_step
 }
 
 TEST(NetnsWalk, WalksWithItsProcessesOnFourHosts) {
-  const WalkResult run = walkAcross("clean", 0, 7966, 15.0);
+  const WalkResult run = walkAcross("clean", 0, 7723, 15.0);
   expectWalked(run, 0.25, 4);
   if (!run.summary.is_null()) {
     // The recorder's host has no loss; on a loaded machine its socket may still overflow
@@ -173,7 +173,7 @@ TEST(NetnsWalk, KeepsWalkingWithTenPercentPacketLoss) {
   // tick whose inputs did not all arrive, and the world holds a leg without a command), so
   // the robot walks much slower (docs/operations.md has the sweep) — but it must not fall,
   // and the legs must keep stepping.
-  const WalkResult run = walkAcross("loss10", 10, 7967, 15.0);
+  const WalkResult run = walkAcross("loss10", 10, 7724, 15.0);
   ASSERT_FALSE(run.summary.is_null());
   EXPECT_EQ(run.summary["fell"], false) << run.sim_log;
   EXPECT_GT(run.summary["distance_m"].get<double>(), 0.05) << run.summary.dump(2);
@@ -191,7 +191,7 @@ TEST(NetnsWalk, AgentsStartedOverSshWalkAndLeaveNothingBehind) {
   ASSERT_EQ(geteuid(), 0u) << "network namespaces need root: run this test as root (CI does)";
   ASSERT_EQ(sh("command -v /usr/sbin/sshd && command -v ssh && command -v ssh-keygen"), 0)
       << "openssh-server and openssh-client are needed (scripts/lib/setup.sh installs them)";
-  const int port = 7974;
+  const int port = 7729;
   NamespaceHosts net(2, port);
   ASSERT_TRUE(net.ok());
   const fs::path dir = fs::temp_directory_path() / ("walknet_netns_ssh_" + std::to_string(getpid()));
@@ -267,7 +267,7 @@ TEST(NetnsWalk, AgentsStartedOverSshWalkAndLeaveNothingBehind) {
 
 TEST(NetnsWalk, DISABLED_LossSweep) {
   std::printf("loss%%  fell  distance_m  mean_speed_mps  steps(min leg)  min_legs_in_stance  sim: commands missing\n");
-  int port = 7980;  // 7980..7984, apart from every other test's port
+  int port = 7730;  // 7730..7734
   for (int loss : {0, 10, 20, 30, 40}) {
     const WalkResult run = walkAcross("sweep" + std::to_string(loss), loss, port++, 20.0);
     if (run.summary.is_null()) continue;

@@ -27,7 +27,7 @@ void expectAllRunning(const Launch& launch, const std::string& when) {
 }
 
 TEST(ProcessFaults, KilledLegAgentIsReportedRestartedAndTheWalkResumes) {
-  const std::string url = "udpm://239.255.76.67:7963?ttl=0", prefix = "OPSKILL_";
+  const std::string url = "udpm://239.255.76.67:7720?ttl=0", prefix = "OPSKILL_";
   Observer obs(url, prefix);
   Launch launch(fs::temp_directory_path() / ("walknet_ops_kill_" + std::to_string(getpid())),
                 oneMachineDeployment(url, prefix, "on-failure", "never"), {"--restart-delay", "3"});
@@ -75,7 +75,7 @@ TEST(ProcessFaults, KilledLegAgentIsReportedRestartedAndTheWalkResumes) {
 }
 
 TEST(ProcessFaults, AgentsStandStillWhenTheSupervisorIsKilled) {
-  const std::string url = "udpm://239.255.76.67:7964?ttl=0", prefix = "OPSSUP_";
+  const std::string url = "udpm://239.255.76.67:7721?ttl=0", prefix = "OPSSUP_";
   Observer obs(url, prefix);
   Launch launch(fs::temp_directory_path() / ("walknet_ops_sup_" + std::to_string(getpid())),
                 oneMachineDeployment(url, prefix, "never", "never"));
@@ -103,7 +103,7 @@ TEST(ProcessFaults, AgentsStandStillWhenTheSupervisorIsKilled) {
 }
 
 TEST(ProcessFaults, AgentsStartOverWhenTheSimulatorRestarts) {
-  const std::string url = "udpm://239.255.76.67:7965?ttl=0", prefix = "OPSSIM_";
+  const std::string url = "udpm://239.255.76.67:7722?ttl=0", prefix = "OPSSIM_";
   Observer obs(url, prefix);
   Launch launch(fs::temp_directory_path() / ("walknet_ops_sim_" + std::to_string(getpid())),
                 oneMachineDeployment(url, prefix, "never", "on-failure"), {"--restart-delay", "1"});

@@ -19,7 +19,7 @@ nlohmann::json analyse(const fs::path& log, const fs::path& out, const std::stri
 }
 
 TEST(RecordReplay, AReplayedLcmLoggerLogAnalysesAsTheRunItself) {
-  const std::string url = "udpm://239.255.76.67:7971?ttl=0", prefix = "OPSREC_";
+  const std::string url = "udpm://239.255.76.67:7727?ttl=0", prefix = "OPSREC_";
   const fs::path dir = fs::temp_directory_path() / ("walknet_ops_rec_" + std::to_string(getpid()));
   const fs::path original = dir / "original.lcmlog", replayed = dir / "replayed.lcmlog";
   std::string deployment =
@@ -36,7 +36,7 @@ TEST(RecordReplay, AReplayedLcmLoggerLogAnalysesAsTheRunItself) {
   EXPECT_GT(a["distance_m"].get<double>(), 0.2);
 
   // Replay onto a private URL with a recorder listening there.
-  const std::string replay_url = "udpm://239.255.76.67:7972?ttl=0";
+  const std::string replay_url = "udpm://239.255.76.67:7728?ttl=0";
   const std::string record = binDir() + "/walknet_record --lcm-url '" + replay_url + "' '" + replayed.string() + "' > '" +
                              (dir / "record.txt").string() + "' 2>&1 & echo $!";
   FILE* p = popen(record.c_str(), "r");
