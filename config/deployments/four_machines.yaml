@@ -21,5 +21,5 @@ processes:
   - {name: leg_agent_R2, host: middle, program: leg_agent, args: [--leg, R2], restart: on-failure}
   - {name: leg_agent_L3, host: hind, program: leg_agent, args: [--leg, L3], restart: on-failure}
   - {name: leg_agent_R3, host: hind, program: leg_agent, args: [--leg, R3], restart: on-failure}
-  - {name: sim_kinematic, host: brain, program: sim_kinematic, args: [--mode, realtime], start_delay: 2.0}
+  - {name: sim_kinematic, host: brain, program: sim_kinematic, args: [--mode, realtime, --hold-stance-ticks, "3"], start_delay: 2.0}
   - {name: recorder, host: brain, program: walknet_record, args: [run.lcmlog], bus: url}   # records every robot on the URL

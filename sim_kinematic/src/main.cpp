@@ -81,6 +81,11 @@ int main(int argc, char** argv) {
                  "lockstep: a leg silent this long [s] is treated as absent (joints still) so the world does not hang")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--hold-stance-ticks", options.hold_stance_ticks,
+                 "realtime: a stance leg whose command is missing (lost packet) keeps its last command for up to N "
+                 "ticks instead of stopping; for lossy networks (docs/operations.md)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   app.add_option("--io", io,
                  "lcm: talk to the leg agents over LCM; can: be the robot's motors on the CAN buses of --joint-map for "
                  "hw_bridge (realtime only; the true body state goes to SIM_GROUND_TRUTH)")

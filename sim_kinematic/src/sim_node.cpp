@@ -62,6 +62,7 @@ void SimNode::onCommand(LegId leg, const leg_command_t& msg) {
   }
   answered_[i] = true;
   commands_[i] = fromLegCommandMessage(msg);
+  last_stance_command_[i] = msg.state == 0 ? commands_[i] : LegCommandInput{};
   if (!commands_[i].valid) {
     ++stats_.rejected_commands;
     bus_.drops().drop(channel, "non-finite joint velocity: the leg keeps its joints still this tick");
@@ -106,7 +107,9 @@ void SimNode::publishTick() {
     tick_published_ = clock_.now();
   }
   const std::int64_t utime = simUtime(tick, world_.config().dt);
-  bus_.publish(channels_.bodyState(), toBodyStateMessage(world_.body(), tick, utime));
+  body_state_t body = toBodyStateMessage(world_.body(), tick, utime);
+  body.lockstep = options_.mode == SimMode::Lockstep;
+  bus_.publish(channels_.bodyState(), body);
   for (LegId leg : kAllLegs) bus_.publish(channels_.legSensor(leg), toLegSensorMessage(world_.leg(leg), leg, tick, utime));
 }
 
@@ -131,7 +134,14 @@ void SimNode::stepWorld() {
   for (int i = 0; i < kLegCount; ++i) {
     if (answered_[i] && !emergency_stop_ && commands_[i].valid) {
       commands[i] = commands_[i];
+      held_for_[i] = 0;
       ++stats_.commands_used;
+    } else if (!answered_[i] && !emergency_stop_ && options_.mode == SimMode::Realtime &&
+               last_stance_command_[i].valid && held_for_[i] < options_.hold_stance_ticks) {
+      commands[i] = last_stance_command_[i];
+      ++held_for_[i];
+      ++stats_.held_commands;
+      ++stats_.commands_missing;
     } else {
       ++stats_.commands_missing;  // invalid => joints still
       if (absent_[i]) ++stats_.absent_leg_ticks;
@@ -221,7 +231,7 @@ std::string SimNode::summaryLine() const {
     << seconds(clock_.now() - started_) << " s (" << simRate() << " sim s/wall s); body at x=" << b.pose.translation.x()
     << " y=" << b.pose.translation.y() << " m; falls " << c.falls << ", touch-downs " << c.touch_downs
     << ", obstacle hits " << c.obstacle_hits << "; commands used " << stats_.commands_used << ", missing "
-    << stats_.commands_missing << ", stale " << stats_.stale_commands << ", duplicate " << stats_.duplicate_commands
+    << stats_.commands_missing << " (of them held stance " << stats_.held_commands << "), stale " << stats_.stale_commands << ", duplicate " << stats_.duplicate_commands
     << ", rejected " << stats_.rejected_commands << ", re-sent ticks " << stats_.republished_ticks << ", dropped "
     << bus_.drops().total();
   return s.str();

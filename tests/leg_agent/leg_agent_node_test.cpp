@@ -27,8 +27,9 @@ class LegAgentNodeTest : public ::testing::Test {
     bus_.handle(milliseconds(5));
     node_.poll();
   }
-  void sendWorld(int64_t tick, double alpha = 0.0) {
+  void sendWorld(int64_t tick, double alpha = 0.0, bool lockstep = true) {
     body_state_t b{};
+    b.lockstep = lockstep;
     b.tick = tick;
     b.utime = tick * 10000;
     bus_.publish(channels_.bodyState(), b);
@@ -95,6 +96,16 @@ TEST_F(LegAgentNodeTest, TickKWaitsForTheNeighboursTickKMinus1WhateverTheArrival
   sendNeighbour(LegId::R2, 0);
   deliver();
   ASSERT_EQ(commands_.size(), 2u);
+  EXPECT_EQ(commands_[1].tick, 1);
+}
+
+TEST_F(LegAgentNodeTest, InARealTimeWorldNobodyIsWaitedFor) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0, 0.0, false);
+  deliver();
+  sendWorld(1, 0.0, false);  // the neighbours' tick 0 is lost or late
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u) << "a real-time world steps on regardless; waiting only loses the tick";
   EXPECT_EQ(commands_[1].tick, 1);
 }
 

@@ -123,7 +123,7 @@ WalkResult walkAcross(const std::string& name, int loss_percent, int port, doubl
            ", program: leg_agent, args: [--leg, " + leg + "]}\n";
   char duration[32];
   std::snprintf(duration, sizeof duration, "%.1f", seconds);
-  y += std::string("  - {name: sim_kinematic, host: h4, program: sim_kinematic, args: [--mode, realtime, --duration, \"") +
+  y += std::string("  - {name: sim_kinematic, host: h4, program: sim_kinematic, args: [--mode, realtime, --hold-stance-ticks, \"3\", --duration, \"") +
        duration + "\"], ends_run: true, start_delay: 1.5}\n";
   Launch launch(dir, y);
   const int rc = launch.waitForExit(std::chrono::seconds(static_cast<int>(seconds) + 30));
@@ -169,17 +169,16 @@ TEST(NetnsWalk, WalksWithItsProcessesOnFourHosts) {
 }
 
 TEST(NetnsWalk, KeepsWalkingWithTenPercentPacketLoss) {
-  // 10 % loss on every robot host costs about a third of the leg commands (an agent skips a
-  // tick whose inputs did not all arrive, and the world holds a leg without a command), so
-  // the robot walks much slower (docs/operations.md has the sweep) — but it must not fall,
-  // and the legs must keep stepping.
+  // 10 % loss on every robot host. The agents do not wait for lost neighbour messages in a
+  // real-time world, and the world keeps a stance leg whose command was lost moving with
+  // its last command for up to 3 ticks (--hold-stance-ticks 3), so the walk barely slows
+  // (docs/operations.md has the sweep: 0.185 m/s against 0.188 without loss).
   const WalkResult run = walkAcross("loss10", 10, 7724, 15.0);
   ASSERT_FALSE(run.summary.is_null());
   EXPECT_EQ(run.summary["fell"], false) << run.sim_log;
-  EXPECT_GT(run.summary["distance_m"].get<double>(), 0.05) << run.summary.dump(2);
-  int steps = 0;
-  for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"}) steps += run.summary["legs"][leg]["steps"].get<int>();
-  EXPECT_GE(steps, 3) << "the legs still step";
+  EXPECT_GT(run.summary["mean_speed_mps"].get<double>(), 0.1) << run.summary.dump(2);  // v_ref 0.2 in walkAcross
+  for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"})
+    EXPECT_GE(run.summary["legs"][leg]["steps"].get<int>(), 5) << leg << " keeps stepping";
 }
 
 // A real ssh host: sshd in host 1 (its own keys and config in a scratch folder, port 2222,

@@ -92,6 +92,7 @@ class LegAgentNode {
   TickHistory<SupervisorReference> supervisor_;
   std::array<TickHistory<CoordinationSignal>, 3> neighbours_;
 
+  bool world_lockstep_ = false;  // from BODY_STATE: the world waits for every command
   int64_t last_tick_ = -1;
   std::optional<leg_command_t> last_command_;
   std::optional<leg_coordination_t> last_coordination_;

@@ -28,6 +28,9 @@ struct SimNodeOptions {
   int wait_for_agents = 6;       // lockstep: legs that must announce themselves before tick 0
   double command_timeout = 1.0;  // lockstep: a leg silent this long is treated as absent [s]
   double republish_after = 0.2;  // lockstep: re-send a tick whose commands are incomplete [s]
+  // realtime: a stance leg whose command is missing keeps moving with its last command for
+  // up to this many ticks (lost packets on a lossy network); 0 = joints still at once.
+  int hold_stance_ticks = 0;
   double status_period = 1.0;    // status message and stderr line [s of the clock]
   bool print_status = true;      // the once-a-second line on stderr
   std::function<std::int64_t()> wall_utime = wallClockUtime;  // stamps the status messages
@@ -43,6 +46,7 @@ struct SimNodeStats {
   std::uint64_t republished_ticks = 0;  // lockstep re-sends
   std::uint64_t absent_leg_ticks = 0;   // lockstep: leg-steps a silent leg was not waited for
   std::uint64_t realtime_overruns = 0;  // realtime: steps that started late by a whole period
+  std::uint64_t held_commands = 0;      // realtime: leg-steps driven by a stance leg's last command
   std::uint64_t messages_received = 0;
 };
 
@@ -86,6 +90,8 @@ class SimNode {
 
   std::array<LegCommandInput, kLegCount> commands_{};
   std::array<bool, kLegCount> answered_{};
+  std::array<LegCommandInput, kLegCount> last_stance_command_{};  // valid only while the leg is in stance
+  std::array<int, kLegCount> held_for_{};
   std::array<bool, kLegCount> ready_{};
   std::array<bool, kLegCount> absent_{};
   std::int64_t published_tick_ = -1;
