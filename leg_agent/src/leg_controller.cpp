@@ -42,6 +42,7 @@ LegOutputs LegController::step(const LegInputs& in) {
   const Eigen::Vector3d foot = kinematics_.footPosition(s.angles);
   const double foot_x = foot.x() - g.insertion.x();
   const double height = g.insertion.z() - foot.z();
+  const double step_position = (foot_x - pep_x_) / p_.step.step_length;
   const bool walking = in.supervisor && in.supervisor->walking_on;
 
   last_shift_ = walking ? rules_.pepShift(in.neighbours) : PepShift{};
@@ -60,7 +61,7 @@ LegOutputs LegController::step(const LegInputs& in) {
   }
   selector_.update(behind_pep, s.ground_contact, in.dt);
   bool swinging = selector_.swinging();
-  bool lift_off = swinging && !was_swinging_;
+  if (swinging && !was_swinging_) lift_off_step_position_ = step_position;
   // Neighbours decide from each other's previous tick, so two of them can decide to lift
   // at the same tick. The lift-off tick therefore only announces the swing (the foot does
   // not move yet); if a rule-1 neighbour announced one at the same tick, the leg further
@@ -72,9 +73,8 @@ LegOutputs LegController::step(const LegInputs& in) {
     seconds_in_state_ = kLongInState;
     was_swinging_ = false;
   }
-  if (lift_off) lift_off_step_position_ = (foot_x - pep_x_) / p_.step.step_length;
   const bool touch_down = !swinging && was_swinging_;
-  lift_off = swinging && !was_swinging_;
+  const bool lift_off = swinging && !was_swinging_;
   seconds_in_state_ = (lift_off || touch_down) ? 0.0 : seconds_in_state_ + in.dt;
   ticks_in_swing_ = swinging ? ticks_in_swing_ + 1 : 0;
   was_swinging_ = swinging;
@@ -97,7 +97,7 @@ LegOutputs LegController::step(const LegInputs& in) {
   c.leg = g.leg;
   c.state = out.state;
   c.seconds_in_state = seconds_in_state_;
-  c.step_position = (foot_x - pep_x_) / p_.step.step_length;
+  c.step_position = step_position;
   c.foot_x = foot_x;
   c.pep_shift = last_shift_.total();
   c.touch_down = touch_down;
