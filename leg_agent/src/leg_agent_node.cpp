@@ -112,17 +112,18 @@ bool LegAgentNode::tryCompute(bool give_up_waiting) {
   const TimePoint now = clock_.now();
   const int64_t k = pending_->tick;
   const BodyMotion* body = body_.atOrBefore(k);
-  // A real-time world does not wait, so a lost body state is not waited for either.
+  // A real-time world (BODY_STATE.lockstep false) does not wait, so a lost body state is not
+  // waited for either: the newest one is nearly as good.
   const bool body_ready = body && (body_.newestTick() >= k || !world_lockstep_);
-  // In a lockstep world, what a live tick-tagged sender computed for k-1 must be there;
-  // silent senders are not waited for. An agent that itself skipped tick k-1 does not wait
-  // either: its neighbours likely skipped it too, and waiting for each other would stall
-  // them all until the input timeout. A real-time world does not wait for anybody, so
-  // neither does the agent: a lost or late neighbour message costs it nothing but the
-  // freshness of that message (it uses the newest one it has).
+  // What a live tick-tagged sender computed for k-1 must be there; silent senders are not
+  // waited for. An agent that itself skipped tick k-1 does not wait either: its neighbours
+  // likely skipped it too, and waiting for each other would stall them all until the input
+  // timeout. In real time this waiting also brakes the neighbours of an agent that died
+  // until it is declared silent and the supervisor stops the walk (without it, they walked
+  // on beside a frozen leg and the robot fell in the kill -9 test).
   const bool contiguous = last_tick_ == k - 1;
   auto previousTickReady = [&](const auto& history, Duration timeout) {
-    if (k == 0 || !world_lockstep_ || !contiguous || !history.live(now, timeout)) return true;
+    if (k == 0 || !contiguous || !history.live(now, timeout)) return true;
     return history.newestTick() >= k - 1;
   };
   const Duration neighbour_timeout = fromSeconds(timing_.neighbour_timeout);

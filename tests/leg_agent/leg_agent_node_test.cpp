@@ -99,14 +99,39 @@ TEST_F(LegAgentNodeTest, TickKWaitsForTheNeighboursTickKMinus1WhateverTheArrival
   EXPECT_EQ(commands_[1].tick, 1);
 }
 
-TEST_F(LegAgentNodeTest, InARealTimeWorldNobodyIsWaitedFor) {
+TEST_F(LegAgentNodeTest, InARealTimeWorldALostBodyStateIsNotWaitedFor) {
   neighboursAndSupervisorAt(-1);
   sendWorld(0, 0.0, false);
   deliver();
-  sendWorld(1, 0.0, false);  // the neighbours' tick 0 is lost or late
+  neighboursAndSupervisorAt(0);
+  for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) sendNeighbour(leg, 0);
+  leg_sensor_t s{};  // tick 1: the sensors arrive, the body state was lost
+  s.tick = 1;
+  s.utime = 10000;
+  s.leg = static_cast<int8_t>(index(LegId::L2));
+  s.angle[1] = 0.39;
+  s.angle[2] = -0.48;
+  s.ground_contact = true;
+  bus_.publish(channels_.legSensor(LegId::L2), s);
   deliver();
-  ASSERT_EQ(commands_.size(), 2u) << "a real-time world steps on regardless; waiting only loses the tick";
+  ASSERT_EQ(commands_.size(), 2u) << "the world steps on regardless; the newest body state will do";
   EXPECT_EQ(commands_[1].tick, 1);
+}
+
+TEST_F(LegAgentNodeTest, InALockstepWorldTheBodyStateOfTheTickIsWaitedFor) {
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0);
+  deliver();
+  neighboursAndSupervisorAt(0);
+  for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) sendNeighbour(leg, 0);
+  leg_sensor_t s{};
+  s.tick = 1;
+  s.utime = 10000;
+  s.leg = static_cast<int8_t>(index(LegId::L2));
+  s.ground_contact = true;
+  bus_.publish(channels_.legSensor(LegId::L2), s);
+  deliver();
+  EXPECT_EQ(commands_.size(), 1u) << "lockstep: tick 1 needs the body state of tick 1";
 }
 
 TEST_F(LegAgentNodeTest, ASilentNeighbourIsNotWaitedFor) {

@@ -169,10 +169,10 @@ TEST(NetnsWalk, WalksWithItsProcessesOnFourHosts) {
 }
 
 TEST(NetnsWalk, KeepsWalkingWithTenPercentPacketLoss) {
-  // 10 % loss on every robot host. The agents do not wait for lost neighbour messages in a
+  // 10 % loss on every robot host. The agents do not wait for a lost body state in a
   // real-time world, and the world keeps a stance leg whose command was lost moving with
   // its last command for up to 3 ticks (--hold-stance-ticks 3), so the walk barely slows
-  // (docs/operations.md has the sweep: 0.185 m/s against 0.188 without loss).
+  // (docs/operations.md has the sweep: 0.183 m/s against 0.188 without loss).
   const WalkResult run = walkAcross("loss10", 10, 7724, 15.0);
   ASSERT_FALSE(run.summary.is_null());
   EXPECT_EQ(run.summary["fell"], false) << run.sim_log;
