@@ -23,7 +23,6 @@ class SupervisorNode {
   // Call after every bus.handle(): publishes on the own clock when no world is heard.
   void poll();
   int64_t published() const { return seq_; }
-  double lastWorldTime() const { return last_world_time_; }
   const HealthMonitor& health() const { return health_; }
   int64_t faultsPublished() const { return faults_published_; }
 

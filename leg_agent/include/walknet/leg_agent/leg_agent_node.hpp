@@ -61,7 +61,6 @@ class LegAgentNode {
   int64_t ticksComputed() const { return ticks_computed_; }
   int64_t lastTick() const { return last_tick_; }
   std::uint64_t dropped() const { return bus_.drops().total() + rejected_; }
-  const std::string& processName() const { return process_name_; }
 
  private:
   void onSensor(const leg_sensor_t& msg);

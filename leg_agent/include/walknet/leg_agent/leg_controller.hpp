@@ -25,10 +25,6 @@ class LegController {
   LegOutputs step(const LegInputs& inputs);
 
   LegId leg() const { return kinematics_.geometry().leg; }
-  // The swing target when no rostral neighbour guides it (front legs always).
-  const JointAngles& defaultTarget() const { return aep_angles_; }
-  double pepX() const { return pep_x_; }
-  double aepX() const { return aep_x_; }
   const PepShift& lastPepShift() const { return last_shift_; }
 
  private:

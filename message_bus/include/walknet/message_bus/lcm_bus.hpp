@@ -22,7 +22,6 @@ class LcmBus final : public MessageBus {
   void unsubscribe(SubscriptionId id) override;
   int handle(std::chrono::milliseconds timeout) override;
 
-  const std::string& url() const { return url_; }
 
  private:
   struct Impl;
