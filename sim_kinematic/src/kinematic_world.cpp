@@ -341,7 +341,9 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       const Eigen::Vector3d knee = pose.toWorld(femur_kinematics_[i].footPosition(q));
       const double surface = terrain_.surfaceHeight(foot.x(), foot.y());
       std::array<double, 4> r{};
-      if (const Block* block = terrain_.blockContaining(foot, kBlockMargin);
+      // The block grown by the margin: a foot at a face, below the top, is blocked there;
+      // the surface height under it already says "top", so it must not land.
+      if (const Block* block = terrain_.blockContaining(foot, -kBlockMargin);
           block && previous_foot.z() < block->height - kBlockMargin) {
         const Eigen::Vector3d motion = pose.toBody(foot) - previous_pose.toBody(previous_foot);
         r[std::abs(motion.x()) >= std::abs(motion.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;

@@ -269,6 +269,28 @@ TEST(KinematicWorld, ASwingFootHittingABlockFaceRaisesR1AndIsHeld) {
   EXPECT_EQ(world.leg(LegId::L1).obstacle, (std::array<double, 4>{}));
 }
 
+TEST(KinematicWorld, ASwingFootAtABlockFaceNeverLandsOnItsTop) {
+  // Wherever the face is (0.05 mm apart over 1 cm, finer than one swing step), a low
+  // swing foot that reaches it is blocked; it never touches down on a top above it.
+  int blocked = 0;
+  for (int offset = 0; offset < 200; ++offset) {
+    WorldConfig config;
+    config.blocks.push_back({0.425 + offset * 5e-5, 0.60, 0.20, 0.45, 0.25});
+    KinematicWorld world = makeWorld(config);
+    LegCommands c = still();
+    command(c, LegId::L1, 0.0, 4.0, 0.0);
+    world.step(c);
+    command(c, LegId::L1, 2.0, -0.3, 0.0);  // forward and a little down
+    for (int k = 0; k < 30; ++k) {
+      world.step(c);
+      if (world.leg(LegId::L1).obstacle[kFootBlockedForward] > 0) ++blocked;
+      ASSERT_FALSE(world.leg(LegId::L1).ground_contact && world.groundPoint(LegId::L1).z() > 0.1)
+          << "face at x = " << config.blocks[0].x_lo << ": the foot landed on the top from below";
+    }
+  }
+  EXPECT_GT(blocked, 0);
+}
+
 TEST(KinematicWorld, ASwingFootLandsOnTopOfALowBlock) {
   WorldConfig config;
   config.blocks.push_back({0.35, 0.60, 0.20, 0.45, 0.03});

@@ -15,7 +15,8 @@ class Terrain {
 
   // Height of the surface under (x, y): the highest block covering it, else 0 [m].
   double surfaceHeight(double x, double y) const;
-  // True if `point` is inside a block, deeper than `margin` below its faces and top.
+  // True if `point` is inside a block, deeper than `margin` below its faces and top (a
+  // negative margin grows the block: a point on a face counts as inside).
   bool insideBlock(const Eigen::Vector3d& point, double margin) const;
   // The block `point` is inside (as insideBlock), or nullptr.
   const Block* blockContaining(const Eigen::Vector3d& point, double margin) const;
