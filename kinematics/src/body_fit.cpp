@@ -46,6 +46,7 @@ BodyFit fitBodyPose(const std::vector<Eigen::Vector3d>& body_feet, const std::ve
   // of the cross-covariance vanishes.
   const Eigen::Vector3d sv = svd.singularValues();
   if (sv(1) < 1e-9 * std::max(1.0, sv(0))) return fit;
+  fit.conditioning = sv(1) / sv(0);
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) d(2, 2) = -1;  // no reflections
   fit.pose.rotation = svd.matrixV() * d * svd.matrixU().transpose();

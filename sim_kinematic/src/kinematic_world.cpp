@@ -11,6 +11,8 @@ namespace {
 constexpr double kGravity = 9.81;  // [m/s^2]
 // A foot or knee this close to a block face or top touches it without being inside [m].
 constexpr double kBlockMargin = 1e-4;
+// A fit whose feet are this far from one line (BodyFit::conditioning) decides lift-offs.
+constexpr double kWellConditionedFit = 0.01;
 // Slips smaller than this are rounding, not slip [m].
 constexpr double kSlipCounted = 1e-6;
 // A stance foot commanded this far above its ground point (under the pose the other feet
@@ -165,7 +167,10 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
       if (!without.determined) continue;
       const double lift = without.pose.toWorld(body_feet[i]).z() - ground_point_[i].z();
       // Without a foot the others cannot hold up, the body would tip onto it: it stays
-      // loaded unless it is pulled clear of the ground, and then the body falls.
+      // loaded unless it is pulled clear of the ground, and then the body falls. Feet
+      // nearly on one line say nothing about the roll about that line (millimetres of
+      // noise decide it): a foot is never judged from such a fit.
+      if (without.conditioning < kWellConditionedFit) continue;
       const double needed = supportMargin(without.pose, others) > 0 ? kUnloadTolerance : config_.lift_off_height;
       if (lift > needed && lift > highest_lift) {
         highest_lift = lift;

@@ -50,6 +50,17 @@ TEST(BodyFit, FewerThanThreeOrCollinearFeetAreNotDetermined) {
   EXPECT_FALSE(fit.determined);
 }
 
+TEST(BodyFit, ConditioningTellsFeetNearlyOnALineFromABroadPolygon) {
+  const std::vector<Eigen::Vector3d> tripod = {{0.4, 0.3, -0.2}, {-0.3, 0.3, -0.2}, {0.0, -0.3, -0.2}};
+  const std::vector<Eigen::Vector3d> one_side = {{0.4, 0.303, -0.2}, {0.0, 0.305, -0.2}, {-0.3, 0.295, -0.2}};
+  const BodyFit broad = fitBodyPose(tripod, tripod, Pose{});
+  const BodyFit narrow = fitBodyPose(one_side, one_side, Pose{});
+  ASSERT_TRUE(broad.determined);
+  ASSERT_TRUE(narrow.determined) << "1 cm off the line is still a determined fit";
+  EXPECT_GT(broad.conditioning, 0.3);
+  EXPECT_LT(narrow.conditioning, 0.01);
+}
+
 TEST(StabilityMargin, InsideOutsideAndDegenerate) {
   const std::vector<Eigen::Vector2d> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {0, 0.5}};
   EXPECT_NEAR(stabilityMargin(square, {0, 0}), 1.0, 1e-12);

@@ -28,6 +28,10 @@ struct BodyFit {
   Pose pose;
   bool determined = false;       // >= 3 feet not on one line
   double max_residual = 0.0;     // largest |R q_i + t - p_i| [m]
+  // How far the feet are from lying on one line: the second over the first singular value
+  // of their cross-covariance (0 on a line, about 1 for a broad polygon). Nearly on a line,
+  // the rotation about it follows millimetres of noise.
+  double conditioning = 0.0;
   std::vector<double> residuals;  // per foot [m]
 };
 
