@@ -2,14 +2,14 @@
 # the walking robot fall; after the clamps release, the legs stand it up and it walks on
 # with no special recovery code (the world stands the body up when the loaded feet lift it).
 name: fall_and_righting
-description: L1, R2 and L3 clamped to the ground from 3 s to 6 s while walking at 0.2 m/s.
+description: L1, R1 and L2 clamped to the ground from 3 s to 6 s while walking at 0.2 m/s.
 robot: ../../robots/stick_insect.yaml
 run: {duration: 16, v_ref: 0.2, yaw_rate: 0}
 world:
   clamp_foot:
     - {leg: L1, from: 3.0, to: 6.0}
-    - {leg: R2, from: 3.0, to: 6.0}
-    - {leg: L3, from: 3.0, to: 6.0}
+    - {leg: R1, from: 3.0, to: 6.0}
+    - {leg: L2, from: 3.0, to: 6.0}
 expect:
   fell: true                                      # the clamps make it fall
   stand_up.fallen_at_end: false                   # it stood up again
