@@ -1,10 +1,15 @@
 // hw_bridge: the leg agents' channels on real motors. Reads the joint map, opens one
 // SocketCAN socket per bus, and runs the HardwareBridge core at --rate, with the same tick
-// protocol as the simulator's realtime mode: each cycle k publishes body_state(k), then the
-// six leg_sensor(k); the latest leg_command of each leg is applied.
+// protocol as the simulator's realtime mode: each cycle k asks the motors for their state,
+// publishes body_state(k), then the six leg_sensor(k), waits (briefly) for the six
+// leg_command(k) and sends them to the motors (docs/hardware.md, "The cycle").
 #include <spdlog/spdlog.h>
 
+#include <poll.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
 #include <memory>
 #include <thread>
 
@@ -69,6 +74,8 @@ int main(int argc, char** argv) {
     spdlog::info("{}", bridge.transition(LifecycleTransition::Configure, clock.now()).message);
     std::uint64_t received = 0;
     std::vector<Subscription> subscriptions;
+    std::array<std::int64_t, kLegCount> answered_tick;  // the tick of each leg's latest command
+    answered_tick.fill(-1);
     for (LegId leg : kAllLegs) {
       const auto topic = channels.legCommand(leg);
       subscriptions.push_back(bus.subscribe<leg_command_t>(topic, [&, leg, topic](const leg_command_t& msg) {
@@ -76,6 +83,7 @@ int main(int argc, char** argv) {
         std::string why;
         if (const auto cmd = legCommandFrom(msg, leg, why)) {
           bridge.setLegCommand(leg, *cmd, clock.now());
+          answered_tick[static_cast<std::size_t>(index(leg))] = msg.tick;
         } else {
           bus.drops().drop(topic.channel, why);
         }
@@ -110,6 +118,11 @@ int main(int argc, char** argv) {
     }
 
     const Duration period = fromSeconds(1.0 / rate);
+    // The cycle's deadlines: replies to the state request, then the agents' answers.
+    const Duration reply_wait = std::min<Duration>(period / 5, std::chrono::milliseconds(20));
+    const Duration command_wait = period * 4 / 10;
+    std::vector<pollfd> fds;
+    for (const auto& socket : sockets) fds.push_back({socket->fd(), POLLIN, 0});
     TimePoint next = clock.now();
     TimePoint next_status = next + std::chrono::seconds(1);
     std::int64_t tick = 0;
@@ -131,7 +144,16 @@ int main(int argc, char** argv) {
       bus.handle(std::chrono::milliseconds(0));
       const TimePoint now = clock.now();
       if (now - next > period) next = now;  // after a stall, no burst of catch-up cycles
-      const CycleOutput out = bridge.cycle(now);
+      // 1. Ask every motor for its state now and wait for the replies (on a real bus they
+      //    are back within a millisecond; at most reply_wait).
+      bridge.sample(now);
+      const TimePoint replies_due = now + reply_wait;
+      while (bridge.repliesOutstanding() > 0 && clock.now() < replies_due) {
+        ::poll(fds.data(), fds.size(), 1);
+        bridge.readReplies(clock.now());
+      }
+      // 2. Sensors and body state of now, published as tick k.
+      const CycleOutput out = bridge.sense(clock.now());
       ++cycles_since_status;
       const std::int64_t utime = wallClockUtime();
       bool all_measured = true;
@@ -140,7 +162,6 @@ int main(int argc, char** argv) {
         bus.publish(channels.bodyState(), toMessage(out.body, tick, utime, geometry.body.rest_height));
         for (LegId leg : kAllLegs)
           bus.publish(channels.legSensor(leg), toMessage(leg, out.legs[static_cast<std::size_t>(index(leg))], tick, utime));
-        ++tick;
       }
       for (const auto& f : out.faults) {
         bus.publish(channels.fault(), toMessage(f, utime, kName));
@@ -149,6 +170,22 @@ int main(int argc, char** argv) {
         else
           spdlog::info("cleared {}: {}", f.code, f.reason);
       }
+      // 3. The agents' answers to tick k, for at most command_wait: the commands go out as
+      //    soon as they are all here, so a command acts on the state it answers, not one
+      //    cycle later. A leg whose answer is late keeps its previous command.
+      if (all_measured) {
+        const TimePoint commands_due = now + command_wait;
+        auto all_answered = [&] {
+          return std::all_of(answered_tick.begin(), answered_tick.end(), [&](std::int64_t t) { return t >= tick; });
+        };
+        for (TimePoint t = clock.now(); !all_answered() && t < commands_due; t = clock.now())
+          bus.handle(std::max(std::chrono::milliseconds(1),
+                              std::chrono::duration_cast<std::chrono::milliseconds>(commands_due - t)));
+        ++tick;
+      }
+      bus.handle(std::chrono::milliseconds(0));  // an e-stop that came meanwhile goes before the commands
+      // 4. The commands.
+      bridge.actuate(clock.now());
       if (now >= next_status) {
         process_status_t status{};
         status.utime = utime;

@@ -21,6 +21,7 @@ std::optional<LegVelocityCommand> legCommandFrom(const leg_command_t& msg, LegId
     in.velocity[static_cast<std::size_t>(j)] = msg.velocity[j];
   }
   in.tick = msg.tick;
+  in.stance = msg.state == 0;
   return in;
 }
 

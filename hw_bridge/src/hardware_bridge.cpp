@@ -11,8 +11,8 @@ namespace walknet {
 namespace {
 
 // A late cycle integrates at most this much of a velocity command, so a stalled process
-// cannot make the target jump when it resumes [s].
-constexpr double kMaxCycleDt = 0.1;
+// cannot make the target jump when it resumes [s]: two periods at 10 Hz.
+constexpr double kMaxCycleDt = 0.2;
 // Damping of the foot-force estimate near singular leg poses [m].
 constexpr double kForceDamping = 1e-3;
 
@@ -22,6 +22,13 @@ std::string fixed(double x, int digits = 3) {
   s.precision(digits);
   s << x;
   return s.str();
+}
+
+// The time since `last` (0 the first time), at most kMaxCycleDt; `last` becomes `now`.
+double step(std::optional<TimePoint>& last, TimePoint now) {
+  const double dt = last ? std::clamp(seconds(now - *last), 0.0, kMaxCycleDt) : 0.0;
+  last = now;
+  return dt;
 }
 
 bool allFinite(const std::array<double, 3>& v) {
@@ -93,6 +100,7 @@ TransitionResult HardwareBridge::transition(LifecycleTransition t, TimePoint now
       bus_faulted_.clear();
       odometry_.reset();
       last_cycle_.reset();
+      last_sense_.reset();
       state_ = LifecycleState::Inactive;
       return {true, "configured: " + std::to_string(motors_.size()) + " motors on " +
                         std::to_string(buses_.size()) + " buses"};
@@ -159,6 +167,7 @@ bool HardwareBridge::setLegCommand(LegId leg, const LegVelocityCommand& command,
 }
 
 void HardwareBridge::send(Motor& m, const CanFrame& frame) {
+  m.last_frame = frame;
   if (m.bus->send(frame))
     ++counters_.frames_sent;
   else
@@ -217,6 +226,7 @@ void HardwareBridge::handleReply(const CanBus* bus, const CanFrame& frame, TimeP
   }
   ++counters_.replies;
   m->replied = true;
+  m->awaiting_reply = false;
   m->last_reply = now;
   m->angle = c.jointAngle(reply->position);
   m->velocity = c.jointVelocity(reply->velocity);
@@ -325,7 +335,12 @@ void HardwareBridge::commandLeg(LegId id, double dt, TimePoint now) {
       ++counters_.clamped_velocities;
       v = std::clamp(v, -c.max_velocity, c.max_velocity);
     }
-    double target = m.target + v * dt;
+    // In stance the body's motion moves the joints (the other stance legs, the ground): a
+    // target integrated over many cycles would make this leg fight them. It starts from
+    // the measured angle instead; in swing the target integrates, so that the foot keeps
+    // to its path under load.
+    const bool follow = s.compliant_stance && leg.command && leg.command->stance;
+    double target = (follow ? m.angle : m.target) + v * dt;
     // The target never runs away from a joint that cannot follow (blocked, overloaded).
     target = std::clamp(target, m.angle - s.max_tracking_error, m.angle + s.max_tracking_error);
     if (!c.limits.contains(target)) {
@@ -340,21 +355,54 @@ void HardwareBridge::commandLeg(LegId id, double dt, TimePoint now) {
 }
 
 CycleOutput HardwareBridge::cycle(TimePoint now) {
-  const double dt = last_cycle_ ? std::clamp(seconds(now - *last_cycle_), 0.0, kMaxCycleDt) : 0.0;
-  last_cycle_ = now;
+  const double dt = step(last_cycle_, now);
   ++counters_.cycles;
-  CycleOutput out;
-  if (state_ == LifecycleState::Unconfigured) {
-    out.faults = std::move(pending_faults_);
-    pending_faults_.clear();
-    return out;
-  }
+  if (state_ == LifecycleState::Unconfigured) return estimate(dt, false);
   readBuses(now);
   if (state_ == LifecycleState::Active) {
     checkMotorFaults(now);
     for (LegId leg : kAllLegs) commandLeg(leg, dt, now);
   }
+  return estimate(dt);
+}
 
+void HardwareBridge::sample(TimePoint) {
+  if (state_ != LifecycleState::Active) return;
+  for (Motor& m : motors_) {
+    if (!m.in_motor_mode || !m.last_frame) continue;
+    m.awaiting_reply = true;
+    send(m, *m.last_frame);
+  }
+}
+
+int HardwareBridge::repliesOutstanding() const {
+  return static_cast<int>(std::count_if(motors_.begin(), motors_.end(), [](const Motor& m) { return m.awaiting_reply; }));
+}
+
+CycleOutput HardwareBridge::sense(TimePoint now) {
+  const double dt = step(last_sense_, now);
+  ++counters_.cycles;
+  if (state_ == LifecycleState::Unconfigured) return estimate(dt, false);
+  readBuses(now);
+  for (Motor& m : motors_) m.awaiting_reply = false;  // late replies count as the next ones
+  if (state_ == LifecycleState::Active) checkMotorFaults(now);
+  return estimate(dt);
+}
+
+void HardwareBridge::actuate(TimePoint now) {
+  const double dt = step(last_cycle_, now);
+  if (state_ != LifecycleState::Active) return;
+  checkMotorFaults(now);
+  for (LegId leg : kAllLegs) commandLeg(leg, dt, now);
+}
+
+CycleOutput HardwareBridge::estimate(double dt, bool sensors) {
+  CycleOutput out;
+  if (!sensors) {
+    out.faults = std::move(pending_faults_);
+    pending_faults_.clear();
+    return out;
+  }
   std::array<JointAngles, kLegCount> angles;
   std::array<bool, kLegCount> contact{};
   bool all_measured = true;

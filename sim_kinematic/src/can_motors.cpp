@@ -35,15 +35,17 @@ WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& 
   for (auto& [name, bus] : buses_) bus->setFilters(filters[name]);
 }
 
-std::size_t WorldMotors::serviceBuses() {
-  std::size_t read = 0;
+std::size_t WorldMotors::serviceBuses(const std::function<void()>& before_answering) {
+  rx_.clear();
   for (auto& [name, bus] : buses_) {
-    rx_.clear();
-    read += bus->receive(rx_);
-    for (const CanFrame& f : rx_)
-      if (!f.error) handle(*bus, f);
+    bus_rx_.clear();
+    bus->receive(bus_rx_);
+    for (const CanFrame& f : bus_rx_) rx_.emplace_back(bus, f);
   }
-  return read;
+  if (!rx_.empty() && before_answering) before_answering();
+  for (const auto& [bus, f] : rx_)
+    if (!f.error) handle(*bus, f);
+  return rx_.size();
 }
 
 void WorldMotors::handle(CanBus& bus, const CanFrame& frame) {

@@ -30,12 +30,24 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
   started_ = last_status_ = clock_.now();
   TimePoint last_step = started_;
   TimePoint next_step = started_ + period;
+  const double max_step = kMaxStepPeriods * seconds(period);
   while (!stop()) {
-    motors_.serviceBuses();
+    // Frames that come at least half a period after the last step step the world to now
+    // before they are answered: a real motor replies with its state of the moment, and the
+    // world steps in phase with the bridge's cycles (docs/simulator.md, "CAN mode"). The
+    // clock steps the world only while no frames come.
+    motors_.serviceBuses([&] {
+      const TimePoint t = clock_.now();
+      if (t - last_step < period / 2) return;
+      stepWorld(std::min(seconds(t - last_step), max_step));
+      ++frame_steps_;
+      last_step = t;
+      next_step = t + period + period / 2;
+    });
     const TimePoint now = clock_.now();
     if (options_.duration > 0 && now - started_ >= fromSeconds(options_.duration)) break;
     if (now >= next_step) {
-      stepWorld(std::min(seconds(now - last_step), kMaxStepPeriods * seconds(period)));
+      stepWorld(std::min(seconds(now - last_step), max_step));
       last_step = now;
       next_step += period;
       if (now >= next_step) {  // a whole period late: do not run a burst of steps to catch up
@@ -45,6 +57,7 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
       maybeReportStatus();
       continue;
     }
+    maybeReportStatus();
     wait(next_step - now);  // returns early when a frame arrives
   }
   maybeReportStatus(true);
@@ -77,7 +90,7 @@ std::string CanMotorsNode::summaryLine() const {
     << world_.counters().falls << ", touch-downs " << world_.counters().touch_downs << "; frames " << c.frames_received
     << " (commands " << c.commands << ", ignored " << c.ignored_commands << ", special " << c.special_frames
     << "), replies " << c.replies_sent << " (" << c.send_failures << " failed), unknown " << c.unknown_frames
-    << ", late steps " << overruns_;
+    << ", steps on frames " << frame_steps_ << ", late steps " << overruns_;
   return s.str();
 }
 

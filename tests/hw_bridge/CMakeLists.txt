@@ -31,11 +31,12 @@ set_tests_properties(HwBridge.UmlHardwareInTheLoop PROPERTIES TIMEOUT 480 RUN_SE
 add_test(NAME HwBridge.UmlFullLoop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uml_hil_test.sh $<TARGET_FILE_DIR:hw_bridge> $<TARGET_FILE_DIR:hil_loop_checker>
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_loop uml_loop_init.sh)
-# Pending: in the VM the robot walks through the bridge (1-2.5 m in 12 s) but falls, and
-# the bridge's odometry reports ~0.05 m where the world moved 2.5 m, so the agents' speed
-# control runs open loop. Left out of ./scripts/test until that is fixed; run it with
-# ./scripts/test -L pending (docs/hardware.md, "Open").
-set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE LABELS hil_pending)
+set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
 
 # sim_kinematic's CAN mode (the world as the robot's motors) and the bridge through it.
 walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::lcm_bus)
+
+# Walking through the bridge in one process (fake CAN, fake clock): the six agents on the
+# bridge's sensors, its leg odometry against the world's true body motion.
+walknet_add_test(bridge_walk_odometry_test.cpp
+  LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::hw_bridge_messages walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)

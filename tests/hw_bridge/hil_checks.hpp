@@ -75,9 +75,9 @@ inline bool isCommandToMotor(const SeenFrame& f, const JointMap& map, const Moto
 // The emergency stop on the wire, from the request the bridge acted on (`request_utime`,
 // wall clock, the same clock as the kernel's receive times):
 //  - on every bus an unbroken run of "exit motor mode" frames covering all its motors;
-//  - before that run, at most one cycle's commands (one per motor of the bus): the cycle
-//    that may have been under way when the request came, i.e. the stop is acted on
-//    within one bridge cycle;
+//  - before that run, at most one cycle's frames (two per motor of the bus: the state
+//    request and the command): the cycle that may have been under way when the request
+//    came, i.e. the stop is acted on within one bridge cycle;
 //  - no command frame on any bus between the first and the last frame of those runs: no
 //    bridge cycle comes between the buses' stops (all 18 motors in one go);
 //  - nothing but exit frames afterwards.
@@ -117,10 +117,10 @@ inline void checkEmergencyStopOnWire(Checks& checks, const std::vector<SeenFrame
     int before = 0;
     for (std::size_t i = 0; i < start; ++i) before += isCommandToMotor(*frames[i], map, codec) ? 1 : 0;
     most_before = std::max(most_before, before);
-    if (before > static_cast<int>(motors.size())) {
+    if (before > 2 * static_cast<int>(motors.size())) {
       every_bus_stopped = false;
       detail += bus + ": " + std::to_string(before) + " commands after the request before the stop (more than one cycle of " +
-                std::to_string(motors.size()) + "); ";
+                std::to_string(2 * motors.size()) + "); ";
     }
     std::size_t end = start;
     while (end < frames.size() && codec.decodeSpecial(frames[end]->frame) == SpecialCommand::ExitMotorMode) ++end;

@@ -163,8 +163,9 @@ int main(int argc, char** argv) {
       const double moved = last_sensor[0].angle[0] - angle_before;
       checks.check("l1_alpha_follows", moved > 0.05 && moved < 0.3,
                    "moved " + std::to_string(moved) + " rad for 0.2 rad/s over 1 s");
-      // One frame to can0 id 1 (L1.alpha) per bridge cycle over the last second; the
-      // cycles are counted by the numbered ticks, so a dropped message does not matter.
+      // Two frames to can0 id 1 (L1.alpha) per bridge cycle over the last second (the
+      // state request and the command); the cycles are counted by the numbered ticks, so a
+      // dropped message does not matter.
       const std::int64_t now_us = wallClockUtime();
       std::int64_t first_tick = -1, last_tick = -1, from_us = 0, to_us = 0;
       for (std::size_t i = 0; i < body_ticks.size(); ++i) {
@@ -184,8 +185,8 @@ int main(int argc, char** argv) {
       const std::int64_t cycles = last_tick - first_tick;
       // The frames carry kernel receive times, the body states the bridge's wall clock; in
       // user-mode Linux the two drift apart under load, hence the 25 % margin (a bridge that
-      // sent every other cycle, or twice per cycle, is still caught).
-      checks.check("frame_rate", cycles >= 10 && std::abs(frames - cycles) <= std::max<std::int64_t>(2, cycles / 4),
+      // sent one frame per cycle, or four, is still caught).
+      checks.check("frame_rate", cycles >= 10 && std::abs(frames - 2 * cycles) <= std::max<std::int64_t>(4, cycles / 2),
                    std::to_string(frames) + " command frames to can0 id 1 in " + std::to_string(cycles) +
                        " bridge cycles (" + std::to_string(cycles * 1e6 / std::max<std::int64_t>(1, to_us - from_us)) +
                        " Hz)");

@@ -168,8 +168,9 @@ int main(int argc, char** argv) {
                        " m); bridge odometry: " + num(odometry_x - odometry_x0) + " m along x");
       checks.check("no_fall", first != nullptr && !fell, fell ? "the world reports a fall" : std::to_string(truth.size()) +
                                                                                          " ground-truth states, none fallen");
-      // One command frame per motor and bridge cycle over the last 3 s of the walk, counted
-      // against the bridge's numbered ticks.
+      // Two command frames per motor and bridge cycle (the state request, then the
+      // agents' command) over the last 3 s of the walk, counted against the bridge's
+      // numbered ticks.
       const std::int64_t now_us = wallClockUtime();
       std::int64_t first_tick = -1, last_tick = -1, from_us = 0, to_us = 0;
       for (std::size_t i = 0; i < body_ticks.size(); ++i) {
@@ -190,13 +191,13 @@ int main(int argc, char** argv) {
       std::string detail;
       for (const auto& name : map.buses()) {
         const int frames = frames_per_bus[name];
-        const std::int64_t expected = 6 * cycles;
+        const std::int64_t expected = 2 * 6 * cycles;
         // Kernel receive times against the bridge's stamps: a margin of a quarter, which
-        // still catches a bridge that sends every other cycle or twice per cycle.
+        // still catches a bridge that sends only one of the two frames or four per cycle.
         rate_ok = rate_ok && std::abs(frames - expected) <= std::max<std::int64_t>(12, expected / 4);
         detail += name + " " + std::to_string(frames) + " ";
       }
-      checks.check("one_command_per_motor_per_cycle", rate_ok,
+      checks.check("two_frames_per_motor_per_cycle", rate_ok,
                    detail + "command frames in " + std::to_string(cycles) + " bridge cycles (" +
                        num(cycles * 1e6 / std::max<std::int64_t>(1, to_us - from_us), 1) + " Hz)");
       killed_utime = wallClockUtime();

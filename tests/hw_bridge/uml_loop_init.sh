@@ -4,7 +4,8 @@
 # on can0..can2, hw_bridge drives them, body_supervisor and the six real leg_agent
 # processes walk on the bridge's BODY_STATE and LEG_SENSOR_<leg>; hil_loop_checker
 # activates, checks, kills the R3 agent and presses the e-stop; candump logs the buses.
-# Rates: 50 Hz for the bridge and the world (docs/hardware.md, "Testing without hardware").
+# Rates: 10 Hz for the bridge and the world, which steps in phase with the bridge's state
+# requests (docs/hardware.md, "Testing without hardware").
 . "$(dirname "$0")/uml_vm_setup.sh"
 URL="udpm://239.255.76.67:7782?ttl=0"
 P=LOOP_
@@ -14,7 +15,7 @@ MIN_DISTANCE=0.8
 
 candump -L any > candump.log 2>&1 &
 DUMP=$!
-"$BIN/sim_kinematic" --io can --joint-map "$MAP" --rate 20 --lcm-url "$URL" --prefix $P > sim.log 2>&1 &
+"$BIN/sim_kinematic" --io can --joint-map "$MAP" --rate 10 --lcm-url "$URL" --prefix $P > sim.log 2>&1 &
 SIM=$!
 "$BIN/hw_bridge" --joint-map "$MAP" --rate 10 --lcm-url "$URL" --prefix $P > bridge.log 2>&1 &
 BRIDGE=$!

@@ -64,6 +64,7 @@ struct BridgeFault {
 struct LegVelocityCommand {
   std::array<double, 3> velocity{};  // joint velocities alpha, beta, gamma [rad/s]
   std::int64_t tick = -1;            // world tick it answers
+  bool stance = false;               // the agent's state is stance (leg_command_t.state 0)
 };
 
 struct LegSensorState {
@@ -112,8 +113,29 @@ class HardwareBridge {
   // The latest command of a leg's agent; a command with non-finite values is rejected.
   bool setLegCommand(LegId leg, const LegVelocityCommand& command, TimePoint now);
   // One control cycle: read replies, check faults and staleness, send one frame per
-  // commanded motor, estimate the sensors and the body.
+  // commanded motor, estimate the sensors and the body. The sensors are those of the
+  // replies to the previous cycle's frames, and the leg commands set before this call are
+  // sent now: a leg command reaches the motors one cycle after the sensor state it
+  // answers (see sample() for the cycle without that delay).
   CycleOutput cycle(TimePoint now);
+
+  // The cycle in two halves, for a loop without delay (docs/hardware.md, "The cycle"):
+  //   sample(now)  asks every motor in motor mode for its present state (its last frame
+  //                again: an MIT motor answers every frame, and the same command changes
+  //                nothing); then, once replies are in (repliesOutstanding() == 0 or a
+  //                deadline),
+  //   sense(now)   reads them and estimates the sensors and the body;
+  //   the agents answer that state, and
+  //   actuate(now) checks faults and staleness and sends one frame per commanded motor
+  //                with the commands that arrived.
+  // Two frames per motor and cycle.
+  void sample(TimePoint now);
+  // Motors asked by sample() that have not replied yet (replies read so far).
+  int repliesOutstanding() const;
+  // Reads the replies that have arrived (also done by sense()).
+  void readReplies(TimePoint now) { readBuses(now); }
+  CycleOutput sense(TimePoint now);
+  void actuate(TimePoint now);
 
   LifecycleState state() const { return state_; }
   LegMode legMode(LegId leg) const { return legs_[static_cast<std::size_t>(index(leg))].mode; }
@@ -136,6 +158,8 @@ class HardwareBridge {
     std::optional<double> temperature;
     int error_code = 0;
     double target = 0.0;
+    std::optional<CanFrame> last_frame;  // the last frame sent, re-sent by sample()
+    bool awaiting_reply = false;         // asked by sample(), no reply read since
   };
   struct Leg {
     LegMode mode = LegMode::Off;
@@ -153,6 +177,9 @@ class HardwareBridge {
   void faultLeg(int leg, int joint, int code, const std::string& reason);
   void makeLegSafe(int leg);
   void commandLeg(LegId leg, double dt, TimePoint now);
+  // Sensors and odometry from the motor states read so far (`sensors` false: only the
+  // pending faults); `dt` since the last estimate.
+  CycleOutput estimate(double dt, bool sensors = true);
   void raise(BridgeFault fault) { pending_faults_.push_back(std::move(fault)); }
 
   JointMap map_;
@@ -165,7 +192,8 @@ class HardwareBridge {
   std::map<std::string, bool> bus_faulted_;
   LifecycleState state_ = LifecycleState::Unconfigured;
   bool estop_ = false;
-  std::optional<TimePoint> last_cycle_;
+  std::optional<TimePoint> last_cycle_;   // the last cycle() or actuate()
+  std::optional<TimePoint> last_sense_;   // the last sense()
   std::vector<BridgeFault> pending_faults_;
   std::vector<CanFrame> rx_;
   BridgeCounters counters_;

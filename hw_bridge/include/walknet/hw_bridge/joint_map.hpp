@@ -66,6 +66,10 @@ struct BridgeSettings {
   double max_temperature = 80.0;   // over-temperature fault above this [deg C]
   double contact_load = 20.0;      // ground contact when the foot load estimate exceeds this [N]
   double max_tracking_error = 0.3; // the position target stays this close to the measured angle [rad]
+  // A leg whose agent is in stance gets its target from the measured angle each cycle
+  // (angle + v dt) instead of the integrated target: stance legs follow the body's motion
+  // instead of fighting each other through it (docs/hardware.md, "The cycle").
+  bool compliant_stance = true;
   FaultPolicy fault_policy = FaultPolicy::Leg;
 };
 

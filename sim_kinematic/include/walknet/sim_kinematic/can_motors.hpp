@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -62,8 +63,10 @@ class WorldMotors {
   WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& codec, std::map<std::string, CanBus*> buses);
 
   // Reads every frame waiting on the buses and answers each one addressed to a motor of
-  // the map. Returns the number of frames read.
-  std::size_t serviceBuses();
+  // the map. `before_answering`, if given, is called once when frames were read, before
+  // they are answered (CanMotorsNode steps the world there, so that the replies carry the
+  // state of the moment the frames arrived). Returns the number of frames read.
+  std::size_t serviceBuses(const std::function<void()>& before_answering = {});
   // Steps the world by `dt` [s] with the velocities the motors' latest commands give.
   void step(double dt);
   // The commands the world would step with now, for a step of `dt` [s].
@@ -98,7 +101,8 @@ class WorldMotors {
   const MotorCodec& codec_;
   std::map<std::string, CanBus*> buses_;
   std::array<Motor, kJointCount> motors_{};
-  std::vector<CanFrame> rx_;
+  std::vector<std::pair<CanBus*, CanFrame>> rx_;
+  std::vector<CanFrame> bus_rx_;
   WorldMotorsCounters counters_;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // The CAN-mode sim_kinematic process without its main() (docs/simulator.md, "CAN mode"):
-// answers the motors' CAN frames as they arrive, steps the world at a fixed rate of the
-// injected clock, and publishes on the message bus only what is not the robot's: the true
+// answers the motors' CAN frames as they arrive, steps the world when frames come at least
+// half a period after the last step (and at a fixed rate of the injected clock while none
+// come), and publishes on the message bus only what is not the robot's: the true
 // body state on SIM_GROUND_TRUTH (BODY_STATE and LEG_SENSOR_<leg> come from hw_bridge)
 // and its status. It neither reads leg commands nor the emergency stop: the motors obey
 // the frames on the wire, as real ones do.
@@ -26,6 +27,7 @@ struct CanMotorsNodeOptions {
 
 class CanMotorsNode {
  public:
+  std::uint64_t frameSteps() const { return frame_steps_; }
   // A late step integrates the clock time since the previous step, up to this many
   // periods: real motors keep moving while a process is descheduled, but a long stall
   // must not turn into one huge step.
@@ -60,6 +62,7 @@ class CanMotorsNode {
   double step_rate_ = 0.0;
   double start_x_ = 0.0, start_y_ = 0.0;
   std::uint64_t overruns_ = 0;
+  std::uint64_t frame_steps_ = 0;  // steps taken when frames came (the rest on the clock)
 };
 
 }  // namespace walknet

@@ -1,0 +1,281 @@
+// Walking through the bridge in one process, on a fake clock: the CAN-mode world
+// (WorldMotors on FakeCanNetworks) plays the 18 motors, HardwareBridge drives them in the
+// cycle of hw_bridge's main (sample, sense, the agents answer, actuate), and legs walk on
+// the bridge's sensors. The bridge's leg odometry (its BODY_STATE) must see the body motion
+// the world really makes: the agents' speed control runs on it. HwBridge.UmlFullLoop runs
+// the same chain as processes in user-mode Linux with vcan.
+//
+// Before the cycle was split (docs/hardware.md, "The cycle") the chain fell within seconds
+// at every rate: the agents answered a state one cycle old and their commands reached the
+// motors one cycle later still, and the integrated targets of the stance legs fought the
+// body's motion. The odometry itself was right all along: at 100 Hz it read 0.74 m where
+// the world, falling again and again, moved 1.28 m, and within 1 % once the walk held.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "walknet/body_supervisor/supervisor_node.hpp"
+#include "walknet/hw_bridge/bridge_messages.hpp"
+#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/hw_bridge/hardware_bridge.hpp"
+#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/leg_agent/leg_agent_node.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/sim_kinematic/can_motors.hpp"
+
+namespace walknet {
+namespace {
+
+const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
+// The full-loop test's map (shipped map, slow-VM timeouts).
+const std::string kLoopMap = std::string(WALKNET_SOURCE_DIR) + "/tests/hw_bridge/data/joint_map_loop.yaml";
+
+RobotGeometry robot() { return loadRobotGeometry(kConfig + "robots/stick_insect.yaml"); }
+
+struct WalkRecord {
+  double true_distance = 0.0;      // world body x travelled [m]
+  double odometry_distance = 0.0;  // bridge odometry x travelled [m]
+  double true_mean_speed = 0.0;    // [m/s]
+  double reported_mean_speed = 0.0;  // mean of the bridge's forward_speed [m/s]
+  int undetermined = 0;            // bridge cycles whose pose was not determined
+  int contact_mismatches = 0;      // leg-cycles where bridge contact != world contact
+  int cycles = 0;
+  bool fell = false;
+};
+
+// How the legs are connected to the world.
+enum class Path {
+  Sampled,  // through the bridge as hw_bridge runs it: sample, sense, the legs answer, actuate
+  Direct,   // sensors and body from the world, commands straight into it (no bridge): the reference
+};
+
+struct Sample {
+  std::array<LegSensorState, kLegCount> legs{};
+  OdometryEstimate body;
+};
+
+// The chain of HwBridge.UmlFullLoop without processes: the world steps every `world_dt`,
+// the bridge cycles every `bridge_every` world steps.
+class BridgeWalk {
+ public:
+  BridgeWalk(double world_dt, int bridge_every, Path path)
+      : world_dt_(world_dt), bridge_every_(bridge_every), path_(path), geometry_(robot()),
+        world_(geometry_, loadScenario(kConfig + "scenarios/flat.yaml")), map_(loadJointMap(kLoopMap)),
+        codec_(map_.host_id) {
+    std::map<std::string, CanBus*> motor_side, host_side;
+    for (const auto& name : map_.buses()) {
+      networks_[name] = std::make_unique<FakeCanNetwork>(name);
+      motor_side[name] = &networks_[name]->endpoint();
+      host_side[name] = &networks_[name]->endpoint();
+    }
+    motors_ = std::make_unique<WorldMotors>(world_, map_, codec_, motor_side);
+    bridge_ = std::make_unique<HardwareBridge>(map_, geometry_, codec_, host_side);
+    clock_.set(TimePoint{} + std::chrono::seconds(1000));
+    EXPECT_TRUE(bridge_->transition(LifecycleTransition::Configure, clock_.now()).ok);
+    EXPECT_TRUE(bridge_->transition(LifecycleTransition::Activate, clock_.now()).ok);
+  }
+  virtual ~BridgeWalk() = default;
+
+  WalkRecord walk(double seconds) {
+    WalkRecord r;
+    const double x0 = world_.body().pose.translation.x();
+    std::optional<double> odo_x0;
+    double speed_sum = 0.0;
+    const int steps = static_cast<int>(std::lround(seconds / world_dt_));
+    for (int s = 0; s < steps; ++s) {
+      clock_.advance(fromSeconds(world_dt_));
+      if (s % bridge_every_ == 0) {
+        Sample in;
+        bool all = true;
+        if (path_ == Path::Direct) {
+          in = truth();
+        } else {
+          bridge_->sample(clock_.now());
+          motors_->serviceBuses();  // the replies: the state of now
+          const CycleOutput out = bridge_->sense(clock_.now());
+          for (const auto& l : out.legs) all = all && l.measured;
+          in.legs = out.legs;
+          in.body = out.body;
+        }
+        if (all) {
+          if (!odo_x0) odo_x0 = in.body.pose.translation.x();
+          ++r.cycles;
+          if (!in.body.determined) ++r.undetermined;
+          for (LegId leg : kAllLegs)
+            if (in.legs[static_cast<std::size_t>(index(leg))].ground_contact != world_.leg(leg).ground_contact)
+              ++r.contact_mismatches;
+          speed_sum += in.body.forward_speed;
+          r.odometry_distance = in.body.pose.translation.x() - *odo_x0;
+          legs(in);
+        }
+        if (path_ == Path::Sampled) {
+          bridge_->actuate(clock_.now());
+          motors_->serviceBuses();  // the commands
+        }
+      }
+      if (path_ == Path::Direct) {
+        LegCommands c;
+        for (LegId leg : kAllLegs) {
+          auto& cmd = c[static_cast<std::size_t>(index(leg))];
+          const auto& v = direct_[static_cast<std::size_t>(index(leg))];
+          cmd.velocity = JointAngles(v[0], v[1], v[2]);
+          cmd.valid = true;
+        }
+        world_.step(c, world_dt_);
+      } else {
+        motors_->step(world_dt_);
+      }
+      r.fell = r.fell || world_.body().fallen;
+    }
+    r.true_distance = world_.body().pose.translation.x() - x0;
+    r.true_mean_speed = r.true_distance / seconds;
+    r.reported_mean_speed = r.cycles > 0 ? speed_sum / r.cycles : 0.0;
+    return r;
+  }
+
+ protected:
+  // Sets leg `leg`'s joint-velocity command.
+  void command(LegId leg, const LegVelocityCommand& c) {
+    if (path_ == Path::Direct)
+      direct_[static_cast<std::size_t>(index(leg))] = c.velocity;
+    else
+      bridge_->setLegCommand(leg, c, clock_.now());
+  }
+  Sample truth() const {
+    Sample s;
+    for (LegId leg : kAllLegs) {
+      LegSensorState& l = s.legs[static_cast<std::size_t>(index(leg))];
+      const LegOutput& w = world_.leg(leg);
+      l.angle = w.angles;
+      l.velocity = w.velocity;
+      l.load = w.load;
+      l.ground_contact = w.ground_contact;
+      l.measured = true;
+    }
+    const BodyOutput& b = world_.body();
+    s.body.pose = b.pose;
+    s.body.determined = true;
+    s.body.forward_speed = b.forward_speed;
+    s.body.yaw_rate = b.yaw_rate;
+    s.body.height = b.height;
+    s.body.feet_in_contact = b.legs_in_stance;
+    s.body.stability_margin = b.stability_margin;
+    s.body.supported = b.supported;
+    return s;
+  }
+  virtual void legs(const Sample& in) = 0;
+  std::int64_t utime() const { return std::chrono::duration_cast<std::chrono::microseconds>(clock_.now().time_since_epoch()).count(); }
+
+  double world_dt_;
+  int bridge_every_;
+  Path path_;
+  RobotGeometry geometry_;
+  KinematicWorld world_;
+  JointMap map_;
+  MitMotorCodec codec_;
+  std::map<std::string, std::unique_ptr<FakeCanNetwork>> networks_;
+  std::unique_ptr<WorldMotors> motors_;
+  std::unique_ptr<HardwareBridge> bridge_;
+  FakeClock clock_;
+  std::array<std::array<double, 3>, kLegCount> direct_{};
+};
+
+// The real system: the supervisor and six LegAgentNodes on a memq:// bus, fed with the
+// bridge's BODY_STATE and LEG_SENSOR_<leg> messages, their LEG_COMMAND_<leg> into the bridge.
+class AgentBridgeWalk : public BridgeWalk {
+ public:
+  AgentBridgeWalk(double world_dt, int bridge_every, double v_ref, Path path = Path::Sampled)
+      : BridgeWalk(world_dt, bridge_every, path), bus_("memq://"), channels_("BWALK_"),
+        parameters_(loadControllerParameters(kConfig + "controller.yaml")),
+        nets_(loadTargetNets(kConfig + "target_net.yaml")),
+        supervisor_(bus_, clock_, channels_, SetpointProfile::constant(true, v_ref, 0.0), 20.0) {
+    for (LegId leg : kAllLegs) {
+      agents_.push_back(std::make_unique<LegAgentNode>(
+          bus_, clock_, channels_, LegController(geometry_.leg(leg), parameters_, nets_.for_leg[index(leg)]),
+          parameters_.timing));
+      subscriptions_.push_back(bus_.subscribe<leg_command_t>(channels_.legCommand(leg), [this, leg](const leg_command_t& m) {
+        std::string why;
+        if (const auto c = legCommandFrom(m, leg, why)) command(leg, *c);
+      }));
+    }
+  }
+
+ protected:
+  void legs(const Sample& in) override {
+    const std::int64_t u = utime();
+    bus_.publish(channels_.bodyState(), toMessage(in.body, tick_, u, geometry_.body.rest_height));
+    for (LegId leg : kAllLegs)
+      bus_.publish(channels_.legSensor(leg), toMessage(leg, in.legs[static_cast<std::size_t>(index(leg))], tick_, u));
+    // Let every agent compute this tick (they wait for the neighbours' previous tick).
+    for (int i = 0; i < 50; ++i) {
+      bus_.handle(std::chrono::milliseconds(0));
+      supervisor_.poll();
+      bool done = true;
+      for (auto& a : agents_) {
+        a->poll();
+        done = done && a->lastTick() >= tick_;
+      }
+      if (done) break;
+    }
+    bus_.handle(std::chrono::milliseconds(0));
+    ++tick_;
+  }
+
+ private:
+  LcmBus bus_;
+  Channels channels_;
+  ControllerParameters parameters_;
+  TargetNetSet nets_;
+  SupervisorNode supervisor_;
+  std::vector<std::unique_ptr<LegAgentNode>> agents_;
+  std::vector<Subscription> subscriptions_;
+  std::int64_t tick_ = 0;
+};
+
+std::string describe(const WalkRecord& r) {
+  std::ostringstream s;
+  s << "truth " << r.true_distance << " m, odometry " << r.odometry_distance << " m, mean speed truth "
+    << r.true_mean_speed << " reported " << r.reported_mean_speed << " m/s, undetermined " << r.undetermined << " of "
+    << r.cycles << " cycles, contact mismatches " << r.contact_mismatches << (r.fell ? ", FELL" : "");
+  return s.str();
+}
+
+void expectOdometryFollowsTruth(const WalkRecord& r, double min_distance) {
+  SCOPED_TRACE(describe(r));
+  std::cout << describe(r) << "\n";
+  EXPECT_GT(r.true_distance, min_distance);
+  EXPECT_NEAR(r.odometry_distance, r.true_distance, 0.1 * std::abs(r.true_distance));
+  EXPECT_NEAR(r.reported_mean_speed, r.true_mean_speed, 0.1 * std::abs(r.true_mean_speed));
+}
+
+// The six Walknet agents and the supervisor at the shipped 100 Hz ...
+TEST(BridgeWalkOdometry, WalknetAgentsAt100Hz) {
+  AgentBridgeWalk walk(0.01, 1, 0.15);
+  const WalkRecord r = walk.walk(12.0);
+  expectOdometryFollowsTruth(r, 1.0);
+  EXPECT_FALSE(r.fell);
+  EXPECT_EQ(r.undetermined, 0);
+}
+
+// ... and at the 10 Hz of HwBridge.UmlFullLoop (world and bridge at one rate, as there).
+TEST(BridgeWalkOdometry, WalknetAgentsAtTheFullLoopRate) {
+  AgentBridgeWalk walk(0.1, 1, 0.15);
+  const WalkRecord r = walk.walk(12.0);
+  expectOdometryFollowsTruth(r, 0.8);
+  EXPECT_FALSE(r.fell);
+}
+
+// The reference: the same agents straight on the world, no bridge, at 10 Hz. The bridge
+// loses less than a tenth of this distance.
+TEST(BridgeWalkOdometry, TheBridgeWalksAsFarAsTheWorldDirectly) {
+  AgentBridgeWalk direct(0.1, 1, 0.15, Path::Direct);
+  AgentBridgeWalk bridged(0.1, 1, 0.15);
+  const WalkRecord d = direct.walk(12.0), b = bridged.walk(12.0);
+  std::cout << "direct: " << describe(d) << "\nbridge: " << describe(b) << "\n";
+  EXPECT_FALSE(d.fell);
+  EXPECT_GT(b.true_distance, 0.9 * d.true_distance);
+}
+
+}  // namespace
+}  // namespace walknet
