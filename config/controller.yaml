@@ -49,7 +49,7 @@ coordination:
   rule1_rostral: -0.2           # rostral -> caudal: no two neighbours swing at once [m] (added here)
   rule1_after_touch_down: 0.25  # sender activity just after its touch-down [-]
   rule1_hold: 0.1               # ... for this long [s]
-  rule2_ipsilateral: 0.08       # caudal -> rostral, shortly after the sender's touch-down [m]
+  rule2_ipsilateral: 0.09       # caudal -> rostral, shortly after the sender's touch-down [m] (reaCog 0.08) tuned
   rule2_contralateral: 0.02     # [m]
   rule2_start: 0.02             # window after the sender's touch-down [s]
   rule2_end: 0.12               # [s]
