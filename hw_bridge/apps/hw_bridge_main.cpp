@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
     TimePoint next_status = next + std::chrono::seconds(1);
     std::int64_t tick = 0;
     std::uint64_t cycles_since_status = 0;
+    std::uint64_t late_cycles = 0;  // cycles whose commands went out without every leg's answer
     while (!stopRequested()) {
       next += period;
       for (TimePoint now = clock.now(); now < next; now = clock.now()) {
@@ -181,6 +182,7 @@ int main(int argc, char** argv) {
         for (TimePoint t = clock.now(); !all_answered() && t < commands_due; t = clock.now())
           bus.handle(std::max(std::chrono::milliseconds(1),
                               std::chrono::duration_cast<std::chrono::milliseconds>(commands_due - t)));
+        if (!all_answered()) ++late_cycles;
         ++tick;
       }
       bus.handle(std::chrono::milliseconds(0));  // an e-stop that came meanwhile goes before the commands
@@ -196,7 +198,7 @@ int main(int argc, char** argv) {
         status.messages_received = static_cast<int64_t>(received);
         status.messages_dropped = static_cast<int64_t>(bus.drops().total() + bridge.counters().rejected_commands);
         status.controller_state = -1;
-        status.detail = bridge.summary();
+        status.detail = bridge.summary() + ", cycles without every answer " + std::to_string(late_cycles);
         bus.publish(channels.status(kName), status);
         spdlog::info("{:.0f} Hz, tick {}, {}", status.rate_hz, status.tick, status.detail);
         next_status += std::chrono::seconds(1);

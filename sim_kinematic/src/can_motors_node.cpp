@@ -32,17 +32,17 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
   TimePoint next_step = started_ + period;
   const double max_step = kMaxStepPeriods * seconds(period);
   while (!stop()) {
-    // Frames that come at least half a period after the last step step the world to now
+    // Frames that come at least 3/4 of a period after the last step step the world to now
     // before they are answered: a real motor replies with its state of the moment, and the
     // world steps in phase with the bridge's cycles (docs/simulator.md, "CAN mode"). The
     // clock steps the world only while no frames come.
     motors_.serviceBuses([&] {
       const TimePoint t = clock_.now();
-      if (t - last_step < period / 2) return;
+      if (t - last_step < period * 3 / 4) return;
       stepWorld(std::min(seconds(t - last_step), max_step));
       ++frame_steps_;
       last_step = t;
-      next_step = t + period + period / 2;
+      next_step = t + period + period / 2;  // the clock steps only when the frames stop
     });
     const TimePoint now = clock_.now();
     if (options_.duration > 0 && now - started_ >= fromSeconds(options_.duration)) break;

@@ -1,7 +1,7 @@
 #pragma once
 // The CAN-mode sim_kinematic process without its main() (docs/simulator.md, "CAN mode"):
 // answers the motors' CAN frames as they arrive, steps the world when frames come at least
-// half a period after the last step (and at a fixed rate of the injected clock while none
+// 3/4 of a period after the last step (and at a fixed rate of the injected clock while none
 // come), and publishes on the message bus only what is not the robot's: the true
 // body state on SIM_GROUND_TRUTH (BODY_STATE and LEG_SENSOR_<leg> come from hw_bridge)
 // and its status. It neither reads leg commands nor the emergency stop: the motors obey
