@@ -10,6 +10,7 @@ step:
   step_length: 0.16          # PEP = AEP - step_length [m]
   posterior_limit: 0.06      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m]
   min_stance_travel: 0.10    # rules 2/3 never move the PEP closer than this to the AEP [m] tuned
+  max_height_calibration: 0.2  # a leg's height reading at its first ground contact (standing start) is its zero, up to this offset; 0 = off [m] (added here: injured leg, docs/controller.md)
 
 selector:
   swing_starter: 0.2         # ground contact is ignored this long after lift-off [s]

@@ -1,6 +1,7 @@
 #include "walknet/leg_agent/leg_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace walknet {
@@ -36,12 +37,38 @@ bool LegController::yieldsToNeighbour(const Neighbours& n) const {
   return false;
 }
 
+JointAngles LegController::swingTarget(const Neighbours& n) const {
+  const LegGeometry& g = kinematics_.geometry();
+  JointAngles target = aep_angles_;
+  if (target_net_ && n.rostral) target = g.clampToLimits(target_net_->target(n.rostral->angles));
+  // Rule 4 places this foot next to the rostral one; what the rostral leg's angles say
+  // about the ground's height is not this leg's ground (an injured rostral leg's angles,
+  // read through the nominal geometry, put its foot far below it). The leg aims at the
+  // ground it expects, or above it, and its swing net searches down from there.
+  const Eigen::Vector3d foot = kinematics_.footPosition(target);
+  const double ground = g.insertion.z() - p_.step.body_height - height_calibration_;
+  const double z = std::max(foot.z() - std::max(height_calibration_, 0.0), ground);
+  if (std::abs(z - foot.z()) < kTargetResolution) return target;
+  const IkSolution ik = kinematics_.inverseIdeal(Eigen::Vector3d(foot.x(), foot.y(), z));
+  return ik.reachable ? g.clampToLimits(ik.angles) : target;
+}
+
 LegOutputs LegController::step(const LegInputs& in) {
   const LegGeometry& g = kinematics_.geometry();
   const LegSensors& s = in.sensors;
   const Eigen::Vector3d foot = kinematics_.footPosition(s.angles);
   const double foot_x = foot.x() - g.insertion.x();
-  const double height = g.insertion.z() - foot.z();
+  // Height calibration: the first time the foot is on the ground (the standing start),
+  // the body is at its reference height; what the leg's own reading says then is its
+  // zero. A leg whose real geometry differs from the nominal one (a shortened tibia) reads
+  // a wrong height, and without this its height controller lifts a foot that is on the
+  // ground, or presses one into it.
+  if (!calibrated_ && s.ground_contact) {
+    height_calibration_ = std::clamp(g.insertion.z() - foot.z() - p_.step.body_height,
+                                     -p_.step.max_height_calibration, p_.step.max_height_calibration);
+    calibrated_ = true;
+  }
+  const double height = g.insertion.z() - foot.z() - height_calibration_;
   const double step_position = (foot_x - pep_x_) / p_.step.step_length;
   const bool walking = in.supervisor && in.supervisor->walking_on;
 
@@ -81,8 +108,7 @@ LegOutputs LegController::step(const LegInputs& in) {
 
   LegOutputs out;
   if (swinging) {
-    JointAngles target = aep_angles_;
-    if (target_net_ && in.neighbours.rostral) target = g.clampToLimits(target_net_->target(in.neighbours.rostral->angles));
+    const JointAngles target = swingTarget(in.neighbours);
     out.velocity = lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, s.obstacle, seconds_in_state_);
     out.state = LegState::Swing;
   } else {

@@ -19,13 +19,15 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   ControllerParameters p;
 
   const ConfigNode step = root["step"];
-  step.allowOnly({"body_height", "stance_width", "aep_x", "step_length", "posterior_limit", "min_stance_travel"});
+  step.allowOnly({"body_height", "stance_width", "aep_x", "step_length", "posterior_limit", "min_stance_travel",
+                  "max_height_calibration"});
   p.step.body_height = step["body_height"].positive();
   p.step.stance_width = step["stance_width"].positive();
   p.step.aep_x = perSegment(step["aep_x"]);
   p.step.step_length = step["step_length"].positive();
   p.step.posterior_limit = step["posterior_limit"].numberIn(0, 1);
   p.step.min_stance_travel = step["min_stance_travel"].numberIn(0, p.step.step_length);
+  p.step.max_height_calibration = step["max_height_calibration"].numberIn(0, p.step.body_height);
 
   const ConfigNode selector = root["selector"];
   selector.allowOnly({"swing_starter"});

@@ -27,7 +27,7 @@ set(walknet_behaviours
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.
 set(walknet_behaviours_pending
-  obstacle injured_leg)
+  obstacle)
 
 foreach(entry ${walknet_behaviours})
   string(REPLACE ":" ";" parts ${entry})

@@ -5,6 +5,7 @@
 #include "walknet/leg_agent/selector_net.hpp"
 #include "walknet/leg_agent/stance_net.hpp"
 #include "walknet/leg_agent/swing_net.hpp"
+#include "walknet/leg_agent/target_net.hpp"
 
 namespace walknet {
 namespace {
@@ -133,6 +134,103 @@ TEST(LegController, NonFiniteSensorsNeverGiveNonFiniteCommands) {
   in.sensors.ground_contact = true;
   in.supervisor = SupervisorReference{true, 0.2, 0};
   EXPECT_TRUE(c.step(in).velocity.allFinite());
+}
+
+
+// Injured leg (Cruse et al. 1998, p. 635): L2's tibia is half as long, the controller
+// knows only the nominal geometry. Its angles when standing on the ground at 0.2 m.
+struct InjuredL2 {
+  RobotGeometry nominal = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  RobotGeometry injured =
+      loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect_short_tibia.yaml");
+  JointAngles standing() const {
+    const LegGeometry& g = injured.leg(LegId::L2);
+    return LegKinematics(g).inverse(g.insertion + Eigen::Vector3d(0.0, 0.243, -0.2)).angles;
+  }
+  // Where the nominal geometry puts the foot for these angles, below the insertion [m].
+  double nominalHeight(const JointAngles& q) const {
+    const LegGeometry& g = nominal.leg(LegId::L2);
+    return g.insertion.z() - LegKinematics(g).footPosition(q).z();
+  }
+};
+
+TEST(LegController, ALegCalibratesItsHeightReadingAtItsFirstGroundContact) {
+  const InjuredL2 robot;
+  ASSERT_GT(robot.nominalHeight(robot.standing()), 0.3) << "the nominal geometry reads the short leg far too high";
+  LegInputs in;
+  in.sensors.angles = robot.standing();
+  in.sensors.ground_contact = true;  // standing, supervisor silent: only the height controller acts
+  LegController calibrated(robot.nominal.leg(LegId::L2), params(), std::nullopt);
+  EXPECT_NEAR(calibrated.step(in).velocity[1], 0.0, 1e-9) << "at the standing height the foot stays where it is";
+  EXPECT_NEAR(calibrated.heightCalibration(), robot.nominalHeight(robot.standing()) - params().step.body_height, 1e-9);
+  ControllerParameters off = params();
+  off.step.max_height_calibration = 0.0;
+  LegController uncalibrated(robot.nominal.leg(LegId::L2), off, std::nullopt);
+  EXPECT_GT(uncalibrated.step(in).velocity[1], 0.5) << "uncalibrated, it lifts the foot off the ground";
+  ControllerParameters bounded = params();
+  bounded.step.max_height_calibration = 0.05;
+  LegController small(robot.nominal.leg(LegId::L2), bounded, std::nullopt);
+  small.step(in);
+  EXPECT_DOUBLE_EQ(small.heightCalibration(), 0.05) << "the offset is bounded";
+}
+
+TEST(LegController, ALegInTheAirAtItsFirstTickCalibratesLaterOnTheGround) {
+  const InjuredL2 robot;
+  LegController c(robot.nominal.leg(LegId::L2), params(), std::nullopt);
+  LegInputs in;
+  in.sensors.angles = JointAngles(0.0, 0.5, -0.5);
+  in.sensors.ground_contact = false;
+  c.step(in);
+  EXPECT_EQ(c.heightCalibration(), 0.0);
+  in.sensors.angles = robot.standing();
+  in.sensors.ground_contact = true;
+  c.step(in);
+  EXPECT_GT(c.heightCalibration(), 0.1);
+}
+
+TEST(LegController, TheSwingTargetIsNeverBelowTheGroundTheLegExpects) {
+  const InjuredL2 robot;
+  const TargetNetSet nets = loadTargetNets(std::string(WALKNET_SOURCE_DIR) + "/config/target_net.yaml");
+  const LegGeometry& l3 = robot.nominal.leg(LegId::L3);
+  const LegKinematics k3(l3);
+  LegController c(l3, params(), nets.for_leg[index(LegId::L3)]);
+  auto targetHeight = [&](const JointAngles& rostral_angles) {
+    Neighbours n;
+    n.rostral = CoordinationSignal{};
+    n.rostral->angles = rostral_angles;
+    return l3.insertion.z() - k3.footPosition(c.swingTarget(n)).z();
+  };
+  // A healthy L2 on the ground: the target net's answer is on the ground already.
+  const LegGeometry& l2 = robot.nominal.leg(LegId::L2);
+  const JointAngles healthy = LegKinematics(l2).inverse(l2.insertion + Eigen::Vector3d(0.0, 0.243, -0.2)).angles;
+  Neighbours n;
+  n.rostral = CoordinationSignal{};
+  n.rostral->angles = healthy;
+  EXPECT_EQ(c.swingTarget(n), l3.clampToLimits(nets.for_leg[index(LegId::L3)]->target(healthy)))
+      << "on flat ground the target net's answer is kept";
+  // The injured L2's angles read through the nominal geometry put its foot 0.14 m below
+  // the ground; the hind leg must not aim there (it would press its lifting foot down).
+  EXPECT_NEAR(targetHeight(robot.standing()), params().step.body_height, 1e-6);
+}
+
+TEST(LegController, ALegThatReadsItselfTooHighAimsItsSwingLower) {
+  const InjuredL2 robot;
+  const TargetNetSet nets = loadTargetNets(std::string(WALKNET_SOURCE_DIR) + "/config/target_net.yaml");
+  LegController c(robot.nominal.leg(LegId::L2), params(), nets.for_leg[index(LegId::L2)]);
+  LegInputs in;
+  in.sensors.angles = robot.standing();
+  in.sensors.ground_contact = true;
+  c.step(in);
+  const LegGeometry& l1 = robot.nominal.leg(LegId::L1);
+  Neighbours n;
+  n.rostral = CoordinationSignal{};
+  n.rostral->angles = LegKinematics(l1).inverse(l1.insertion + Eigen::Vector3d(0.0, 0.243, -0.2)).angles;
+  // In the leg's own (nominal) reading the target is as far below the ground as the leg
+  // read itself too high; with the real, short tibia those angles reach the ground.
+  const JointAngles target = c.swingTarget(n);
+  EXPECT_NEAR(robot.nominalHeight(target), params().step.body_height + c.heightCalibration(), 1e-6);
+  const LegGeometry& real = robot.injured.leg(LegId::L2);
+  EXPECT_NEAR(real.insertion.z() - LegKinematics(real).footPosition(target).z(), params().step.body_height, 0.03);
 }
 
 }  // namespace

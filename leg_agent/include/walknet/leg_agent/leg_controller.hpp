@@ -26,6 +26,13 @@ class LegController {
 
   LegId leg() const { return kinematics_.geometry().leg; }
   const PepShift& lastPepShift() const { return last_shift_; }
+  // What this leg's own height reading (nominal geometry) says when the body stands at
+  // step.body_height: the reading minus body_height at its first tick on the ground [m].
+  double heightCalibration() const { return height_calibration_; }
+  // The swing target: the AEP (front legs) or the target net's answer for the rostral
+  // neighbour's angles, never below the ground this leg expects, and lowered by a positive
+  // height calibration (a leg that reads itself too high reaches the ground lower).
+  JointAngles swingTarget(const Neighbours& neighbours) const;
 
  private:
   // True if a neighbour announced a lift-off at the same tick as this leg and is nearer
@@ -33,6 +40,8 @@ class LegController {
   bool yieldsToNeighbour(const Neighbours& neighbours) const;
   // seconds_in_state after an abandoned lift-off: long enough in stance for no rule to act.
   static constexpr double kLongInState = 1.0;
+  // A target moved by less than this is left as the net gave it [m].
+  static constexpr double kTargetResolution = 1e-6;
 
   LegKinematics kinematics_;
   ControllerParameters p_;
@@ -45,6 +54,8 @@ class LegController {
   double aep_x_ = 0, pep_x_ = 0;  // along the body, relative to the insertion [m]
   JointAngles aep_angles_ = JointAngles::Zero();
   bool started_ = false;
+  bool calibrated_ = false;
+  double height_calibration_ = 0.0;
   bool was_swinging_ = false;
   double seconds_in_state_ = 0.0;
   int ticks_in_swing_ = 0;

@@ -16,6 +16,7 @@ struct StepParameters {
   double step_length = 0;       // |AEP - PEP| without coordination [m]
   double posterior_limit = 0;   // a stance foot stops retracting this far behind the PEP [m]
   double min_stance_travel = 0; // the shifted PEP stays at least this far behind the AEP [m]
+  double max_height_calibration = 0;  // largest height-reading offset a leg accepts at its first ground contact [m]
 };
 
 struct SelectorParameters {
