@@ -168,9 +168,10 @@ bool HardwareBridge::setLegCommand(LegId leg, const LegVelocityCommand& command,
 
 void HardwareBridge::send(Motor& m, const CanFrame& frame) {
   m.last_frame = frame;
-  if (m.bus->send(frame))
+  if (m.bus->send(frame)) {
     ++counters_.frames_sent;
-  else
+    ++m.in_flight;
+  } else
     ++counters_.send_failures;  // a motor that hears nothing stops replying: caught as a missing reply
 }
 
@@ -226,7 +227,11 @@ void HardwareBridge::handleReply(const CanBus* bus, const CanFrame& frame, TimeP
   }
   ++counters_.replies;
   m->replied = true;
-  m->awaiting_reply = false;
+  // A motor answers its frames in order: the request of sample() is answered by the reply
+  // that leaves none in flight (a late reply to the last command comes first and carries
+  // the state from before the motors moved).
+  if (m->in_flight > 0) --m->in_flight;
+  if (m->in_flight == 0) m->awaiting_reply = false;
   m->last_reply = now;
   m->angle = c.jointAngle(reply->position);
   m->velocity = c.jointVelocity(reply->velocity);
@@ -366,8 +371,13 @@ CycleOutput HardwareBridge::cycle(TimePoint now) {
   return estimate(dt);
 }
 
-void HardwareBridge::sample(TimePoint) {
+void HardwareBridge::sample(TimePoint now) {
   if (state_ != LifecycleState::Active) return;
+  // The replies still waiting are the motors' answers to the last commands, a state from
+  // before they moved: read them now, or the first of them would count as the answer to
+  // this request and sense() would report the state of one cycle ago (on a real bus, and
+  // in the VM, they wait in the socket from the last actuate() to here).
+  readBuses(now);
   for (Motor& m : motors_) {
     if (!m.in_motor_mode || !m.last_frame) continue;
     m.awaiting_reply = true;
@@ -384,7 +394,10 @@ CycleOutput HardwareBridge::sense(TimePoint now) {
   ++counters_.cycles;
   if (state_ == LifecycleState::Unconfigured) return estimate(dt, false);
   readBuses(now);
-  for (Motor& m : motors_) m.awaiting_reply = false;  // late replies count as the next ones
+  for (Motor& m : motors_) {
+    m.awaiting_reply = false;  // late replies count as the next ones
+    m.in_flight = 0;           // and a lost one is forgotten
+  }
   if (state_ == LifecycleState::Active) checkMotorFaults(now);
   return estimate(dt);
 }

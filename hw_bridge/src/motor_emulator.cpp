@@ -101,6 +101,13 @@ void MotorEmulator::injectFault(int id, EmulatedFault fault) {
   it->second.state.fault = fault;
 }
 
+void MotorEmulator::setPosition(int id, double position) {
+  auto it = motors_.find(id);
+  if (it == motors_.end()) throw std::invalid_argument("the emulator has no motor with id " + std::to_string(id));
+  it->second.state.position = position;
+  it->second.state.velocity = 0.0;
+}
+
 const EmulatedMotorState& MotorEmulator::state(int id) const {
   auto it = motors_.find(id);
   if (it == motors_.end()) throw std::invalid_argument("the emulator has no motor with id " + std::to_string(id));

@@ -35,30 +35,53 @@ WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& 
   for (auto& [name, bus] : buses_) bus->setFilters(filters[name]);
 }
 
-std::size_t WorldMotors::serviceBuses(const std::function<void()>& before_answering) {
+std::size_t WorldMotors::serviceBuses(const std::function<void()>& before_answering,
+                                      const std::function<void()>& before_request) {
   rx_.clear();
   for (auto& [name, bus] : buses_) {
     bus_rx_.clear();
     bus->receive(bus_rx_);
     for (const CanFrame& f : bus_rx_) rx_.emplace_back(bus, f);
   }
+  // In the order they were sent across the buses (the kernel's receive stamps): frames of
+  // several buses read at once would otherwise come bus by bus, the state request on one
+  // bus before the command on the next.
+  std::stable_sort(rx_.begin(), rx_.end(),
+                   [](const auto& a, const auto& b) { return a.second.timestamp_us < b.second.timestamp_us; });
   if (!rx_.empty() && before_answering) before_answering();
-  for (const auto& [bus, f] : rx_)
-    if (!f.error) handle(*bus, f);
+  for (const auto& [bus, f] : rx_) {
+    if (f.error) continue;
+    if (before_request)
+      if (const Motor* m = motorFor(*bus, f); m && m->armed && m->last_frame && *m->last_frame == f) before_request();
+    handle(*bus, f);
+  }
   return rx_.size();
 }
 
-void WorldMotors::handle(CanBus& bus, const CanFrame& frame) {
+void WorldMotors::disarm() {
+  for (Motor& m : motors_) m.armed = false;
+}
+
+WorldMotors::Motor* WorldMotors::motorFor(const CanBus& bus, const CanFrame& frame) {
   const auto id = codec_.commandMotorId(frame);
-  Motor* m = nullptr;
   if (id)
     for (Motor& candidate : motors_)
-      if (candidate.bus == &bus && candidate.config->motor_id == *id) m = &candidate;
+      if (candidate.bus == &bus && candidate.config->motor_id == *id) return &candidate;
+  return nullptr;
+}
+
+void WorldMotors::handle(CanBus& bus, const CanFrame& frame) {
+  Motor* m = motorFor(bus, frame);
   if (!m) {
     ++counters_.unknown_frames;
     return;
   }
   ++counters_.frames_received;
+  if (m->last_frame && *m->last_frame == frame)
+    ++counters_.repeated_frames;
+  else
+    m->armed = true;
+  m->last_frame = frame;
   const JointConfig& c = *m->config;
   if (const auto special = codec_.decodeSpecial(frame)) {
     ++counters_.special_frames;

@@ -32,22 +32,39 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
   TimePoint next_step = started_ + period;
   const double max_step = kMaxStepPeriods * seconds(period);
   while (!stop()) {
-    // Frames that come at least 3/4 of a period after the last step step the world to now
-    // before they are answered: a real motor replies with its state of the moment, and the
-    // world steps in phase with the bridge's cycles (docs/simulator.md, "CAN mode"). The
-    // clock steps the world only while no frames come.
-    motors_.serviceBuses([&] {
+    // Frames step the world before they are answered: a real motor replies with its state
+    // of the moment, and the world steps in phase with the bridge's cycles (docs/simulator.md,
+    // "CAN mode"; docs/hardware.md, "Testing without hardware"). The clock steps the world
+    // only while no frames come.
+    auto stepOnFrames = [&](double dt, Duration clock_after) {
       const TimePoint t = clock_.now();
-      if (t - last_step < period * 3 / 4) return;
-      stepWorld(std::min(seconds(t - last_step), max_step));
+      stepWorld(dt);
       ++frame_steps_;
       last_step = t;
-      next_step = t + period + period / 2;  // the clock steps only when the frames stop
-    });
+      next_step = t + clock_after;  // the clock steps only when the frames stop
+    };
+    if (options_.lockstep) {
+      // One step per cycle of the bridge, counted in frames, not in time (the VM's
+      // scheduling jitter is tens of milliseconds): right before a state request to a motor
+      // that got a new command since the last step is answered. The request's other
+      // frames and the commands (also those that repeat the last one, of a joint at rest)
+      // do not step.
+      motors_.serviceBuses({}, [&] {
+        motors_.disarm();
+        stepOnFrames(seconds(period), period * kLockstepSilencePeriods);
+      });
+    } else {
+      // Real time: on frames that come at least 3/4 of a period after the last step, by the
+      // time since it.
+      motors_.serviceBuses([&] {
+        if (clock_.now() - last_step < period * 3 / 4) return;
+        stepOnFrames(std::min(seconds(clock_.now() - last_step), max_step), period + period / 2);
+      });
+    }
     const TimePoint now = clock_.now();
     if (options_.duration > 0 && now - started_ >= fromSeconds(options_.duration)) break;
     if (now >= next_step) {
-      stepWorld(std::min(seconds(now - last_step), max_step));
+      stepWorld(options_.lockstep ? seconds(period) : std::min(seconds(now - last_step), max_step));
       last_step = now;
       next_step += period;
       if (now >= next_step) {  // a whole period late: do not run a burst of steps to catch up

@@ -21,7 +21,7 @@ namespace {
 // --io can: the world answers the motors' CAN frames of the joint map (docs/simulator.md,
 // "CAN mode"); hw_bridge publishes BODY_STATE and the leg sensors.
 void runCanMotors(walknet::KinematicWorld& world, const std::string& joint_map_file, double rate_hz, double duration,
-                  walknet::MessageBus& bus, const walknet::Channels& channels) {
+                  bool lockstep, walknet::MessageBus& bus, const walknet::Channels& channels) {
   using namespace walknet;
   const JointMap map = loadJointMap(joint_map_file);
   std::vector<std::unique_ptr<SocketCanBus>> sockets;
@@ -38,8 +38,10 @@ void runCanMotors(walknet::KinematicWorld& world, const std::string& joint_map_f
   CanMotorsNodeOptions options;
   options.rate_hz = rate_hz;
   options.duration = duration;
-  spdlog::info("CAN mode: {} motors on {} buses ({}), {} Hz; true body state on {}", kJointCount, buses.size(),
-               joint_map_file, rate_hz, channels.simGroundTruth().channel);
+  options.lockstep = lockstep;
+  spdlog::info("CAN mode: {} motors on {} buses ({}), {} Hz{}; true body state on {}", kJointCount, buses.size(),
+               joint_map_file, rate_hz, lockstep ? ", lockstep (one step per state request)" : "",
+               channels.simGroundTruth().channel);
   CanMotorsNode node(bus, clock, world, motors, channels, options);
   node.run([] { return stopRequested(); },
            [&](Duration timeout) {
@@ -88,7 +90,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--io", io,
                  "lcm: talk to the leg agents over LCM; can: be the robot's motors on the CAN buses of --joint-map for "
-                 "hw_bridge (realtime only; the true body state goes to SIM_GROUND_TRUTH)")
+                 "hw_bridge (the true body state goes to SIM_GROUND_TRUTH); with --mode lockstep the world steps one "
+                 "period per state request of hw_bridge --lockstep")
       ->check(CLI::IsMember({"lcm", "can"}))
       ->capture_default_str();
   app.add_option("--joint-map", joint_map_file, "--io can: the joint map whose motors the world plays")
@@ -109,10 +112,8 @@ int main(int argc, char** argv) {
     spdlog::info("scenario '{}' ({}), robot {}, {} mode, dt {} s, duration {}", config.name, config.description,
                  robot_file, mode, config.dt, options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
     if (io == "can") {
-      if (options.mode != SimMode::Realtime)
-        throw std::invalid_argument("--io can runs in real time only: motors on CAN do not wait for a lockstep tick");
       runCanMotors(world, joint_map_file, options.rate_hz > 0 ? options.rate_hz : 1.0 / config.dt, options.duration,
-                   bus, channels);
+                   options.mode == SimMode::Lockstep, bus, channels);
       return 0;
     }
     SimNode node(bus, clock, world, channels, options);

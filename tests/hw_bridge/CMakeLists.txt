@@ -31,11 +31,9 @@ set_tests_properties(HwBridge.UmlHardwareInTheLoop PROPERTIES TIMEOUT 480 RUN_SE
 add_test(NAME HwBridge.UmlFullLoop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/uml_hil_test.sh $<TARGET_FILE_DIR:hw_bridge> $<TARGET_FILE_DIR:hil_loop_checker>
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/hw_bridge_loop uml_loop_init.sh)
-# Pending: in-process the loop walks (bridge_walk_odometry_test: 1.6 m in 12 s at 10 Hz, no
-# fall, odometry within 1 %), in the VM it still falls (0.2-0.9 m, 13-49 falls): the bridge
-# logs every cycle without all six agents' answers within its wait (docs/hardware.md, "Not
-# done yet"). Left out of ./scripts/test; run it with ./scripts/test -L pending.
-set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE LABELS hil_pending)
+# The world and the bridge in lockstep (the bridge waits for the agents; in user-mode Linux
+# their answers take 20-250 ms, longer than a real-time cycle allows): docs/hardware.md.
+set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
 
 # sim_kinematic's CAN mode (the world as the robot's motors) and the bridge through it.
 walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::lcm_bus)

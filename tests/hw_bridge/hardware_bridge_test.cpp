@@ -3,7 +3,9 @@
 // body state. Each cycle: the bridge sends, the motors answer, the motors move.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -440,6 +442,149 @@ TEST_F(RobotPolicyBridgeTest, OneMotorFaultMakesTheWholeRobotSafe) {
   EXPECT_EQ(robot_faults, 1);
   for (LegId leg : kAllLegs) EXPECT_EQ(bridge_->legMode(leg), LegMode::Faulted) << name(leg);
   for (auto& [name, bus] : buses_) EXPECT_EQ(bus.motors->motorsInMotorMode(), 0) << name;
+}
+
+// The cycle of hw_bridge's main (docs/hardware.md, "Lifecycle and the cycle"): sample()
+// asks every motor for its state with its last frame again, sense() reads the replies,
+// actuate() sends the commands given meanwhile. The motors answer between the calls.
+class SampledCycleTest : public BridgeTest {
+ protected:
+  // One cycle of `dt`: sample, the motors answer (without moving), sense, then the legs'
+  // commands (set by `answer`), actuate, and the motors answer and move for `dt`.
+  CycleOutput sampledCycle(const std::function<void()>& answer, double dt = 0.01) {
+    clock_.advance(fromSeconds(dt));
+    bridge_->sample(clock_.now());
+    sampled_ = allTraffic();
+    motorsRespond(0.0);
+    bridge_->readReplies(clock_.now());
+    outstanding_after_replies_ = bridge_->repliesOutstanding();
+    CycleOutput out = bridge_->sense(clock_.now());
+    answer();
+    clearTraffic();
+    bridge_->actuate(clock_.now());
+    actuated_ = allTraffic();
+    clearTraffic();
+    motorsRespond(dt);
+    return out;
+  }
+  static int toMotors(const std::vector<CanFrame>& frames, std::uint32_t host) {
+    int n = 0;
+    for (const auto& f : frames) n += f.id != host ? 1 : 0;
+    return n;
+  }
+  std::vector<CanFrame> sampled_, actuated_;
+  int outstanding_after_replies_ = -1;
+};
+
+TEST_F(SampledCycleTest, SampleResendsEachMotorsLastFrameAndSenseReadsTheReplies) {
+  activate();
+  sampledCycle([&] { commandAll(); });  // the first commands after the enter-motor-mode frames
+  clearTraffic();
+  std::vector<CanFrame> last_commands;
+  sampledCycle([&] { commandAll({0.2, 0, 0}); });
+  last_commands = actuated_;
+  ASSERT_EQ(toMotors(last_commands, map_.host_id), kJointCount);
+  clock_.advance(milliseconds(10));
+  clearTraffic();
+  bridge_->sample(clock_.now());
+  EXPECT_EQ(bridge_->repliesOutstanding(), kJointCount);
+  const std::vector<CanFrame> requests = allTraffic();
+  ASSERT_EQ(toMotors(requests, map_.host_id), kJointCount) << "one state request per motor";
+  // The request is the motor's last frame again: the same command changes nothing.
+  std::vector<CanFrame> to_motors;
+  for (const auto& f : requests)
+    if (f.id != map_.host_id) to_motors.push_back(f);
+  for (const auto& f : to_motors)
+    EXPECT_NE(std::find(last_commands.begin(), last_commands.end(), f), last_commands.end()) << "id " << f.id;
+  motorsRespond(0.0);
+  bridge_->readReplies(clock_.now());
+  EXPECT_EQ(bridge_->repliesOutstanding(), 0);
+  const CycleOutput out = bridge_->sense(clock_.now());
+  for (LegId leg : kAllLegs) EXPECT_TRUE(out.legs[index(leg)].measured) << name(leg);
+  // Nothing is commanded by sample() or sense(): the motors got the requests only.
+  EXPECT_EQ(toMotors(allTraffic(), map_.host_id), kJointCount);
+}
+
+TEST_F(SampledCycleTest, ActuateSendsTheAnswerToTheStateJustSensedOneFramePerMotor) {
+  activate();
+  for (int k = 0; k < 3; ++k) sampledCycle([&] { commandAll(); });
+  const double start = motorOf(LegId::L1, 0).position;
+  // The command given after sense() goes out in the same cycle's actuate(), not one later.
+  sampledCycle([&] {
+    commandAll();
+    command(LegId::L1, {1.0, 0, 0});
+  });
+  EXPECT_EQ(outstanding_after_replies_, 0);
+  EXPECT_EQ(toMotors(sampled_, map_.host_id), kJointCount);
+  EXPECT_EQ(toMotors(actuated_, map_.host_id), kJointCount) << "two frames per motor and cycle: request, command";
+  const JointConfig& c = map_.joint(LegId::L1, 0);
+  const double moved = c.jointAngle(motorOf(LegId::L1, 0).position) - c.jointAngle(start);
+  EXPECT_GT(moved, 0.002) << "the motor moves towards the new target within the cycle";
+  EXPECT_NEAR(bridge_->target(LegId::L1, 0) - c.jointAngle(start), 0.01, 2e-3);
+  // The next sample reports where the motor went.
+  const CycleOutput out = sampledCycle([&] { commandAll(); });
+  EXPECT_NEAR(out.legs[index(LegId::L1)].angle[0], c.jointAngle(motorOf(LegId::L1, 0).position), 0.01);
+}
+
+// The replies to the last commands wait on the buses until the next sample(); they carry
+// the state from before the motors moved and must not count as the answers to its request.
+TEST_F(SampledCycleTest, RepliesToTheLastCommandsAreNotTheAnswerToTheRequest) {
+  activate();
+  for (int k = 0; k < 3; ++k) sampledCycle([&] { commandAll(); });
+  const JointConfig& c = map_.joint(LegId::L1, 0);
+  sampledCycle([&] {  // the motors reply to these commands, then move for 0.1 s
+    commandAll();
+    command(LegId::L1, {1.0, 0, 0});
+  }, 0.1);
+  const double moved_to = c.jointAngle(motorOf(LegId::L1, 0).position);
+  clock_.advance(milliseconds(100));
+  bridge_->sample(clock_.now());
+  bridge_->readReplies(clock_.now());
+  EXPECT_EQ(bridge_->repliesOutstanding(), kJointCount) << "the old replies do not answer the request";
+  motorsRespond(0.0);
+  bridge_->readReplies(clock_.now());
+  EXPECT_EQ(bridge_->repliesOutstanding(), 0);
+  const CycleOutput out = bridge_->sense(clock_.now());
+  EXPECT_NEAR(out.legs[index(LegId::L1)].angle[0], moved_to, 1e-3) << "the state of now, not of the last command";
+}
+
+TEST_F(SampledCycleTest, SampleAsksNothingWhileInactiveAndNotTheMotorsOutOfMotorMode) {
+  ASSERT_TRUE(bridge_->transition(LifecycleTransition::Configure, clock_.now()).ok);
+  bridge_->sample(clock_.now());
+  EXPECT_EQ(bridge_->repliesOutstanding(), 0);
+  EXPECT_TRUE(allTraffic().empty());
+  ASSERT_TRUE(bridge_->transition(LifecycleTransition::Activate, clock_.now()).ok);
+  motorsRespond(0.0);
+  sampledCycle([&] { commandAll(); });
+  bridge_->emergencyStop(true, "test", clock_.now());
+  motorsRespond(0.0);
+  clearTraffic();
+  bridge_->sample(clock_.now());
+  EXPECT_EQ(bridge_->repliesOutstanding(), 0);
+  EXPECT_TRUE(allTraffic().empty()) << "no request to a motor out of motor mode";
+}
+
+TEST_F(SampledCycleTest, CompliantStanceTargetsStartFromTheMeasuredAngle) {
+  activate();
+  for (int k = 0; k < 3; ++k) sampledCycle([&] { commandAll(); });
+  const JointConfig& c = map_.joint(LegId::L2, 0);
+  const double before = bridge_->target(LegId::L2, 0);
+  // The body pushes the stance leg's alpha (the emulator's shaft is moved by 0.05 rad).
+  buses_.at(c.bus).motors->setPosition(c.motor_id, c.motorPosition(c.jointAngle(motorOf(LegId::L2, 0).position) + 0.05));
+  sampledCycle([&] {
+    commandAll();
+    bridge_->setLegCommand(LegId::L2, {{0.0, 0, 0}, 0, true}, clock_.now());
+  });
+  EXPECT_NEAR(bridge_->target(LegId::L2, 0), before + 0.05, 2e-3) << "stance: target = measured angle + v dt";
+  // In swing the target is integrated: the measured displacement is not taken over.
+  const double swing_before = bridge_->target(LegId::L3, 0);
+  const JointConfig& c3 = map_.joint(LegId::L3, 0);
+  buses_.at(c3.bus).motors->setPosition(c3.motor_id, c3.motorPosition(c3.jointAngle(motorOf(LegId::L3, 0).position) + 0.05));
+  sampledCycle([&] {
+    commandAll();
+    bridge_->setLegCommand(LegId::L3, {{0.0, 0, 0}, 0, false}, clock_.now());
+  });
+  EXPECT_NEAR(bridge_->target(LegId::L3, 0), swing_before, 1e-9);
 }
 
 TEST(BridgeConstruction, AMissingBusIsNamed) {

@@ -73,23 +73,29 @@ int main(int argc, char** argv) {
   std::optional<TimePoint> start;
   auto elapsed = [&] { return start ? seconds(clock.now() - *start) : 0.0; };
 
+  // The robot's time: the bridge's BODY_STATE utime since its first (the wall clock, or
+  // with hw_bridge --lockstep one period per cycle).
+  double robot_time = 0.0;
+  std::optional<std::int64_t> first_body_utime;
   std::vector<TruthSample> truth;
   std::vector<Subscription> subs;
   subs.push_back(bus.subscribe<body_state_t>(channels.simGroundTruth(), [&](const body_state_t& b) {
-    truth.push_back({elapsed(), b.position[0], b.position[1], b.fallen != 0});
+    truth.push_back({start ? robot_time : 0.0, b.position[0], b.position[1], b.fallen != 0});
   }));
-  std::vector<std::int64_t> body_ticks, body_utimes;
+  std::vector<std::int64_t> body_ticks, body_utimes;  // body_utimes: when they came (wall us)
   double odometry_x0 = 0.0, odometry_x = 0.0;
   subs.push_back(bus.subscribe<body_state_t>(channels.bodyState(), [&](const body_state_t& b) {
     if (!start) {
       start = clock.now();
       odometry_x0 = b.position[0];
+      first_body_utime = b.utime;
       std::printf("HIL_ACTIVE\n");
       std::fflush(stdout);
     }
     odometry_x = b.position[0];
+    robot_time = (b.utime - *first_body_utime) * 1e-6;
     body_ticks.push_back(b.tick);
-    body_utimes.push_back(b.utime);
+    body_utimes.push_back(wallClockUtime());
   }));
   // Activation waits until the six agents say they are ready (state 1: they heard the
   // supervisor), so that they answer the bridge's first sensor states within its
@@ -150,7 +156,8 @@ int main(int argc, char** argv) {
       }
       continue;
     }
-    if (phase == Phase::Walking && t >= walk && !walk_checked) {
+    // --walk seconds of the robot's time (a stuck bridge: four times that of the wall clock).
+    if (phase == Phase::Walking && (robot_time >= walk || t >= 4 * walk) && !walk_checked) {
       walk_checked = true;
       // Ground truth from the world: how far the body went, whether it ever fell.
       const TruthSample* first = nullptr;
@@ -165,7 +172,8 @@ int main(int argc, char** argv) {
       checks.check("walks_through_the_bridge", distance >= min_distance,
                    "ground truth: " + num(distance) + " m in " + num(span, 1) + " s (" +
                        num(span > 0 ? distance / span : 0.0) + " m/s; at least " + num(min_distance) +
-                       " m); bridge odometry: " + num(odometry_x - odometry_x0) + " m along x");
+                       " m); bridge odometry: " + num(odometry_x - odometry_x0) + " m along x; " + num(t, 1) +
+                       " s of the wall clock");
       checks.check("no_fall", first != nullptr && !fell, fell ? "the world reports a fall" : std::to_string(truth.size()) +
                                                                                          " ground-truth states, none fallen");
       // Two command frames per motor and bridge cycle (the state request, then the
@@ -211,7 +219,7 @@ int main(int argc, char** argv) {
     if (phase == Phase::Killed) {
       const fault_t* passive = faultFor(bridge_fault::kCommandStalePassive, killed, killed_utime);
       // After the passive fault, give the wire 0.5 s to show that nothing but exits follow.
-      if ((passive && t > killed_at + 0.5 && wallClockUtime() > passive->utime + 500000) || t > killed_at + 10.0)
+      if ((passive && t > killed_at + 0.5 && wallClockUtime() > passive->utime + 500000) || t > killed_at + 20.0)
         phase = Phase::Stopping;
     }
     if (phase == Phase::Stopping) {
@@ -230,8 +238,9 @@ int main(int argc, char** argv) {
         e.reason = hil::estopReason(estop_requests.size());
         bus.publish(channels.emergencyStop(), e);
       }
-      if (estop_confirmed_at >= 0 && t > estop_confirmed_at + 1.0) phase = Phase::Done;
-      if (!estop_requests.empty() && t > killed_at + 20.0) phase = Phase::Done;
+      // 2.5 s: a lockstep world steps on its clock only 10 periods after the last request.
+      if (estop_confirmed_at >= 0 && t > estop_confirmed_at + 2.5) phase = Phase::Done;
+      if (!estop_requests.empty() && t > killed_at + 30.0) phase = Phase::Done;
     }
   }
   watch.read();

@@ -91,6 +91,20 @@ TEST(JointMap, ErrorsNameTheJointAndTheField) {
   EXPECT_NE(host.find("motor id 4 is the host id"), std::string::npos) << host;
 }
 
+// compliant_stance (docs/hardware.md, "Lifecycle and the cycle"): optional, default true.
+TEST(JointMap, CompliantStanceIsOptionalAndABadValueNamesTheField) {
+  EXPECT_TRUE(parseJointMap(shippedText(), "map.yaml").settings.compliant_stance) << "the default";
+  EXPECT_FALSE(parseJointMap(replaced("  fault_policy: leg", "  compliant_stance: false\n  fault_policy: leg"), "map.yaml")
+                   .settings.compliant_stance);
+  EXPECT_TRUE(parseJointMap(replaced("  fault_policy: leg", "  compliant_stance: true\n  fault_policy: leg"), "map.yaml")
+                  .settings.compliant_stance);
+  const std::string bad = errorOf(replaced("  fault_policy: leg", "  compliant_stance: sometimes\n  fault_policy: leg"));
+  EXPECT_NE(bad.find("map.yaml"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("bridge.compliant_stance: expected true or false"), std::string::npos) << bad;
+  const std::string typo = errorOf(replaced("  fault_policy: leg", "  compliant_stances: true\n  fault_policy: leg"));
+  EXPECT_NE(typo.find("compliant_stances"), std::string::npos) << typo;
+}
+
 TEST(BusLoad, FrameBitsAndTheShippedMapAt100Hz) {
   EXPECT_EQ(canFrameBits(8, false), 111);  // 44 + 64 + 3
   EXPECT_EQ(canFrameBits(8, true), 135);   // + floor(97 / 4) stuff bits

@@ -16,6 +16,7 @@ cat > "$WORK/env.sh" <<ENV
 BIN=$BIN
 TESTBIN=$TESTBIN
 SRC=$SRC
+BRIDGE_LOG_LEVEL=${BRIDGE_LOG_LEVEL:-}
 ENV
 # The guest runs only when the host schedules it: on a loaded 2-core host a VM can stall
 # for a second and miss its cycle deadlines, which no check here should forgive. So a run

@@ -4,8 +4,11 @@
 # on can0..can2, hw_bridge drives them, body_supervisor and the six real leg_agent
 # processes walk on the bridge's BODY_STATE and LEG_SENSOR_<leg>; hil_loop_checker
 # activates, checks, kills the R3 agent and presses the e-stop; candump logs the buses.
-# Rates: 10 Hz for the bridge and the world, which steps in phase with the bridge's state
-# requests (docs/hardware.md, "Testing without hardware").
+# Rates: 10 Hz for the bridge and the world, in lockstep: the world steps one period per
+# state request of the bridge, which waits for the agents' answers (user-mode Linux cannot
+# deliver them within a real-time cycle; docs/hardware.md, "Testing without hardware").
+# BRIDGE_LOG_LEVEL=debug (in the environment of ctest) prints the bridge's per-tick trace
+# of the agents' answers and every process's log into the console log.
 . "$(dirname "$0")/uml_vm_setup.sh"
 URL="udpm://239.255.76.67:7782?ttl=0"
 P=LOOP_
@@ -15,9 +18,9 @@ MIN_DISTANCE=0.8
 
 candump -L any > candump.log 2>&1 &
 DUMP=$!
-"$BIN/sim_kinematic" --io can --joint-map "$MAP" --rate 10 --lcm-url "$URL" --prefix $P > sim.log 2>&1 &
+"$BIN/sim_kinematic" --io can --mode lockstep --joint-map "$MAP" --rate 10 --lcm-url "$URL" --prefix $P > sim.log 2>&1 &
 SIM=$!
-"$BIN/hw_bridge" --joint-map "$MAP" --rate 10 --lcm-url "$URL" --prefix $P > bridge.log 2>&1 &
+"$BIN/hw_bridge" --lockstep --joint-map "$MAP" --rate 10 --lcm-url "$URL" --prefix $P ${BRIDGE_LOG_LEVEL:+--log-level $BRIDGE_LOG_LEVEL} > bridge.log 2>&1 &
 BRIDGE=$!
 "$BIN/body_supervisor" --lcm-url "$URL" --prefix $P > supervisor.log 2>&1 &
 SUPERVISOR=$!
@@ -38,6 +41,7 @@ kill $SIM $DUMP 2>/dev/null
 sleep 0.3
 echo "hil: simulator log:"; tail -n 4 sim.log
 echo "hil: bridge log:"; tail -n 6 bridge.log
+[ -n "${BRIDGE_LOG_LEVEL:-}" ] && for f in bridge.log agent_*.log supervisor.log sim.log; do sed "s/^/trace $f: /" $f; done
 echo "hil: R1 agent log:"; tail -n 3 agent_R1.log
 EXITS=$(grep -c "#FFFFFFFFFFFFFFFD" candump.log)
 FRAMES=$(wc -l < candump.log)

@@ -4,6 +4,7 @@
 // WorldMotors -> KinematicWorld -> fake CAN -> HardwareBridge, on a fake clock.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -255,6 +256,133 @@ TEST(CanMotorsNode, StepsAtItsRateAndPublishesTheTruthOnItsOwnChannel) {
   EXPECT_EQ(body_states, 0);
   EXPECT_NEAR(world.time(), 0.02 * static_cast<double>(truth_ticks.size()), 1e-9);
   EXPECT_EQ(node.overruns(), 0u);
+}
+
+// The CAN world's stepping on the frames, on a fake clock: a scripted bridge at 10 Hz sends
+// bursts of frames to all 18 motors (enter motor mode, commands, state requests = the
+// motor's last frame again), and the run's `wait` delivers them at their times.
+class FrameSteppingTest : public ::testing::Test {
+ public:
+  enum class Burst { Enter, Commands, Request, RequestFirstHalf, RequestSecondHalf };
+  struct Event {
+    double t;
+    Burst burst;
+    double target;  // joint target of the commands
+  };
+
+ protected:
+
+  FrameSteppingTest() : world_(robot(), WorldConfig{}), map_(shippedMap()) {
+    for (const auto& name : map_.buses()) {
+      networks_[name] = std::make_unique<FakeCanNetwork>(name);
+      motor_side_[name] = &networks_[name]->endpoint();
+      host_[name] = &networks_[name]->endpoint();
+    }
+    motors_ = std::make_unique<WorldMotors>(world_, map_, codec_, motor_side_);
+  }
+
+  void send(const Event& e) {
+    std::size_t i = 0;
+    for (const JointConfig& c : map_.joints) {
+      const bool first_half = i++ < map_.joints.size() / 2;
+      if ((e.burst == Burst::RequestFirstHalf && !first_half) || (e.burst == Burst::RequestSecondHalf && first_half))
+        continue;
+      const std::size_t key = i;
+      CanFrame f;
+      if (e.burst == Burst::Enter) {
+        f = codec_.encodeSpecial(c.motor_id, SpecialCommand::EnterMotorMode);
+      } else if (e.burst == Burst::Commands) {
+        const MotorCommand m{c.motorPosition(e.target), 0.0, c.motorGain(c.kp), c.motorGain(c.kd), 0.0};
+        f = codec_.encodeCommand(c.motor_id, m, c.model.ranges).value();
+      } else {
+        f = last_[key];  // a state request: the motor's last frame again
+      }
+      last_[key] = f;
+      host_.at(c.bus)->send(f);
+    }
+    for (auto& [name, bus] : host_) {  // the replies are not looked at here
+      std::vector<CanFrame> replies;
+      bus->receive(replies);
+    }
+  }
+
+  // Runs the node for `duration` s at 10 Hz with the bursts of `events` (sorted by time).
+  CanMotorsNode& run(bool lockstep, std::vector<Event> events, double duration) {
+    CanMotorsNodeOptions options;
+    options.rate_hz = 10.0;
+    options.duration = duration;
+    options.print_status = false;
+    options.lockstep = lockstep;
+    node_ = std::make_unique<CanMotorsNode>(bus_, clock_, world_, *motors_, Channels("FRAMESTEP_"), options);
+    const TimePoint start = clock_.now();
+    std::size_t next = 0;
+    truth_ = bus_.subscribe<body_state_t>(Channels("FRAMESTEP_").simGroundTruth(), [&](const body_state_t&) {
+      step_times_.push_back(seconds(clock_.now() - start));
+    });
+    node_->run([] { return false; },
+               [&](Duration timeout) {
+                 bus_.handle(std::chrono::milliseconds(0));  // the steps of now, stamped now
+                 const TimePoint until = clock_.now() + timeout;
+                 if (next < events.size() && start + fromSeconds(events[next].t) <= until) {
+                   clock_.set(std::max(clock_.now(), start + fromSeconds(events[next].t)));
+                   send(events[next++]);
+                 } else {
+                   clock_.set(until);
+                 }
+               });
+    bus_.handle(std::chrono::milliseconds(0));
+    return *node_;
+  }
+
+  KinematicWorld world_;
+  JointMap map_;
+  MitMotorCodec codec_;
+  std::map<std::string, std::unique_ptr<FakeCanNetwork>> networks_;
+  std::map<std::string, CanBus*> motor_side_, host_;
+  std::unique_ptr<WorldMotors> motors_;
+  std::map<std::size_t, CanFrame> last_;
+  LcmBus bus_{"memq://"};
+  FakeClock clock_;
+  std::unique_ptr<CanMotorsNode> node_;
+  Subscription truth_;
+  std::vector<double> step_times_;  // clock seconds of each step (its SIM_GROUND_TRUTH)
+};
+
+// The bridge's cycles, one of them with a long wait for the agents (0.75 s between the
+// request at 0.2 s and the commands at 0.95 s), one request read in two parts.
+std::vector<FrameSteppingTest::Event> bridgeCycles() {
+  using B = FrameSteppingTest::Burst;
+  return {{0.05, B::Enter, 0}, {0.10, B::Request, 0},           {0.15, B::Commands, 0.1},
+          {0.20, B::Request, 0}, {0.95, B::Commands, 0.2},        {1.00, B::RequestFirstHalf, 0},
+          {1.001, B::RequestSecondHalf, 0}, {1.05, B::Commands, 0.3}};
+}
+
+TEST_F(FrameSteppingTest, RealTimeStepsOnFramesThreeQuartersOfAPeriodAfterTheLastStepByTheElapsedTime) {
+  const CanMotorsNode& node = run(false, bridgeCycles(), 1.3);
+  // Frame steps at 0.10 and 0.20 (the requests), 0.95 (the late commands: in real time the
+  // world cannot tell them from a request) and 1.05 (0.10 after it; the request at 1.00 was
+  // too soon); on the clock at 0.35 ... 0.85 (no frames for 1.5 periods) and 1.2.
+  EXPECT_EQ(node.frameSteps(), 4u);
+  ASSERT_FALSE(step_times_.empty());
+  EXPECT_NEAR(step_times_[0], 0.10, 1e-9);
+  EXPECT_NEAR(world_.time(), step_times_.back(), 1e-6) << "real time: the world's time is the clock's";
+}
+
+TEST_F(FrameSteppingTest, LockstepStepsOnePeriodPerRequestAfterNewCommandsWhateverTheTime) {
+  const CanMotorsNode& node = run(true, bridgeCycles(), 2.45);
+  // Steps on the requests at 0.10 (after the enter frames), 0.20 and 1.00 (once, though read
+  // in two parts), never on commands, also not on the late ones; then, 10 periods after the
+  // last request, on the clock: 2.0, 2.1, 2.2, 2.3, 2.4.
+  EXPECT_EQ(node.frameSteps(), 3u);
+  ASSERT_EQ(step_times_.size(), 8u);
+  EXPECT_NEAR(step_times_[0], 0.10, 1e-9);
+  EXPECT_NEAR(step_times_[1], 0.20, 1e-9);
+  EXPECT_NEAR(step_times_[2], 1.00, 1e-9);
+  EXPECT_NEAR(step_times_[3], 2.00, 1e-6);
+  EXPECT_NEAR(world_.time(), 0.1 * 8, 1e-9) << "one period per step, not the elapsed time";
+  // The requests did not change what the motors do: the last commands' target holds.
+  const JointConfig& c = map_.joint(LegId::L1, 0);
+  EXPECT_NEAR(world_.leg(LegId::L1).angles[0], 0.3, 0.05) << c.bus;
 }
 
 }  // namespace

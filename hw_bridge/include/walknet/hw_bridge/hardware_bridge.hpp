@@ -159,7 +159,8 @@ class HardwareBridge {
     int error_code = 0;
     double target = 0.0;
     std::optional<CanFrame> last_frame;  // the last frame sent, re-sent by sample()
-    bool awaiting_reply = false;         // asked by sample(), no reply read since
+    bool awaiting_reply = false;         // asked by sample(), its reply not read yet
+    int in_flight = 0;                   // frames sent since the last sense() whose replies are not read
   };
   struct Leg {
     LegMode mode = LegMode::Off;

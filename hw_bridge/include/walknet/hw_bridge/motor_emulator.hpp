@@ -47,6 +47,9 @@ class MotorEmulator {
   // Advances the dynamics by `dt` [s] (in steps of at most 1 ms).
   void step(double dt);
   void injectFault(int id, EmulatedFault fault);
+  // Moves the shaft to `position` [rad, motor side] at rest, as an outside force would
+  // (the body pushing a stance leg).
+  void setPosition(int id, double position);
 
   const EmulatedMotorState& state(int id) const;
   bool has(int id) const { return motors_.count(id) != 0; }

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -53,6 +54,7 @@ struct WorldMotorsCounters {
   std::uint64_t send_failures = 0;
   std::uint64_t unknown_frames = 0;   // frames of the protocol for no motor of the map, and foreign frames
   std::uint64_t steps = 0;
+  std::uint64_t repeated_frames = 0;  // frames equal to the one their motor got before (state requests)
 };
 
 class WorldMotors {
@@ -66,7 +68,15 @@ class WorldMotors {
   // the map. `before_answering`, if given, is called once when frames were read, before
   // they are answered (CanMotorsNode steps the world there, so that the replies carry the
   // state of the moment the frames arrived). Returns the number of frames read.
-  std::size_t serviceBuses(const std::function<void()>& before_answering = {});
+  // `before_request`, if given, is called right before a state request (a frame that
+  // repeats its motor's last one: hw_bridge's sample; a motor answers every frame, and the
+  // same command again changes nothing) to a motor that got a new frame since the last
+  // disarm() is answered, also in the middle of the frames read at once. A command that
+  // happens to repeat the last one (a joint at rest) is a repeat too, but its motor got no
+  // new frame in between. The lockstep world steps and disarms there.
+  std::size_t serviceBuses(const std::function<void()>& before_answering = {},
+                           const std::function<void()>& before_request = {});
+  void disarm();
   // Steps the world by `dt` [s] with the velocities the motors' latest commands give.
   void step(double dt);
   // The commands the world would step with now, for a step of `dt` [s].
@@ -91,7 +101,10 @@ class WorldMotors {
     CanBus* bus = nullptr;
     bool motor_mode = false;
     JointImpedance command;
+    std::optional<CanFrame> last_frame;  // the frame this motor got last
+    bool armed = false;                  // got a new frame (not a repeat) since disarm()
   };
+  Motor* motorFor(const CanBus& bus, const CanFrame& frame);
   static std::size_t slot(LegId leg, int joint) { return static_cast<std::size_t>(index(leg) * kJointsPerLeg + joint); }
   void handle(CanBus& bus, const CanFrame& frame);
   CanFrame reply(const Motor& motor) const;
@@ -103,6 +116,7 @@ class WorldMotors {
   std::array<Motor, kJointCount> motors_{};
   std::vector<std::pair<CanBus*, CanFrame>> rx_;
   std::vector<CanFrame> bus_rx_;
+
   WorldMotorsCounters counters_;
 };
 
