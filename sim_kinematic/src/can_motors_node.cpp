@@ -51,7 +51,7 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
       // do not step.
       motors_.serviceBuses({}, [&] {
         motors_.disarm();
-        stepOnFrames(seconds(period), period * kLockstepSilencePeriods);
+        stepOnFrames(seconds(period), period);
       });
     } else {
       // Real time: on frames that come at least 3/4 of a period after the last step, by the
@@ -63,7 +63,12 @@ void CanMotorsNode::run(const std::function<bool()>& stop, const std::function<v
     }
     const TimePoint now = clock_.now();
     if (options_.duration > 0 && now - started_ >= fromSeconds(options_.duration)) break;
-    if (now >= next_step) {
+    if (now >= next_step && options_.lockstep && motors_.motorsInMotorMode() > 0) {
+      // A lockstep world waits for the bridge's next request, however long it takes (a
+      // stalled VM must not step it on the clock); the clock steps only a robot out of
+      // motor mode (before the activation, after the e-stop).
+      next_step = now + period;
+    } else if (now >= next_step) {
       stepWorld(options_.lockstep ? seconds(period) : std::min(seconds(now - last_step), max_step));
       last_step = now;
       next_step += period;

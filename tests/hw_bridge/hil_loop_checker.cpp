@@ -238,7 +238,8 @@ int main(int argc, char** argv) {
         e.reason = hil::estopReason(estop_requests.size());
         bus.publish(channels.emergencyStop(), e);
       }
-      // 2.5 s: a lockstep world steps on its clock only 10 periods after the last request.
+      // 2.5 s of the world stepping on its clock (a lockstep world does so only out of
+      // motor mode).
       if (estop_confirmed_at >= 0 && t > estop_confirmed_at + 2.5) phase = Phase::Done;
       if (!estop_requests.empty() && t > killed_at + 30.0) phase = Phase::Done;
     }

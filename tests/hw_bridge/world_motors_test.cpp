@@ -263,7 +263,7 @@ TEST(CanMotorsNode, StepsAtItsRateAndPublishesTheTruthOnItsOwnChannel) {
 // motor's last frame again), and the run's `wait` delivers them at their times.
 class FrameSteppingTest : public ::testing::Test {
  public:
-  enum class Burst { Enter, Commands, Request, RequestFirstHalf, RequestSecondHalf };
+  enum class Burst { Enter, Commands, Request, RequestFirstHalf, RequestSecondHalf, Exit };
   struct Event {
     double t;
     Burst burst;
@@ -289,8 +289,9 @@ class FrameSteppingTest : public ::testing::Test {
         continue;
       const std::size_t key = i;
       CanFrame f;
-      if (e.burst == Burst::Enter) {
-        f = codec_.encodeSpecial(c.motor_id, SpecialCommand::EnterMotorMode);
+      if (e.burst == Burst::Enter || e.burst == Burst::Exit) {
+        f = codec_.encodeSpecial(c.motor_id, e.burst == Burst::Enter ? SpecialCommand::EnterMotorMode
+                                                                      : SpecialCommand::ExitMotorMode);
       } else if (e.burst == Burst::Commands) {
         const MotorCommand m{c.motorPosition(e.target), 0.0, c.motorGain(c.kp), c.motorGain(c.kd), 0.0};
         f = codec_.encodeCommand(c.motor_id, m, c.model.ranges).value();
@@ -369,20 +370,23 @@ TEST_F(FrameSteppingTest, RealTimeStepsOnFramesThreeQuartersOfAPeriodAfterTheLas
 }
 
 TEST_F(FrameSteppingTest, LockstepStepsOnePeriodPerRequestAfterNewCommandsWhateverTheTime) {
-  const CanMotorsNode& node = run(true, bridgeCycles(), 2.45);
+  std::vector<Event> events = bridgeCycles();
+  events.push_back({1.95, Burst::Exit, 0});  // the e-stop
+  const CanMotorsNode& node = run(true, events, 2.22);
   // Steps on the requests at 0.10 (after the enter frames), 0.20 and 1.00 (once, though read
-  // in two parts), never on commands, also not on the late ones; then, 10 periods after the
-  // last request, on the clock: 2.0, 2.1, 2.2, 2.3, 2.4.
+  // in two parts), never on commands, also not on the late ones, and not on the clock while
+  // the motors are in motor mode (0.95 s without a request: a stalled bridge); then, out of
+  // motor mode, on the clock: 2.0, 2.1, 2.2.
   EXPECT_EQ(node.frameSteps(), 3u);
-  ASSERT_EQ(step_times_.size(), 8u);
+  ASSERT_EQ(step_times_.size(), 6u);
   EXPECT_NEAR(step_times_[0], 0.10, 1e-9);
   EXPECT_NEAR(step_times_[1], 0.20, 1e-9);
   EXPECT_NEAR(step_times_[2], 1.00, 1e-9);
-  EXPECT_NEAR(step_times_[3], 2.00, 1e-6);
-  EXPECT_NEAR(world_.time(), 0.1 * 8, 1e-9) << "one period per step, not the elapsed time";
-  // The requests did not change what the motors do: the last commands' target holds.
-  const JointConfig& c = map_.joint(LegId::L1, 0);
-  EXPECT_NEAR(world_.leg(LegId::L1).angles[0], 0.3, 0.05) << c.bus;
+  EXPECT_NEAR(step_times_[3], 2.00, 0.051) << "the first clock step after the exit frames";
+  EXPECT_NEAR(world_.time(), 0.1 * 6, 1e-9) << "one period per step, not the elapsed time";
+  // The world moved with the commands of 0.95 s (target 0.2) in the step at 1.00; those of
+  // 1.05 s were never stepped with before the motors went limp.
+  EXPECT_NEAR(world_.leg(LegId::L1).angles[0], 0.2, 0.02);
 }
 
 }  // namespace

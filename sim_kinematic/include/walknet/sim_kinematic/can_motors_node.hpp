@@ -24,8 +24,9 @@ struct CanMotorsNodeOptions {
   bool print_status = true;      // the once-a-second line on stderr
   // Lockstep with the bridge (hw_bridge --lockstep): the world steps exactly one period on
   // each state request (frames repeating their motors' last ones: the bridge's sample)
-  // to a motor that got a new command since the last step, however long the bridge took; on the clock only after kLockstepSilencePeriods without a step (a
-  // stopped bridge, the e-stop).
+  // to a motor that got a new command since the last step, however long the bridge took;
+  // on the clock only while no motor is in motor mode (before the activation, after the
+  // e-stop): a stalled VM must not step it.
   bool lockstep = false;
   std::function<std::int64_t()> wall_utime = wallClockUtime;  // stamps SIM_GROUND_TRUTH and status
 };
@@ -37,7 +38,6 @@ class CanMotorsNode {
   // periods: real motors keep moving while a process is descheduled, but a long stall
   // must not turn into one huge step.
   static constexpr double kMaxStepPeriods = 3.0;
-  static constexpr int kLockstepSilencePeriods = 10;
 
   CanMotorsNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, WorldMotors& motors,
                 const Channels& channels, CanMotorsNodeOptions options);
