@@ -1,5 +1,5 @@
-// The cost of one bridge cycle (read 18 replies, check faults, integrate, encode and send
-// 18 commands, estimate 6 foot loads and the body pose) against emulated motors on
+// The cost of one bridge cycle (ask 18 motors for their state and read the replies, check
+// faults, integrate, encode and send 18 commands, estimate 6 foot loads and the body pose) against emulated motors on
 // in-process buses, and the CAN bus load that cycle makes at several rates and bitrates.
 #include <benchmark/benchmark.h>
 
@@ -17,7 +17,9 @@ namespace {
 
 const std::string kJointMap = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
 
-void BM_BridgeCycle(benchmark::State& state) {
+// `sampled`: the cycle hw_bridge runs (sample(), the motors answer, sense(), actuate(): two
+// exchanges per motor); else the one-exchange cycle().
+void BM_BridgeCycle(benchmark::State& state, bool sampled) {
   const JointMap map = loadJointMap(kJointMap);
   const RobotGeometry geometry = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
   const MitMotorCodec codec(map.host_id);
@@ -47,7 +49,16 @@ void BM_BridgeCycle(benchmark::State& state) {
   for (auto _ : state) {
     clock.advance(std::chrono::milliseconds(10));
     for (LegId leg : kAllLegs) bridge.setLegCommand(leg, {{0.1, -0.05, 0.02}, 0}, clock.now());
-    benchmark::DoNotOptimize(bridge.cycle(clock.now()));
+    if (sampled) {
+      bridge.sample(clock.now());
+      state.PauseTiming();
+      respond();
+      state.ResumeTiming();
+      benchmark::DoNotOptimize(bridge.sense(clock.now()));
+      bridge.actuate(clock.now());
+    } else {
+      benchmark::DoNotOptimize(bridge.cycle(clock.now()));
+    }
     state.PauseTiming();
     respond();
     state.ResumeTiming();
@@ -55,7 +66,8 @@ void BM_BridgeCycle(benchmark::State& state) {
   state.counters["frames_per_cycle"] = double(bridge.counters().frames_sent) / double(bridge.counters().cycles);
   if (bridge.legMode(LegId::L1) != LegMode::Commanded) state.SkipWithError("the bridge left the commanded mode");
 }
-BENCHMARK(BM_BridgeCycle);
+BENCHMARK_CAPTURE(BM_BridgeCycle, sampled, true);
+BENCHMARK_CAPTURE(BM_BridgeCycle, one_exchange, false);
 
 void printBusLoad() {
   const JointMap map = loadJointMap(kJointMap);

@@ -63,12 +63,13 @@ LegOutputs LegController::step(const LegInputs& in) {
   // zero. A leg whose real geometry differs from the nominal one (a shortened tibia) reads
   // a wrong height, and without this its height controller lifts a foot that is on the
   // ground, or presses one into it.
+  const double height_reading = g.insertion.z() - foot.z();
   if (!calibrated_ && s.ground_contact) {
-    height_calibration_ = std::clamp(g.insertion.z() - foot.z() - p_.step.body_height,
-                                     -p_.step.max_height_calibration, p_.step.max_height_calibration);
+    height_calibration_ = std::clamp(height_reading - p_.step.body_height, -p_.step.max_height_calibration,
+                                     p_.step.max_height_calibration);
     calibrated_ = true;
   }
-  const double height = g.insertion.z() - foot.z() - height_calibration_;
+  const double height = height_reading - height_calibration_;
   const double step_position = (foot_x - pep_x_) / p_.step.step_length;
   const bool walking = in.supervisor && in.supervisor->walking_on;
 
