@@ -27,10 +27,11 @@ swing:
   protraction_ramp: 0.08     # alpha speeds up from 0 over this time after lift-off [s] tuned
   max_joint_speed: 6.2       # [rad/s]
   avoidance:                 # added per unit obstacle input: [alpha, beta, gamma] [rad/s]
-    r1: [-3.0, 4.0, -2.0]    # foot blocked in front: retract and lift
-    r2: [-2.0, 4.0, -3.0]    # tibia touches: retract, lift, flex
+    r1: [0.0, 4.0, 10.0]     # foot blocked in front: lift the femur, extend the tibia tuned
+    r2: [0.0, 4.0, 10.0]     # tibia touches: the same tuned
     r3: [-2.0, 5.0, 0.0]     # knee touches: lift the femur
     r4: [0.0, 3.0, -1.0]     # foot blocked sideways: lift
+  avoidance_time: 0.15       # an obstacle input decays this slowly after the contact ends [s] (added here: obstacle) tuned
 stance:
   feedback_gain: 1.0         # positive velocity feedback on alpha [-]
   gamma_feedback_gain: 0.0   # on gamma [-]; the paper uses 1, see docs/controller.md ("open") tuned

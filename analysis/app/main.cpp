@@ -65,14 +65,15 @@ int main(int argc, char** argv) {
   using namespace walknet::analysis;
 
   CLI::App app{"Summarise one walknet run from its LCM log (lcm-logger): writes summary.json, "
-               "gait_diagram.svg (Cruse et al. 1998, Fig. 1 style), trajectory.svg (Fig. 6 style) and body_height.svg "
+               "gait_diagram.svg (Cruse et al. 1998, Fig. 1 style), trajectory.svg (Fig. 6 style), body_height.svg and "
+               "foot_height.svg "
                "to --out and prints a short summary. Metrics: docs/analysis.md."};
   std::string log_path, out_dir, prefix, log_level = "info", scenario_file;
   std::string robot_file = WALKNET_DEFAULT_ROBOT;
   AnalysisOptions options;
   GaitDiagramOptions gait_options;
   app.add_option("log", log_path, "LCM log of the run")->required();
-  app.add_option("--out", out_dir, "directory for summary.json, gait_diagram.svg, trajectory.svg (created if missing)")
+  app.add_option("--out", out_dir, "directory for summary.json and the pictures (created if missing)")
       ->required();
   app.add_option("--prefix", prefix, "channel prefix the run used (its programs' --prefix, e.g. HEX1_)");
   auto* robot_option =
@@ -125,10 +126,11 @@ int main(int argc, char** argv) {
     writeFile(out / "gait_diagram.svg", gaitDiagramSvg(timeline, gait_options));
     writeFile(out / "trajectory.svg", trajectorySvg(log.record, robot, TrajectoryOptions{}));
     writeFile(out / "body_height.svg", bodyHeightSvg(log.record, options.perturbations, HeightPlotOptions{}));
+    writeFile(out / "foot_height.svg", footHeightSvg(log.record, robot, FootHeightOptions{}));
 
     std::cout << humanSummary(summary) << "wrote " << (out / "summary.json").string() << ", "
               << (out / "gait_diagram.svg").string() << ", " << (out / "trajectory.svg").string() << ", "
-              << (out / "body_height.svg").string() << "\n";
+              << (out / "body_height.svg").string() << ", " << (out / "foot_height.svg").string() << "\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "walknet_analyse: error: " << e.what() << "\n";

@@ -262,15 +262,18 @@ StandUpSummary summariseStandUp(const RunRecord& record, const GaitTimeline& tim
 
 FootHeightSummary summariseFootHeights(const RunRecord& record, const RobotGeometry& robot) {
   FootHeightSummary s;
-  // Every stance sample (no thinning): the highest point matters, not the picture.
-  const auto feet = stanceFootPoints(record, robot, 0.0);
-  for (LegId leg : kAllLegs) {
-    for (const FootPoint& p : feet[index(leg)]) {
-      auto& m = s.max_stance_height_m[index(leg)];
-      m = m ? std::max(*m, p.world.z()) : p.world.z();
+  // Every sample (no thinning): the highest point matters, not the picture.
+  const auto highest = [&](FootPhase phase, std::array<std::optional<double>, kLegCount>& by_leg,
+                           std::optional<double>& overall) {
+    const auto feet = footPoints(record, robot, phase, 0.0);
+    for (LegId leg : kAllLegs) {
+      auto& m = by_leg[index(leg)];
+      for (const FootPoint& p : feet[index(leg)]) m = m ? std::max(*m, p.world.z()) : p.world.z();
+      if (m) overall = overall ? std::max(*overall, *m) : *m;
     }
-    if (const auto& m = s.max_stance_height_m[index(leg)]) s.max_m = s.max_m ? std::max(*s.max_m, *m) : *m;
-  }
+  };
+  highest(FootPhase::Stance, s.max_stance_height_m, s.max_m);
+  highest(FootPhase::Swing, s.max_swing_height_m, s.max_swing_m);
   return s;
 }
 
@@ -283,15 +286,13 @@ std::string bodyHeightSvg(const RunRecord& record, const std::vector<Perturbatio
   const double t_end = body.empty() ? 1.0 : std::max(timeOf(record, body.back()), 1e-3);
   double h_max = 0.0;
   for (const BodySample& b : body) h_max = std::max(h_max, b.height);
-  h_max = std::max(0.05, h_max * 1.15);
-  auto px = [&](double t) { return left + plot_w * t / t_end; };
-  auto py = [&](double h) { return top + plot_h * (1.0 - std::clamp(h, 0.0, h_max) / h_max); };
+  const TimePlot plot{left, top, plot_w, plot_h, t_end, std::max(0.05, h_max * 1.15)};
 
   for (const Perturbation& p : perturbations) {
     const double a = std::clamp(runSeconds(record, p.from_s), 0.0, t_end);
     const double b = std::clamp(runSeconds(record, p.to_s), 0.0, t_end);
-    svg.rect(px(a), top, std::max(1.0, px(b) - px(a)), plot_h, "fill=\"#dddddd\"");
-    svg.text(px(a) + 2.0, top + 12.0,
+    svg.rect(plot.x(a), top, std::max(1.0, plot.x(b) - plot.x(a)), plot_h, "fill=\"#dddddd\"");
+    svg.text(plot.x(a) + 2.0, top + 12.0,
              toString(p.kind) + (p.kind == PerturbationKind::Pull ? "" : " " + std::string(name(p.leg))),
              "font-size=\"10\" fill=\"#555555\"");
   }
@@ -300,21 +301,13 @@ std::string bodyHeightSvg(const RunRecord& record, const std::vector<Perturbatio
     std::size_t j = i;
     while (j + 1 < body.size() && body[j + 1].fallen) ++j;
     const double a = timeOf(record, body[i]), b = timeOf(record, body[j]);
-    svg.rect(px(a), top, std::max(1.0, px(b) - px(a)), plot_h, "fill=\"#f4b0b0\"");
+    svg.rect(plot.x(a), top, std::max(1.0, plot.x(b) - plot.x(a)), plot_h, "fill=\"#f4b0b0\"");
     i = j;
   }
-  const double t_step = niceStep(t_end, 10), h_step = niceStep(h_max, 5);
-  for (double t = 0.0; t <= t_end + 1e-9; t += t_step) {
-    svg.line(px(t), top, px(t), top + plot_h, "stroke=\"#eeeeee\"");
-    svg.text(px(t), top + plot_h + 15.0, tickLabel(t, t_step), "text-anchor=\"middle\"");
-  }
-  for (double h = 0.0; h <= h_max + 1e-9; h += h_step) {
-    svg.line(left, py(h), left + plot_w, py(h), "stroke=\"#eeeeee\"");
-    svg.text(left - 5.0, py(h) + 4.0, tickLabel(h, h_step), "text-anchor=\"end\"");
-  }
+  plot.grid(svg);
   std::vector<Eigen::Vector2d> trace;
   trace.reserve(body.size());
-  for (const BodySample& b : body) trace.emplace_back(px(timeOf(record, b)), py(b.height));
+  for (const BodySample& b : body) trace.emplace_back(plot.x(timeOf(record, b)), plot.y(b.height));
   svg.path(trace, false, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
   svg.rect(left, top, plot_w, plot_h, "fill=\"none\" stroke=\"black\"");
   svg.text(left, 18.0, "body height above the ground [m] (red: fallen, grey: perturbation)");

@@ -94,23 +94,23 @@ std::string gaitDiagramSvg(const GaitTimeline& timeline, const GaitDiagramOption
   return svg.finish();
 }
 
-std::array<std::vector<FootPoint>, kLegCount> stanceFootPoints(const RunRecord& record, const RobotGeometry& robot,
-                                                               double min_interval_s) {
+std::array<std::vector<FootPoint>, kLegCount> footPoints(const RunRecord& record, const RobotGeometry& robot,
+                                                         FootPhase phase, double min_interval_s) {
   std::array<std::vector<FootPoint>, kLegCount> points;
   for (LegId leg : kAllLegs) {
     const LegKinematics kinematics(robot.leg(leg));
-    bool in_stance = false;
+    bool in_phase = false;
     double last_kept = 0.0;
     for (const LegSensorSample& s : record.sensor(leg)) {
-      if (!s.ground_contact) {
-        in_stance = false;
+      if (s.ground_contact != (phase == FootPhase::Stance)) {
+        in_phase = false;
         continue;
       }
       const long b = bodyIndexOf(record, s.tick);
       if (b < 0) continue;  // no body pose for this tick
       const double t = record.secondsSinceStart(s.utime);
-      if (in_stance && t - last_kept < min_interval_s - 1e-9) continue;  // 1e-9: ticks in float seconds
-      in_stance = true;
+      if (in_phase && t - last_kept < min_interval_s - 1e-9) continue;  // 1e-9: ticks in float seconds
+      in_phase = true;
       last_kept = t;
       points[index(leg)].push_back({t, bodyPose(record.body[std::size_t(b)]).toWorld(kinematics.footPosition(s.angles))});
     }
@@ -119,7 +119,7 @@ std::array<std::vector<FootPoint>, kLegCount> stanceFootPoints(const RunRecord& 
 }
 
 std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, const TrajectoryOptions& options) {
-  const auto feet = stanceFootPoints(record, robot, options.foot_interval_s);
+  const auto feet = footPoints(record, robot, FootPhase::Stance, options.foot_interval_s);
 
   // Bounds of everything drawn, in metres.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -250,6 +250,61 @@ std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, c
   }
   svg.line(x, legend_y - 4, x + 24, legend_y - 4, "stroke=\"black\" stroke-width=\"1.5\"");
   svg.text(x + 30, legend_y, "body centre");
+  return svg.finish();
+}
+
+FootHeightTraces footHeightTraces(const RunRecord& record, const RobotGeometry& robot) {
+  FootHeightTraces traces;
+  for (LegId leg : kAllLegs) {
+    const LegKinematics kinematics(robot.leg(leg));
+    for (const LegSensorSample& s : record.sensor(leg)) {
+      const long b = bodyIndexOf(record, s.tick);
+      if (b < 0) continue;
+      const double z = bodyPose(record.body[std::size_t(b)]).toWorld(kinematics.footPosition(s.angles)).z();
+      traces.feet[index(leg)].emplace_back(record.secondsSinceStart(s.utime), z);
+    }
+  }
+  for (const BodySample& b : record.body)
+    traces.body_underside.emplace_back(record.secondsSinceStart(b.utime), b.height - robot.body.rest_height);
+  return traces;
+}
+
+std::string footHeightSvg(const RunRecord& record, const RobotGeometry& robot, const FootHeightOptions& options) {
+  const double left = 60.0, right = 90.0, top = 30.0, bottom = 40.0;
+  const double plot_w = options.width_px - left - right, plot_h = options.height_px - top - bottom;
+  const double t_end = record.body.empty() ? 1.0 : std::max(record.secondsSinceStart(record.body.back().utime), 1e-3);
+  const FootHeightTraces traces = footHeightTraces(record, robot);
+  const auto& feet = traces.feet;
+  const auto& underside = traces.body_underside;
+  double z_max = 0.05;
+  for (const auto& leg : feet)
+    for (const Eigen::Vector2d& p : leg) z_max = std::max(z_max, p.y());
+  for (const Eigen::Vector2d& p : underside) z_max = std::max(z_max, p.y());
+  const TimePlot plot{left, top, plot_w, plot_h, t_end, z_max * 1.1};
+
+  SvgWriter svg(options.width_px, options.height_px);
+  plot.grid(svg);
+  const auto plotted = [&](const std::vector<Eigen::Vector2d>& points) {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(points.size());
+    for (const Eigen::Vector2d& p : points) out.emplace_back(plot.x(p.x()), plot.y(p.y()));
+    return out;
+  };
+  svg.path(plotted(underside), false, "fill=\"none\" stroke=\"#777777\" stroke-dasharray=\"6 4\"");
+  for (LegId leg : kAllLegs) {
+    svg.path(plotted(feet[index(leg)]), false,
+             "fill=\"none\" stroke=\"" + std::string(legColour(leg)) + "\" stroke-width=\"1.2\"");
+    const double y = top + 14.0 * (index(leg) + 1);
+    svg.line(left + plot_w + 10.0, y - 4.0, left + plot_w + 30.0, y - 4.0,
+             "stroke=\"" + std::string(legColour(leg)) + "\" stroke-width=\"2\"");
+    svg.text(left + plot_w + 35.0, y, std::string(name(leg)));
+  }
+  svg.line(left + plot_w + 10.0, top + 14.0 * 7 - 4.0, left + plot_w + 30.0, top + 14.0 * 7 - 4.0,
+           "stroke=\"#777777\" stroke-dasharray=\"6 4\"");
+  svg.text(left + plot_w + 35.0, top + 14.0 * 7, "body");
+  svg.rect(left, top, plot_w, plot_h, "fill=\"none\" stroke=\"black\"");
+  svg.text(left, 18.0, "foot height above the ground [m]; dashed: the underside of the body");
+  svg.text(left + plot_w, top + plot_h + 32.0, "time [s]", "text-anchor=\"end\"");
   return svg.finish();
 }
 

@@ -193,8 +193,13 @@ nlohmann::ordered_json behaviourJson(const RunSummary& s) {
     json by_leg = json::object();
     for (LegId leg : kAllLegs) by_leg[std::string(name(leg))] = number(s.feet->max_stance_height_m[index(leg)]);
     j["stance_foot_height"] = {{"max_m", number(s.feet->max_m)}, {"max_by_leg_m", by_leg}};
+    json swing_by_leg = json::object();
+    for (LegId leg : kAllLegs)
+      swing_by_leg[std::string(name(leg))] = number(s.feet->max_swing_height_m[index(leg)]);
+    j["swing_foot_height"] = {{"max_m", number(s.feet->max_swing_m)}, {"max_by_leg_m", swing_by_leg}};
   } else {
     j["stance_foot_height"] = nullptr;
+    j["swing_foot_height"] = nullptr;
   }
   return j;
 }

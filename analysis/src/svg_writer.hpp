@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -93,5 +94,25 @@ inline std::string tickLabel(double value, double step) {
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, std::abs(value) < 1e-9 ? 0.0 : value);
   return buffer;
 }
+
+// A plot of a quantity against time: the frame in pixels, the time axis from 0 to t_end,
+// the value axis from 0 to y_max (values outside are clamped to the frame).
+struct TimePlot {
+  double left, top, width, height, t_end, y_max;
+  double x(double t) const { return left + width * std::clamp(t, 0.0, t_end) / t_end; }
+  double y(double v) const { return top + height * (1.0 - std::clamp(v, 0.0, y_max) / y_max); }
+  // Light grid lines with their labels along both axes.
+  void grid(SvgWriter& svg) const {
+    const double t_step = niceStep(t_end, 10), y_step = niceStep(y_max, 5);
+    for (double t = 0.0; t <= t_end + 1e-9; t += t_step) {
+      svg.line(x(t), top, x(t), top + height, "stroke=\"#eeeeee\"");
+      svg.text(x(t), top + height + 15.0, tickLabel(t, t_step), "text-anchor=\"middle\"");
+    }
+    for (double v = 0.0; v <= y_max + 1e-9; v += y_step) {
+      svg.line(left, y(v), left + width, y(v), "stroke=\"#eeeeee\"");
+      svg.text(left - 5.0, y(v) + 4.0, tickLabel(v, y_step), "text-anchor=\"end\"");
+    }
+  }
+};
 
 }  // namespace walknet::analysis

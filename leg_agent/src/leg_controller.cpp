@@ -105,12 +105,14 @@ LegOutputs LegController::step(const LegInputs& in) {
   const bool lift_off = swinging && !was_swinging_;
   seconds_in_state_ = (lift_off || touch_down) ? 0.0 : seconds_in_state_ + in.dt;
   ticks_in_swing_ = swinging ? ticks_in_swing_ + 1 : 0;
+  const double decay = p_.swing.avoidance_time > 0 ? std::exp(-in.dt / p_.swing.avoidance_time) : 0.0;
+  for (int r = 0; r < 4; ++r) avoidance_[r] = swinging ? std::max(s.obstacle[r], avoidance_[r] * decay) : 0.0;
   was_swinging_ = swinging;
 
   LegOutputs out;
   if (swinging) {
     const JointAngles target = swingTarget(in.neighbours);
-    out.velocity = lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, s.obstacle, seconds_in_state_);
+    out.velocity = lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, avoidance_, seconds_in_state_);
     out.state = LegState::Swing;
   } else {
     const SupervisorReference stand{};

@@ -35,7 +35,8 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
 
   const ConfigNode swing = root["swing"];
   swing.allowOnly({"k_alpha", "k_beta", "k_gamma", "lift_beta", "lift_gamma", "beta_target_offset",
-                   "lift_velocity", "lift_time", "protraction_ramp", "max_joint_speed", "avoidance"});
+                   "lift_velocity", "lift_time", "protraction_ramp", "max_joint_speed", "avoidance",
+                   "avoidance_time"});
   p.swing.k_alpha = swing["k_alpha"].positive();
   p.swing.k_beta = swing["k_beta"].positive();
   p.swing.k_gamma = swing["k_gamma"].positive();
@@ -46,6 +47,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.swing.lift_time = swing["lift_time"].positive();
   p.swing.protraction_ramp = swing["protraction_ramp"].numberIn(0, 2);
   p.swing.max_joint_speed = swing["max_joint_speed"].positive();
+  p.swing.avoidance_time = swing["avoidance_time"].numberIn(0, 5);
   const ConfigNode avoidance = swing["avoidance"];
   avoidance.allowOnly({"r1", "r2", "r3", "r4"});
   for (int r = 0; r < 4; ++r) p.swing.avoidance[r] = joints(avoidance["r" + std::to_string(r + 1)]);

@@ -20,6 +20,26 @@ constexpr double kSlipCounted = 1e-6;
 // lift_off_height, which acts as the contact sensor's hysteresis.
 constexpr double kUnloadTolerance = 1e-3;
 
+// The angles nearest to `q` (least joint motion, within the joint limits) that put the
+// foot on or outside the face through `on_face` with outward normal `normal` (world): a
+// swing leg giving way to a face it is pressed against. Gauss-Newton on the one
+// constraint; a joint at its limit stops taking part.
+JointAngles yieldToFace(const LegKinematics& kin, const LegGeometry& geometry, const Pose& pose, JointAngles q,
+                        const Eigen::Vector3d& on_face, const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d normal_body = pose.rotation.transpose() * normal;
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const double depth = normal.dot(on_face - pose.toWorld(kin.footPosition(q)));
+    if (depth <= 0) break;
+    Eigen::Vector3d gradient = kin.jacobian(q).transpose() * normal_body;
+    for (int j = 0; j < 3; ++j)
+      if ((gradient[j] > 0 && q[j] >= geometry.limits[j].hi) || (gradient[j] < 0 && q[j] <= geometry.limits[j].lo))
+        gradient[j] = 0;
+    if (gradient.squaredNorm() < 1e-12) break;
+    q = geometry.clampToLimits(q + (depth + 1e-9) * gradient / gradient.squaredNorm());
+  }
+  return q;
+}
+
 double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
@@ -340,36 +360,41 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
         }
       }
     } else {
-      // Swing: free in the body frame, unless a block is in the way (obstacle inputs r1-r4).
-      const JointAngles& q = commanded[i];
-      const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(q));
+      // Swing: free in the body frame, but a foot does not enter a block. Pressed against a
+      // side face it stops there and slides along it (r1 or r4): the leg gives way with the
+      // least joint motion, as when the body walks on into the face, and the avoidance
+      // reflex's lift carries the foot up the face and over the top. Knee and tibia are
+      // only felt (r2, r3), not stopped: a link resting on an edge would otherwise hold a
+      // leg whose every command still touches, for as long as the body stands still.
+      JointAngles q = commanded[i];
+      Eigen::Vector3d foot = pose.toWorld(kin.footPosition(q));
+      std::array<double, 4> r{};
+      bool at_face = false;  // pressed against a side face: no touch-down on the top
+      if (const auto stop = terrain_.stopAtSideFace(previous_foot, foot, kBlockMargin)) {
+        const Eigen::Vector3d normal = pose.rotation.transpose() * stop->normal;
+        r[std::abs(normal.x()) >= std::abs(normal.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
+        q = yieldToFace(kin, robot_.legs[i], pose, q, stop->point, stop->normal);
+        foot = pose.toWorld(kin.footPosition(q));
+        at_face = true;
+      }
       const Eigen::Vector3d knee = pose.toWorld(femur_kinematics_[i].footPosition(q));
       const double surface = terrain_.surfaceHeight(foot.x(), foot.y());
-      std::array<double, 4> r{};
-      // The block grown by the margin: a foot at a face, below the top, is blocked there;
-      // the surface height under it already says "top", so it must not land.
-      if (const Block* block = terrain_.blockContaining(foot, -kBlockMargin);
-          block && previous_foot.z() < block->height - kBlockMargin) {
-        const Eigen::Vector3d motion = pose.toBody(foot) - previous_pose.toBody(previous_foot);
-        r[std::abs(motion.x()) >= std::abs(motion.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
-      }
       const Eigen::Vector3d foot_on_surface(foot.x(), foot.y(), std::max(foot.z(), surface));
       if (terrain_.segmentHitsBlock(knee, foot_on_surface, kBlockMargin)) r[kTibiaInBlock] = 1.0;
       if (terrain_.insideBlock(knee, kBlockMargin)) r[kKneeInBlock] = 1.0;
       if (std::any_of(r.begin(), r.end(), [](double v) { return v > 0; })) {
         out.obstacle = r;
-        ++counters_.obstacle_hits;  // the leg keeps its previous angles this step
-      } else {
-        angles_[i] = q;
-        if (foot.z() <= surface) {
-          // Touch-down: the foot is fixed at the surface point, exactly (IK).
-          contact_[i] = true;
-          sink_[i] = 0.0;
-          ground_point_[i] = foot_on_surface;
-          const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
-          if (ik.reachable && ik.within_limits) angles_[i] = ik.angles;
-          ++counters_.touch_downs;
-        }
+        ++counters_.obstacle_hits;
+      }
+      angles_[i] = q;
+      if (foot.z() <= surface && !(at_face && terrain_.insideBlock(foot, -kBlockMargin))) {
+        // Touch-down: the foot is fixed at the surface point, exactly (IK).
+        contact_[i] = true;
+        sink_[i] = 0.0;
+        ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), surface);
+        const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
+        if (ik.reachable && ik.within_limits) angles_[i] = ik.angles;
+        ++counters_.touch_downs;
       }
     }
     if (out.slip > kSlipCounted) ++counters_.slips;

@@ -24,6 +24,34 @@ bool Terrain::insideBlock(const Eigen::Vector3d& point, double margin) const {
   return blockContaining(point, margin) != nullptr;
 }
 
+std::optional<Terrain::FaceStop> Terrain::stopAtSideFace(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                                         double margin) const {
+  const Block* b = blockContaining(to, -margin);
+  if (b == nullptr || from.z() >= b->height + margin) return std::nullopt;
+  // The four side faces as (axis, plane, outward sign).
+  struct Face {
+    int axis;
+    double plane;
+    double sign;
+  };
+  const Face faces[4] = {{0, b->x_lo - margin, -1}, {0, b->x_hi + margin, +1}, {1, b->y_lo - margin, -1},
+                         {1, b->y_hi + margin, +1}};
+  const Face* best = nullptr;
+  double best_outside = -1e300;
+  for (const Face& f : faces) {
+    // How far `from` is outside this face; for a `from` inside, minus its depth behind it.
+    const double outside = f.sign * (from[f.axis] - f.plane);
+    if (outside > best_outside) {
+      best_outside = outside;
+      best = &f;
+    }
+  }
+  FaceStop stop{to, Eigen::Vector3d::Zero()};
+  stop.point[best->axis] = best->plane;
+  stop.normal[best->axis] = best->sign;
+  return stop;
+}
+
 bool Terrain::segmentHitsBlock(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin) const {
   const Eigen::Vector3d d = b - a;
   for (const Block& box : blocks_) {

@@ -201,17 +201,39 @@ TEST(StandUp, DistanceAndStepsAfterTheLastFall) {
   EXPECT_FALSE(l.stand_up.last_stand_up_s);
 }
 
-TEST(FootHeights, AStanceFootOnTopOfABlockIsThatMuchHigher) {
-  const RobotGeometry robot = loadRobotGeometry(WALKNET_SOURCE_DIR "/config/robots/stick_insect.yaml");
-  AnalysisOptions o;
-  o.robot = robot;
+// The tripod run, and the same run with the body 0.25 m higher from 6.0 to 6.5 s, when
+// L1, R2 and L3 swing (they stand x.5-x.99 s) and the other three stand.
+struct RaisedForHalfASecond {
   SyntheticRun run = testing::tripodRun();
-  const RunSummary flat = summarise(makeRecord(run), o);
-  run.position = [](double t) { return Eigen::Vector3d(0.1 * t, 0.0, t > 6.0 && t < 6.5 ? 0.45 : 0.2); };
-  const RunSummary raised = summarise(makeRecord(run), o);
+  RunSummary flat, raised;
+  RaisedForHalfASecond() {
+    AnalysisOptions o;
+    o.robot = loadRobotGeometry(WALKNET_SOURCE_DIR "/config/robots/stick_insect.yaml");
+    flat = summarise(makeRecord(run), o);
+    run.position = [](double t) { return Eigen::Vector3d(0.1 * t, 0.0, t > 6.0 && t < 6.5 ? 0.45 : 0.2); };
+    raised = summarise(makeRecord(run), o);
+  }
+};
+
+TEST(FootHeights, AStanceFootOnTopOfABlockIsThatMuchHigher) {
+  const RaisedForHalfASecond r;
+  const RunSummary& flat = r.flat;
+  const RunSummary& raised = r.raised;
   ASSERT_TRUE(flat.feet && raised.feet);
   EXPECT_NEAR(*raised.feet->max_m - *flat.feet->max_m, 0.25, 1e-9);
-  EXPECT_TRUE(toJson(summarise(makeRecord(run), AnalysisOptions{}))["stance_foot_height"].is_null());
+  EXPECT_TRUE(toJson(summarise(makeRecord(r.run), AnalysisOptions{}))["stance_foot_height"].is_null());
+}
+
+TEST(FootHeights, ASwingFootIsMeasuredOffTheGround) {
+  const RaisedForHalfASecond r;
+  const RunSummary& flat = r.flat;
+  const RunSummary& raised = r.raised;
+  ASSERT_TRUE(flat.feet && raised.feet);
+  const auto l1 = std::size_t(index(LegId::L1)), r1 = std::size_t(index(LegId::R1));
+  EXPECT_NEAR(*raised.feet->max_swing_height_m[l1] - *flat.feet->max_swing_height_m[l1], 0.25, 1e-9);
+  EXPECT_NEAR(*raised.feet->max_swing_height_m[r1], *flat.feet->max_swing_height_m[r1], 1e-9);
+  const auto json = toJson(raised);
+  EXPECT_NEAR(json["swing_foot_height"]["max_by_leg_m"]["L1"].get<double>(), *raised.feet->max_swing_height_m[l1], 1e-6);
 }
 
 TEST(LegMeans, AreTheMeansOverTheLegs) {

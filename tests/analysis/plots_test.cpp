@@ -6,6 +6,7 @@
 
 #include "synthetic_run.hpp"
 #include "walknet/analysis/plots.hpp"
+#include "walknet/kinematics/body_fit.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
 
@@ -22,7 +23,7 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-TEST(StanceFootPoints, PlacesFeetByBodyPoseAndForwardKinematics) {
+TEST(FootPoints, PlacesFeetByBodyPoseAndForwardKinematics) {
   RunRecordBuilder b;
   BodySample body;
   body.tick = 3;
@@ -37,11 +38,11 @@ TEST(StanceFootPoints, PlacesFeetByBodyPoseAndForwardKinematics) {
   s.ground_contact = true;
   b.addSensor(LegId::R2, s);
   s.ground_contact = false;
-  b.addSensor(LegId::L1, s);  // swinging: not drawn
+  b.addSensor(LegId::L1, s);  // swinging: not a stance point
   const RunRecord record = std::move(b).build();
   const RobotGeometry geometry = robot();
 
-  const auto feet = stanceFootPoints(record, geometry, 0.05);
+  const auto feet = footPoints(record, geometry, FootPhase::Stance, 0.05);
   ASSERT_EQ(feet[index(LegId::R2)].size(), 1u);
   EXPECT_TRUE(feet[index(LegId::L1)].empty());
   const Eigen::Vector3d in_body = LegKinematics(geometry.leg(LegId::R2)).footPosition(s.angles);
@@ -49,11 +50,19 @@ TEST(StanceFootPoints, PlacesFeetByBodyPoseAndForwardKinematics) {
   const Eigen::Vector3d expected(1.0 - in_body.y(), 2.0 + in_body.x(), 0.2 + in_body.z());
   EXPECT_TRUE(feet[index(LegId::R2)][0].world.isApprox(expected, 1e-12));
   EXPECT_GT(feet[index(LegId::R2)][0].world.x(), 1.0);  // facing +y, the body's right is world +x
+
+  const auto swinging = footPoints(record, geometry, FootPhase::Swing, 0.05);
+  ASSERT_EQ(swinging[index(LegId::L1)].size(), 1u);
+  EXPECT_TRUE(swinging[index(LegId::R2)].empty());
+  EXPECT_TRUE(swinging[index(LegId::L1)][0].world.isApprox(
+      Pose::fromRollPitchYaw(body.roll_pitch_yaw, body.position)
+          .toWorld(LegKinematics(geometry.leg(LegId::L1)).footPosition(s.angles)),
+      1e-12));
 }
 
-TEST(StanceFootPoints, ThinsEachStancePhaseButKeepsItsStart) {
+TEST(FootPoints, ThinsEachStancePhaseButKeepsItsStart) {
   const RunRecord record = testing::makeRecord(testing::tripodRun());
-  const auto feet = stanceFootPoints(record, robot(), 0.1);
+  const auto feet = footPoints(record, robot(), FootPhase::Stance, 0.1);
   // L1 stands 0.5..0.99, 1.5..1.99, ..., 11.5..11.99 s: 12 stance phases of 50 ticks,
   // one dot every 0.1 s = 5 dots each.
   EXPECT_EQ(feet[index(LegId::L1)].size(), 12u * 5u);
@@ -130,6 +139,35 @@ TEST(Trajectory, FallsAreMarked) {
   run.fallen = [](double t) { return t > 6.0; };
   const std::string svg = trajectorySvg(testing::makeRecord(run), robot(), TrajectoryOptions{});
   EXPECT_EQ(count(svg, ">fall</text>"), 1);
+}
+
+TEST(FootHeight, TracesFollowTheBodyPoseAndTheKinematics) {
+  testing::SyntheticRun run = testing::tripodRun();
+  run.position = [](double t) { return Eigen::Vector3d(0.1 * t, 0.0, t > 6.0 && t < 6.5 ? 0.45 : 0.2); };
+  const RunRecord record = testing::makeRecord(run);
+  const FootHeightTraces traces = footHeightTraces(record, robot());
+  const auto& l1 = traces.feet[index(LegId::L1)];
+  ASSERT_EQ(l1.size(), record.sensor(LegId::L1).size());
+  auto at = [&](double t) {
+    for (const Eigen::Vector2d& p : l1)
+      if (std::abs(p.x() - t) < 1e-6) return p.y();
+    ADD_FAILURE() << "no sample at " << t;
+    return 0.0;
+  };
+  // The same leg angles at 6.2 s and at 7.2 s (one cycle on), the body 0.25 m higher.
+  EXPECT_NEAR(at(6.2) - at(7.2), 0.25, 1e-9);
+  EXPECT_EQ(traces.body_underside.size(), record.body.size());
+}
+
+TEST(FootHeight, OneLinePerLegAndTheBodyUndersideDashed) {
+  const std::string svg = footHeightSvg(testing::makeRecord(testing::tripodRun()), robot(), FootHeightOptions{});
+  EXPECT_EQ(count(svg, "<polyline"), 7);
+  EXPECT_EQ(count(svg, "stroke-dasharray"), 2);  // the underside and its legend
+  for (LegId leg : kAllLegs) {
+    EXPECT_NE(svg.find(">" + std::string(name(leg)) + "</text>"), std::string::npos);
+    EXPECT_NE(svg.find(legColour(leg)), std::string::npos);
+  }
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
 }
 
 }  // namespace

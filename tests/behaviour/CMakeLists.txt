@@ -18,7 +18,7 @@ set(walknet_behaviours
   speed_sweep:SpeedSweepTetrapodToTripodStanceShortensSwingConstant
   perturbation:PerturbedLegRecoversWithinAboutTwoSteps
   curve_walking:CurveWalkingFollowsTheYawReference
-  obstacle:ClimbsOverAnObstacleHigherThanTheBodyClearance
+  obstacle:StepsOverAnObstacleHigherThanTheBodyClearance
   injured_leg:KeepsWalkingWithHalfATibia
   compliant_substrate:KeepsWalkingOnACompliantSubstrate
   fall_and_righting:FallsWithThreeTarsiClampedAndStandsUpAgain
@@ -26,8 +26,7 @@ set(walknet_behaviours
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.
-set(walknet_behaviours_pending
-  obstacle)
+set(walknet_behaviours_pending)
 
 foreach(entry ${walknet_behaviours})
   string(REPLACE ":" ";" parts ${entry})

@@ -113,7 +113,7 @@ TEST(Behaviour, CurveWalkingFollowsTheYawReference) {
             std::abs(numberAt(left1, "turning.heading_rate_deg_per_s")));
 }
 
-TEST(Behaviour, ClimbsOverAnObstacleHigherThanTheBodyClearance) { runScenario("obstacle", 7972); }
+TEST(Behaviour, StepsOverAnObstacleHigherThanTheBodyClearance) { runScenario("obstacle", 7972); }
 TEST(Behaviour, KeepsWalkingWithHalfATibia) { runScenario("injured_leg", 7973); }
 TEST(Behaviour, KeepsWalkingOnACompliantSubstrate) { runScenario("compliant", 7974); }
 TEST(Behaviour, FallsWithThreeTarsiClampedAndStandsUpAgain) { runScenario("fall_and_righting", 7975); }

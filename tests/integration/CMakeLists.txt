@@ -7,6 +7,8 @@ set_property(DIRECTORY APPEND PROPERTY LABELS integration)
 
 walknet_add_test(eight_components_memq_test.cpp
   LIBS walknet::sim_kinematic_node walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
+walknet_add_test(obstacle_sweep_test.cpp
+  LIBS walknet::sim_kinematic_node walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
 
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(closed_loop_benchmark closed_loop_benchmark.cpp)

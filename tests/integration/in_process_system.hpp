@@ -1,7 +1,7 @@
 #pragma once
 // All eight components of walknet in one process on one memq:// bus — the simulator in
 // lockstep, the supervisor and six leg agents, the same nodes the programs run. Shared by
-// eight_components_memq_test and closed_loop_benchmark.
+// eight_components_memq_test, obstacle_sweep_test and closed_loop_benchmark.
 
 #include <memory>
 #include <vector>
@@ -23,7 +23,9 @@ struct Outcome {
   std::uint64_t commands_missing = 0;
 };
 
-inline Outcome walkInOneProcess(double seconds, double v_ref) {
+// On flat ground unless `world` says otherwise (the robot is the nominal one).
+inline Outcome walkInOneProcess(double seconds, double v_ref,
+                                const WorldConfig& world_config = loadScenario(kConfig + "scenarios/flat.yaml")) {
   LcmBus bus("memq://");
   SteadyClock clock;
   const Channels channels("MEMQ_");
@@ -36,7 +38,7 @@ inline Outcome walkInOneProcess(double seconds, double v_ref) {
   for (LegId leg : kAllLegs)
     agents.push_back(std::make_unique<LegAgentNode>(
         bus, clock, channels, LegController(robot.leg(leg), parameters, nets.for_leg[index(leg)]), parameters.timing));
-  KinematicWorld world(robot, loadScenario(kConfig + "scenarios/flat.yaml"));
+  KinematicWorld world(robot, world_config);
   SimNodeOptions options;
   options.mode = SimMode::Lockstep;
   options.duration = seconds;

@@ -42,10 +42,12 @@ TEST(SwingNet, MovesTowardsTheTargetLiftingFirst) {
   const JointAngles later = net.velocity(pep, aep, {}, 0.2);
   EXPECT_GT(later[0], 0.0);
   for (int j = 0; j < 3; ++j) EXPECT_LE(std::abs(later[j]), params().swing.max_joint_speed);
-  // The avoidance reflex: r1 retracts and lifts relative to the free swing.
+  // The avoidance reflex: r1 lifts the femur and extends the tibia relative to the free
+  // swing, and does not protract.
   const JointAngles blocked = net.velocity(pep, aep, {1, 0, 0, 0}, 0.2);
-  EXPECT_LT(blocked[0], later[0]);
+  EXPECT_LE(blocked[0], later[0]);
   EXPECT_GT(blocked[1], later[1]);
+  EXPECT_GT(blocked[2], later[2]);
 }
 
 TEST(SwingNet, DisturbedSwingsReturnToTheTarget) {
@@ -123,6 +125,42 @@ TEST(LegController, OfTwoNeighboursLiftingAtOneTickTheLessUrgentGivesWay) {
   in_r.neighbours.contralateral = a.coordination;
   EXPECT_EQ(l3.step(in_l).state, LegState::Swing);
   EXPECT_NE(r3.step(in_r).state, LegState::Swing);
+}
+
+// The avoidance reflex outlasts the contact that set it off: the foot leaves the face
+// within a tick, and a reflex that ended with it would chatter on and off at the face.
+TEST(LegController, AnObstacleInputDecaysAfterTheContactEnds) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const double dt = 0.01;
+  auto swinging = [&](bool hit) {
+    LegController c(robot.leg(LegId::L1), params(), std::nullopt);
+    LegInputs in;
+    in.dt = dt;
+    in.sensors.angles = JointAngles(-0.3, 0.4, -0.5);
+    in.sensors.ground_contact = true;
+    in.supervisor = SupervisorReference{true, 0.2, 0};
+    c.step(in);  // stance
+    in.sensors.angles = JointAngles(-0.5, 0.4, -0.5);  // behind the PEP: lift-off
+    c.step(in);
+    in.sensors.ground_contact = false;
+    c.step(in);  // swinging
+    in.sensors.obstacle = {hit ? 1.0 : 0.0, 0, 0, 0};
+    c.step(in);
+    in.sensors.obstacle = {};
+    std::vector<double> gamma;
+    for (int k = 0; k < 40; ++k) gamma.push_back(c.step(in).velocity[2]);
+    return gamma;
+  };
+  const std::vector<double> free = swinging(false), hit = swinging(true);
+  const double weight = params().swing.avoidance[0][2];
+  const double tau = params().swing.avoidance_time;
+  ASSERT_GT(tau, 0.0);
+  // Below the joint speed limit the difference is the r1 weight times the trace exp(-t / tau).
+  for (int k : {10, 20}) {
+    ASSERT_LT(std::abs(hit[k]), params().swing.max_joint_speed) << k;
+    EXPECT_NEAR(hit[k] - free[k], weight * std::exp(-(k + 1) * dt / tau), 1e-9) << k;
+  }
+  EXPECT_NEAR(hit[39], free[39], std::abs(weight) * 0.1);
 }
 
 TEST(LegController, NonFiniteSensorsNeverGiveNonFiniteCommands) {

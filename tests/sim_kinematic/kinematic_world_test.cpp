@@ -240,33 +240,85 @@ TEST(KinematicWorld, CentreOfMassOutsideTheSupportPolygonMakesTheBodyFall) {
   EXPECT_EQ(world.counters().falls, 1u);
 }
 
-TEST(KinematicWorld, ASwingFootHittingABlockFaceRaisesR1AndIsHeld) {
-  WorldConfig config;
-  // L1's foot stands at x = 0.404, y = 0.313: a block 2 cm ahead of it, higher than the body.
-  config.blocks.push_back({0.425, 0.60, 0.20, 0.45, 0.25});
-  KinematicWorld world = makeWorld(config);
-  LegCommands c = still();
-  command(c, LegId::L1, 0.0, 4.0, 0.0);  // lift a little
+// L1's foot stands at x = 0.404, y = 0.313; these blocks stand 2 cm ahead of it.
+constexpr double kFaceX = 0.425;
+
+// Lifts L1 a little and swings it forward, low, until its foot reaches the face.
+bool swingL1IntoTheFace(KinematicWorld& world, LegCommands& c) {
+  command(c, LegId::L1, 0.0, 4.0, 0.0);
   world.step(c);
-  ASSERT_FALSE(world.leg(LegId::L1).ground_contact);
-  command(c, LegId::L1, 2.0, 0.0, 0.0);  // swing forward, low
-  bool hit = false;
-  for (int k = 0; k < 30 && !hit; ++k) {
-    const JointAngles before = world.leg(LegId::L1).angles;
+  if (world.leg(LegId::L1).ground_contact) return false;
+  command(c, LegId::L1, 2.0, 0.0, 0.0);
+  for (int k = 0; k < 30; ++k) {
     world.step(c);
-    if (world.leg(LegId::L1).obstacle[kFootBlockedForward] > 0) {
-      hit = true;
-      EXPECT_EQ(world.leg(LegId::L1).angles, before) << "a blocked swing leg keeps its angles";
-      EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedSideways], 0.0);
-    }
+    if (world.leg(LegId::L1).obstacle[kFootBlockedForward] > 0) return true;
   }
-  ASSERT_TRUE(hit);
+  return false;
+}
+
+// A world with a block of this height ahead of L1.
+KinematicWorld worldWithABlockAheadOfL1(double height) {
+  WorldConfig config;
+  config.blocks.push_back({kFaceX, 0.60, 0.20, 0.45, height});
+  return makeWorld(config);
+}
+
+TEST(KinematicWorld, ASwingFootHittingABlockFaceStopsThereAndRaisesR1) {
+  KinematicWorld world = worldWithABlockAheadOfL1(0.25);
+  LegCommands c = still();
+  ASSERT_TRUE(swingL1IntoTheFace(world, c));
+  EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedSideways], 0.0);
   EXPECT_GE(world.counters().obstacle_hits, 1u);
-  EXPECT_FALSE(world.terrain().insideBlock(world.leg(LegId::L1).foot_world, 1e-4));
-  // Retracting and lifting (the avoidance reflex) frees the leg.
-  command(c, LegId::L1, -1.0, 2.0, 0.0);
-  world.step(c);
+  // Pressed on (and held up a little): the foot stays on the face, the leg gives way.
+  command(c, LegId::L1, 2.0, 0.5, 0.0);
+  for (int k = 0; k < 10; ++k) {
+    world.step(c);
+    EXPECT_NEAR(world.leg(LegId::L1).foot_world.x(), kFaceX, 1e-3);
+    EXPECT_FALSE(world.terrain().insideBlock(world.leg(LegId::L1).foot_world, 1e-4));
+    EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedForward], 1.0) << "step " << k;
+  }
+  // Drawn back, the leg is free again.
+  command(c, LegId::L1, -2.0, 0.0, 0.0);
+  for (int k = 0; k < 5; ++k) world.step(c);
   EXPECT_EQ(world.leg(LegId::L1).obstacle, (std::array<double, 4>{}));
+  EXPECT_LT(world.leg(LegId::L1).foot_world.x(), kFaceX - 0.005);
+}
+
+TEST(KinematicWorld, ALiftedFootSlidesUpTheFaceAndOverTheTop) {
+  KinematicWorld world = worldWithABlockAheadOfL1(0.10);
+  LegCommands c = still();
+  ASSERT_TRUE(swingL1IntoTheFace(world, c));
+  const double z_at_hit = world.leg(LegId::L1).foot_world.z();
+  command(c, LegId::L1, 2.0, 4.0, 2.0);  // on forward, and up
+  bool slid_up = false, over = false;
+  for (int k = 0; k < 100 && !over; ++k) {
+    world.step(c);
+    const Eigen::Vector3d& foot = world.leg(LegId::L1).foot_world;
+    ASSERT_FALSE(world.terrain().insideBlock(foot, 1e-4)) << "step " << k;
+    if (std::abs(foot.x() - kFaceX) < 1e-3 && foot.z() > z_at_hit + 0.02) slid_up = true;
+    over = foot.x() > kFaceX + 0.01 && foot.z() > 0.10;
+  }
+  EXPECT_TRUE(slid_up) << "the foot rose along the face";
+  EXPECT_TRUE(over) << "and went on over the top";
+}
+
+TEST(KinematicWorld, TheBodyWalkingOnPushesAFootAtAFaceBackInsteadOfIntoTheBlock) {
+  KinematicWorld world = worldWithABlockAheadOfL1(0.25);
+  LegCommands c = still();
+  ASSERT_TRUE(swingL1IntoTheFace(world, c));
+  // L1 holds still; the five stance legs retract and carry the body forward.
+  command(c, LegId::L1, 0.0, 0.0, 0.0);
+  for (LegId leg : {LegId::L2, LegId::L3, LegId::R1, LegId::R2, LegId::R3})
+    command(c, leg, -0.5, 0.0, 0.0);
+  const double alpha_before = world.leg(LegId::L1).angles[0];
+  const double x_before = world.body().pose.translation.x();
+  for (int k = 0; k < 20; ++k) {
+    world.step(c);
+    EXPECT_FALSE(world.terrain().insideBlock(world.leg(LegId::L1).foot_world, 1e-4)) << "step " << k;
+  }
+  ASSERT_GT(world.body().pose.translation.x(), x_before + 0.005) << "the body moved on";
+  EXPECT_LT(world.leg(LegId::L1).angles[0], alpha_before) << "the face pushed the leg back";
+  EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedForward], 1.0);
 }
 
 TEST(KinematicWorld, ASwingFootAtABlockFaceNeverLandsOnItsTop) {
@@ -323,9 +375,12 @@ TEST(KinematicWorld, TheKneeInsideABlockRaisesR3) {
   command(c, LegId::L2, 0.0, 4.0, 0.0);
   world.step(c);  // lift-off: the leg now swings with its knee in the block
   command(c, LegId::L2, 0.0, 0.5, 0.0);
+  const JointAngles before = world.leg(LegId::L2).angles;
   world.step(c);
   EXPECT_EQ(world.leg(LegId::L2).obstacle[kKneeInBlock], 1.0);
   EXPECT_EQ(world.leg(LegId::L2).obstacle[kTibiaInBlock], 1.0);
+  // Felt, not stopped: a knee resting in a block must not hold the leg there.
+  EXPECT_NEAR(world.leg(LegId::L2).angles[1], before[1] + 0.5 * world.config().dt, 1e-12);
 }
 
 TEST(KinematicWorld, CompliantGroundLowersTheBodyDeterministically) {

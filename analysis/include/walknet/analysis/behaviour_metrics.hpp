@@ -151,6 +151,9 @@ StandUpSummary summariseStandUp(const RunRecord& record, const GaitTimeline& tim
 struct FootHeightSummary {
   std::array<std::optional<double>, kLegCount> max_stance_height_m{};  // world z while in stance
   std::optional<double> max_m;                                         // over all legs
+  // World z of the foot while off the ground: how high a swing lifted it (over an obstacle).
+  std::array<std::optional<double>, kLegCount> max_swing_height_m{};
+  std::optional<double> max_swing_m;
 };
 
 FootHeightSummary summariseFootHeights(const RunRecord& record, const RobotGeometry& robot);

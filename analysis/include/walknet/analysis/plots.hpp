@@ -25,17 +25,20 @@ struct GaitDiagramOptions {
 
 std::string gaitDiagramSvg(const GaitTimeline& timeline, const GaitDiagramOptions& options);
 
-// A foot on the ground in the world, at one tick.
+// A foot in the world, at one tick.
 struct FootPoint {
   double time_s = 0.0;
   Eigen::Vector3d world = Eigen::Vector3d::Zero();
 };
 
-// World positions of every stance foot (ground contact in LEG_SENSOR), from the body pose
-// and the forward kinematics of the leg's measured angles; one point per leg at most every
-// min_interval_s of a stance phase (the first sample of each stance phase is always kept).
-std::array<std::vector<FootPoint>, kLegCount> stanceFootPoints(const RunRecord& record, const RobotGeometry& robot,
-                                                               double min_interval_s);
+// On the ground (ground contact in LEG_SENSOR) or off it.
+enum class FootPhase { Stance, Swing };
+
+// World positions of every foot in `phase`, from the body pose and the forward kinematics
+// of the leg's measured angles; one point per leg at most every min_interval_s of a phase
+// (the first sample of each phase is always kept).
+std::array<std::vector<FootPoint>, kLegCount> footPoints(const RunRecord& record, const RobotGeometry& robot,
+                                                         FootPhase phase, double min_interval_s);
 
 struct TrajectoryOptions {
   double width_px = 1000.0;
@@ -46,6 +49,23 @@ struct TrajectoryOptions {
 };
 
 std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, const TrajectoryOptions& options);
+
+// (time [s], height [m]) of every foot above the world's ground plane, per leg, and of the
+// underside of the body (its height less robot.body.rest_height).
+struct FootHeightTraces {
+  std::array<std::vector<Eigen::Vector2d>, kLegCount> feet;
+  std::vector<Eigen::Vector2d> body_underside;
+};
+FootHeightTraces footHeightTraces(const RunRecord& record, const RobotGeometry& robot);
+
+struct FootHeightOptions {
+  double width_px = 1000.0;
+  double height_px = 300.0;
+};
+
+// footHeightTraces against time, one line per leg and the body's underside dashed: a foot
+// above that line was lifted higher than the body clearance (an obstacle's avoidance).
+std::string footHeightSvg(const RunRecord& record, const RobotGeometry& robot, const FootHeightOptions& options);
 
 // Colour of a leg in the pictures (also used for the legend).
 const char* legColour(LegId leg);

@@ -60,6 +60,7 @@ class LegController {
   double seconds_in_state_ = 0.0;
   int ticks_in_swing_ = 0;
   double lift_off_step_position_ = 0.0;
+  std::array<double, 4> avoidance_{};  // the obstacle inputs r1..r4 with their decaying trace
   PepShift last_shift_;
 };
 

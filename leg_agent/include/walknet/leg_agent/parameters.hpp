@@ -39,6 +39,10 @@ struct SwingParameters {
   // Avoidance reflex (Cruse et al. 1998, Fig. 4, r1..r4): joint velocities added per unit
   // of each obstacle input [rad/s], rows r1..r4, columns alpha, beta, gamma.
   std::array<std::array<double, 3>, 4> avoidance{};
+  // An obstacle input outlasts its contact, decaying with this time constant, so that the
+  // retraction and elevation are "brief" movements and not a chatter of one tick on, one
+  // tick off as the foot leaves the face and the swing net brings it back [s].
+  double avoidance_time = 0;
 };
 
 struct StanceParameters {

@@ -7,8 +7,10 @@
 //   w_gamma = k_g (gamma_t - gamma)        + l_g (alpha_t - alpha)
 // The l terms lift the foot while it is far from the target; the offset aims the foot below
 // the target so it searches for the ground at the end of the swing. Obstacle inputs r1..r4
-// add fixed retraction and elevation (the avoidance reflex), after which the same field
-// resumes the swing from wherever the leg now is.
+// add fixed joint velocities (the avoidance reflex: femur up, tibia extended, which raises
+// the foot even with the femur at its upper limit; the face the foot presses against
+// retracts the leg), after which the same field resumes the swing from wherever the leg
+// now is. The leg controller feeds the inputs with a decaying trace (avoidance_time).
 
 #include <array>
 

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <vector>
 
 #include "walknet/sim_kinematic/world_config.hpp"
@@ -22,6 +23,17 @@ class Terrain {
   const Block* blockContaining(const Eigen::Vector3d& point, double margin) const;
   // True if the segment a-b passes through the interior of a block shrunk by `margin`.
   bool segmentHitsBlock(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin) const;
+
+  // A point moving from `from` to `to` into the side of a block grown by `margin` (from
+  // below its top: a point coming down onto the top lands there instead) stops at the
+  // face it came through and slides along it: `to` with its coordinate across that face
+  // put on the face. The face is the one `from` lies furthest outside of; a `from` already
+  // inside (the body carried the point in) leaves by the face it is least deep behind.
+  struct FaceStop {
+    Eigen::Vector3d point;   // on the face [m]
+    Eigen::Vector3d normal;  // the face's outward unit normal
+  };
+  std::optional<FaceStop> stopAtSideFace(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double margin) const;
 
   const std::vector<Block>& blocks() const { return blocks_; }
 
