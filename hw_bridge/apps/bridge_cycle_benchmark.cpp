@@ -17,9 +17,9 @@ namespace {
 
 const std::string kJointMap = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
 
-// `sampled`: the cycle hw_bridge runs (sample(), the motors answer, sense(), actuate(): two
-// exchanges per motor); else the one-exchange cycle().
-void BM_BridgeCycle(benchmark::State& state, bool sampled) {
+// The cycle hw_bridge runs: sample(), the motors answer, sense(), actuate() (two exchanges
+// per motor).
+void BM_BridgeCycle(benchmark::State& state) {
   const JointMap map = loadJointMap(kJointMap);
   const RobotGeometry geometry = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
   const MitMotorCodec codec(map.host_id);
@@ -49,16 +49,12 @@ void BM_BridgeCycle(benchmark::State& state, bool sampled) {
   for (auto _ : state) {
     clock.advance(std::chrono::milliseconds(10));
     for (LegId leg : kAllLegs) bridge.setLegCommand(leg, {{0.1, -0.05, 0.02}, 0}, clock.now());
-    if (sampled) {
-      bridge.sample(clock.now());
-      state.PauseTiming();
-      respond();
-      state.ResumeTiming();
-      benchmark::DoNotOptimize(bridge.sense(clock.now()));
-      bridge.actuate(clock.now());
-    } else {
-      benchmark::DoNotOptimize(bridge.cycle(clock.now()));
-    }
+    bridge.sample(clock.now());
+    state.PauseTiming();
+    respond();
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(bridge.sense(clock.now()));
+    bridge.actuate(clock.now());
     state.PauseTiming();
     respond();
     state.ResumeTiming();
@@ -66,8 +62,7 @@ void BM_BridgeCycle(benchmark::State& state, bool sampled) {
   state.counters["frames_per_cycle"] = double(bridge.counters().frames_sent) / double(bridge.counters().cycles);
   if (bridge.legMode(LegId::L1) != LegMode::Commanded) state.SkipWithError("the bridge left the commanded mode");
 }
-BENCHMARK_CAPTURE(BM_BridgeCycle, sampled, true);
-BENCHMARK_CAPTURE(BM_BridgeCycle, one_exchange, false);
+BENCHMARK(BM_BridgeCycle);
 
 void printBusLoad() {
   const JointMap map = loadJointMap(kJointMap);

@@ -359,18 +359,6 @@ void HardwareBridge::commandLeg(LegId id, double dt, TimePoint now) {
   }
 }
 
-CycleOutput HardwareBridge::cycle(TimePoint now) {
-  const double dt = step(last_cycle_, now);
-  ++counters_.cycles;
-  if (state_ == LifecycleState::Unconfigured) return estimate(dt, false);
-  readBuses(now);
-  if (state_ == LifecycleState::Active) {
-    checkMotorFaults(now);
-    for (LegId leg : kAllLegs) commandLeg(leg, dt, now);
-  }
-  return estimate(dt);
-}
-
 void HardwareBridge::sample(TimePoint now) {
   if (state_ != LifecycleState::Active) return;
   // The replies still waiting are the motors' answers to the last commands, a state from

@@ -57,11 +57,18 @@ class BridgeTest : public ::testing::Test {
     }
   }
 
+  // One cycle of hw_bridge, seen from the commands: those set before the call go out
+  // (actuate), the motors answer and move for dt, then the bridge asks for their state
+  // (sample), they answer, and it senses: the output holds the state the commands led to
+  // and the faults raised on the way.
   CycleOutput cycle(double dt = 0.01) {
     clock_.advance(fromSeconds(dt));
-    CycleOutput out = bridge_->cycle(clock_.now());
-    for (auto& f : out.faults) faults_.push_back(f);
+    bridge_->actuate(clock_.now());
     motorsRespond(dt);
+    bridge_->sample(clock_.now());
+    motorsRespond(0);
+    CycleOutput out = bridge_->sense(clock_.now());
+    for (auto& f : out.faults) faults_.push_back(f);
     return out;
   }
 
@@ -132,7 +139,7 @@ TEST_F(BridgeTest, NothingIsCommandedUntilAnExplicitActivate) {
   clearTraffic();
   commandAll();
   cycle();
-  EXPECT_EQ(framesToMotors(), kJointCount) << "one command per motor per cycle";
+  EXPECT_EQ(framesToMotors(), 2 * kJointCount) << "per motor and cycle its command and the request for its state";
 }
 
 TEST_F(BridgeTest, LifecycleTransitionsAreCheckedAndDeactivateLeavesMotorMode) {
@@ -633,7 +640,7 @@ TEST(BridgeSensors, FootLoadFromJointTorquesGivesGroundContactAndTheBodyState) {
     }
   }
   clock.advance(milliseconds(10));
-  const CycleOutput out = bridge.cycle(clock.now());
+  const CycleOutput out = bridge.sense(clock.now());
   for (LegId leg : kAllLegs) {
     const auto& s = out.legs[index(leg)];
     ASSERT_TRUE(s.measured) << name(leg);

@@ -142,7 +142,8 @@ TEST_F(WorldMotorsTest, StanceTorquesCarryTheBodyWeight) {
   }
 }
 
-// The full chain on one fake clock: the bridge cycles, the motors answer, the world steps.
+// The full chain on one fake clock: the bridge cycles as hw_bridge does (asks for the state,
+// the motors answer, it senses, the commands go out and are answered), the world steps.
 class FullLoopTest : public WorldMotorsTest {
  protected:
   FullLoopTest() : bridge_(map_, robot(), codec_, host_) {
@@ -151,8 +152,11 @@ class FullLoopTest : public WorldMotorsTest {
 
   CycleOutput cycle(const std::array<std::array<double, 3>, kLegCount>& velocity) {
     clock_.advance(fromSeconds(kDt));
+    bridge_.sample(clock_.now());
+    motors_->serviceBuses();
+    CycleOutput out = bridge_.sense(clock_.now());
     for (LegId leg : kAllLegs) bridge_.setLegCommand(leg, {velocity[static_cast<std::size_t>(index(leg))], tick_}, clock_.now());
-    CycleOutput out = bridge_.cycle(clock_.now());
+    bridge_.actuate(clock_.now());
     motors_->serviceBuses();
     motors_->step(kDt);
     ++tick_;

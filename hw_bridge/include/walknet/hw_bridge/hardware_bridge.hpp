@@ -112,14 +112,8 @@ class HardwareBridge {
   void emergencyStop(bool engaged, const std::string& reason, TimePoint now);
   // The latest command of a leg's agent; a command with non-finite values is rejected.
   bool setLegCommand(LegId leg, const LegVelocityCommand& command, TimePoint now);
-  // One control cycle: read replies, check faults and staleness, send one frame per
-  // commanded motor, estimate the sensors and the body. The sensors are those of the
-  // replies to the previous cycle's frames, and the leg commands set before this call are
-  // sent now: a leg command reaches the motors one cycle after the sensor state it
-  // answers (see sample() for the cycle without that delay).
-  CycleOutput cycle(TimePoint now);
-
-  // The cycle in two halves, for a loop without delay (docs/hardware.md, "The cycle"):
+  // One control cycle, in three calls, so that the agents answer the state the motors are
+  // in now and their commands act on it (docs/hardware.md, "The cycle"):
   //   sample(now)  asks every motor in motor mode for its present state (its last frame
   //                again: an MIT motor answers every frame, and the same command changes
   //                nothing); then, once replies are in (repliesOutstanding() == 0 or a
@@ -193,7 +187,7 @@ class HardwareBridge {
   std::map<std::string, bool> bus_faulted_;
   LifecycleState state_ = LifecycleState::Unconfigured;
   bool estop_ = false;
-  std::optional<TimePoint> last_cycle_;   // the last cycle() or actuate()
+  std::optional<TimePoint> last_cycle_;   // the last actuate()
   std::optional<TimePoint> last_sense_;   // the last sense()
   std::vector<BridgeFault> pending_faults_;
   std::vector<CanFrame> rx_;
