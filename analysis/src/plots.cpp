@@ -265,7 +265,7 @@ FootHeightTraces footHeightTraces(const RunRecord& record, const RobotGeometry& 
     }
   }
   for (const BodySample& b : record.body)
-    traces.body_underside.emplace_back(record.secondsSinceStart(b.utime), b.height - robot.body.rest_height);
+    traces.body_underside.emplace_back(record.secondsSinceStart(b.utime), b.position.z() - robot.body.rest_height);
   return traces;
 }
 

@@ -1,4 +1,4 @@
-# A block higher than the body's clearance (0.20 m) across the path, 0.25 m ahead of the
+# A block higher than the body's clearance (0.15 m) across the path, 0.25 m ahead of the
 # front feet, and a low step after it (Cruse et al. 1998, p. 635: climbing over obstacles
 # with the swing avoidance reflex). A swing leg that hits a block raises r1-r4.
 name: obstacle

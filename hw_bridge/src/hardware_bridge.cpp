@@ -99,7 +99,7 @@ TransitionResult HardwareBridge::transition(LifecycleTransition t, TimePoint now
       for (Leg& leg : legs_) leg = Leg{};
       bus_faulted_.clear();
       odometry_.reset();
-      last_cycle_.reset();
+      last_actuate_.reset();
       last_sense_.reset();
       state_ = LifecycleState::Inactive;
       return {true, "configured: " + std::to_string(motors_.size()) + " motors on " +
@@ -391,7 +391,7 @@ CycleOutput HardwareBridge::sense(TimePoint now) {
 }
 
 void HardwareBridge::actuate(TimePoint now) {
-  const double dt = step(last_cycle_, now);
+  const double dt = step(last_actuate_, now);
   if (state_ != LifecycleState::Active) return;
   checkMotorFaults(now);
   for (LegId leg : kAllLegs) commandLeg(leg, dt, now);

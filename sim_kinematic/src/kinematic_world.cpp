@@ -370,7 +370,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       Eigen::Vector3d foot = pose.toWorld(kin.footPosition(q));
       std::array<double, 4> r{};
       bool at_face = false;  // pressed against a side face: no touch-down on the top
-      if (const auto stop = terrain_.stopAtSideFace(previous_foot, foot, kBlockMargin)) {
+      if (const auto stop = terrain_.stopAtFace(previous_foot, foot, kBlockMargin)) {
         const Eigen::Vector3d normal = pose.rotation.transpose() * stop->normal;
         r[std::abs(normal.x()) >= std::abs(normal.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
         q = yieldToFace(kin, robot_.legs[i], pose, q, stop->point, stop->normal);

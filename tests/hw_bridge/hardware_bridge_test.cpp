@@ -1,6 +1,7 @@
 // The bridge core against emulated motors on in-process CAN buses, with a fake clock:
 // lifecycle, command integration, watchdog, limits, emergency stop, faults, contact and
-// body state. Each cycle: the bridge sends, the motors answer, the motors move.
+// body state. Each cycle as hw_bridge runs it, seen from the commands: the bridge sends
+// them, the motors answer and move, the bridge asks for their state, they answer, it senses.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -3,6 +3,7 @@
 // lockstep, the supervisor and six leg agents, the same nodes the programs run. Shared by
 // eight_components_memq_test, obstacle_sweep_test and closed_loop_benchmark.
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -23,9 +24,11 @@ struct Outcome {
   std::uint64_t commands_missing = 0;
 };
 
-// On flat ground unless `world` says otherwise (the robot is the nominal one).
+// On flat ground unless `world` says otherwise (the robot is the nominal one); `observe`
+// sees the world between polls of the nodes.
 inline Outcome walkInOneProcess(double seconds, double v_ref,
-                                const WorldConfig& world_config = loadScenario(kConfig + "scenarios/flat.yaml")) {
+                                const WorldConfig& world_config = loadScenario(kConfig + "scenarios/flat.yaml"),
+                                const std::function<void(const KinematicWorld&)>& observe = {}) {
   LcmBus bus("memq://");
   SteadyClock clock;
   const Channels channels("MEMQ_");
@@ -47,6 +50,7 @@ inline Outcome walkInOneProcess(double seconds, double v_ref,
   sim.run([&] {
     supervisor.poll();
     for (auto& agent : agents) agent->poll();
+    if (observe) observe(world);
     return false;
   });
   return {world.body().pose.translation, world.body().roll_pitch_yaw.z(), world.counters(), sim.stats().ticks,

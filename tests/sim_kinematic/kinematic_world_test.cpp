@@ -240,6 +240,52 @@ TEST(KinematicWorld, CentreOfMassOutsideTheSupportPolygonMakesTheBodyFall) {
   EXPECT_EQ(world.counters().falls, 1u);
 }
 
+// Terrain::stopAtFace: a block x 0.65-0.85, y 0.2-0.45, 0.2 m high, and a 1 mm margin.
+constexpr double kMargin = 1e-3;
+Terrain oneBlock() { return Terrain({{0.65, 0.85, 0.20, 0.45, 0.20}}); }
+
+TEST(Terrain, APointEnteringASideFaceStopsOnItAndKeepsItsOtherCoordinates) {
+  const auto stop = oneBlock().stopAtFace({0.60, 0.30, 0.10}, {0.70, 0.32, 0.12}, kMargin);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->normal, Eigen::Vector3d(-1, 0, 0));
+  EXPECT_TRUE(stop->point.isApprox(Eigen::Vector3d(0.65 - kMargin, 0.32, 0.12)));
+  EXPECT_FALSE(oneBlock().stopAtFace({0.60, 0.30, 0.10}, {0.62, 0.32, 0.12}, kMargin)) << "short of it";
+}
+
+TEST(Terrain, AThinBlockCrossedWithinOneStepStillStopsThePoint) {
+  const Terrain bar({{0.65, 0.68, 0.15, 0.90, 0.20}});
+  const auto stop = bar.stopAtFace({0.64, 0.30, 0.05}, {0.69, 0.30, 0.05}, kMargin);
+  ASSERT_TRUE(stop) << "from in front of the bar to behind it";
+  EXPECT_NEAR(stop->point.x(), 0.65 - kMargin, 1e-12);
+}
+
+TEST(Terrain, AtACornerThePointStopsOnTheFaceItEntersBy) {
+  // Through x = 0.65 at t = 0.5 (y still 0.175, outside), through y = 0.2 at t = 0.67.
+  const auto stop = oneBlock().stopAtFace({0.60, 0.10, 0.10}, {0.70, 0.25, 0.10}, 0.0);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->normal, Eigen::Vector3d(0, -1, 0));
+  EXPECT_NEAR(stop->point.y(), 0.20, 1e-12);
+}
+
+TEST(Terrain, APointComingDownOntoTheTopLandsAndOneCarriedInLeavesByTheNearestFace) {
+  EXPECT_FALSE(oneBlock().stopAtFace({0.70, 0.30, 0.25}, {0.70, 0.30, 0.15}, kMargin)) << "onto the top";
+  const auto up = oneBlock().stopAtFace({0.70, 0.30, 0.195}, {0.71, 0.30, 0.19}, kMargin);
+  ASSERT_TRUE(up);
+  EXPECT_EQ(up->normal, Eigen::Vector3d(0, 0, 1)) << "5 mm under the top: out upwards";
+  EXPECT_NEAR(up->point.z(), 0.20 + kMargin, 1e-12);
+  const auto back = oneBlock().stopAtFace({0.655, 0.30, 0.05}, {0.66, 0.30, 0.05}, kMargin);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->normal, Eigen::Vector3d(-1, 0, 0)) << "5 mm behind the front face: out in front";
+}
+
+TEST(Terrain, OfTwoBlocksTheFirstOneOnTheWayStops) {
+  // A low block under a tall one: the point passes over the low one's top into the tall one.
+  const Terrain two({{0.50, 0.90, 0.20, 0.45, 0.05}, {0.70, 0.80, 0.20, 0.45, 0.30}});
+  const auto stop = two.stopAtFace({0.60, 0.30, 0.10}, {0.72, 0.30, 0.10}, kMargin);
+  ASSERT_TRUE(stop);
+  EXPECT_NEAR(stop->point.x(), 0.70 - kMargin, 1e-12);
+}
+
 // L1's foot stands at x = 0.404, y = 0.313; these blocks stand 2 cm ahead of it.
 constexpr double kFaceX = 0.425;
 
@@ -274,7 +320,7 @@ TEST(KinematicWorld, ASwingFootHittingABlockFaceStopsThereAndRaisesR1) {
   for (int k = 0; k < 10; ++k) {
     world.step(c);
     EXPECT_NEAR(world.leg(LegId::L1).foot_world.x(), kFaceX, 1e-3);
-    EXPECT_FALSE(world.terrain().insideBlock(world.leg(LegId::L1).foot_world, 1e-4));
+    EXPECT_LE(world.leg(LegId::L1).foot_world.x(), kFaceX);
     EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedForward], 1.0) << "step " << k;
   }
   // Drawn back, the leg is free again.
@@ -294,7 +340,7 @@ TEST(KinematicWorld, ALiftedFootSlidesUpTheFaceAndOverTheTop) {
   for (int k = 0; k < 100 && !over; ++k) {
     world.step(c);
     const Eigen::Vector3d& foot = world.leg(LegId::L1).foot_world;
-    ASSERT_FALSE(world.terrain().insideBlock(foot, 1e-4)) << "step " << k;
+    ASSERT_FALSE(world.terrain().insideBlock(foot, 0.0)) << "step " << k;
     if (std::abs(foot.x() - kFaceX) < 1e-3 && foot.z() > z_at_hit + 0.02) slid_up = true;
     over = foot.x() > kFaceX + 0.01 && foot.z() > 0.10;
   }
@@ -314,7 +360,7 @@ TEST(KinematicWorld, TheBodyWalkingOnPushesAFootAtAFaceBackInsteadOfIntoTheBlock
   const double x_before = world.body().pose.translation.x();
   for (int k = 0; k < 20; ++k) {
     world.step(c);
-    EXPECT_FALSE(world.terrain().insideBlock(world.leg(LegId::L1).foot_world, 1e-4)) << "step " << k;
+    EXPECT_LE(world.leg(LegId::L1).foot_world.x(), kFaceX) << "step " << k;
   }
   ASSERT_GT(world.body().pose.translation.x(), x_before + 0.005) << "the body moved on";
   EXPECT_LT(world.leg(LegId::L1).angles[0], alpha_before) << "the face pushed the leg back";

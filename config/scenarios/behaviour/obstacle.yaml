@@ -3,8 +3,8 @@
 # renews its swing from there). The body's underside is 0.15 m above the ground (0.20 m
 # insertion height less the 0.05 m it rests on); the bar is 0.20 m high and 3 cm thick,
 # from 8 cm beside the body out past the left feet, so each left leg must lift its foot
-# over it while the body walks on beside it. tests/behaviour/obstacle_sweep_test.cpp moves
-# the bar through ten placements and repeats it 0.25 m high.
+# over it while the body walks on beside it. tests/integration/obstacle_sweep_test.cpp
+# moves the bar through 29 placements and repeats it 0.25 m high.
 name: obstacle
 description: A 0.20 m high, 3 cm thick bar across the left legs' path at x = 0.65 m.
 robot: ../../robots/stick_insect.yaml

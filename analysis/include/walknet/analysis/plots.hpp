@@ -50,8 +50,8 @@ struct TrajectoryOptions {
 
 std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, const TrajectoryOptions& options);
 
-// (time [s], height [m]) of every foot above the world's ground plane, per leg, and of the
-// underside of the body (its height less robot.body.rest_height).
+// (time [s], height [m]) above the world's ground plane of every foot, per leg, and of the
+// underside of the body (its origin's z less robot.body.rest_height).
 struct FootHeightTraces {
   std::array<std::vector<Eigen::Vector2d>, kLegCount> feet;
   std::vector<Eigen::Vector2d> body_underside;

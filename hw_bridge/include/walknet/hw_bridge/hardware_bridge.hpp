@@ -187,7 +187,7 @@ class HardwareBridge {
   std::map<std::string, bool> bus_faulted_;
   LifecycleState state_ = LifecycleState::Unconfigured;
   bool estop_ = false;
-  std::optional<TimePoint> last_cycle_;   // the last actuate()
+  std::optional<TimePoint> last_actuate_;
   std::optional<TimePoint> last_sense_;   // the last sense()
   std::vector<BridgeFault> pending_faults_;
   std::vector<CanFrame> rx_;

@@ -40,7 +40,7 @@ struct SwingParameters {
   // of each obstacle input [rad/s], rows r1..r4, columns alpha, beta, gamma.
   std::array<std::array<double, 3>, 4> avoidance{};
   // An obstacle input outlasts its contact, decaying with this time constant, so that the
-  // retraction and elevation are "brief" movements and not a chatter of one tick on, one
+  // avoidance is a "brief" movement and not a chatter of one tick on, one
   // tick off as the foot leaves the face and the swing net brings it back [s].
   double avoidance_time = 0;
 };

@@ -24,16 +24,17 @@ class Terrain {
   // True if the segment a-b passes through the interior of a block shrunk by `margin`.
   bool segmentHitsBlock(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin) const;
 
-  // A point moving from `from` to `to` into the side of a block grown by `margin` (from
-  // below its top: a point coming down onto the top lands there instead) stops at the
-  // face it came through and slides along it: `to` with its coordinate across that face
-  // put on the face. The face is the one `from` lies furthest outside of; a `from` already
-  // inside (the body carried the point in) leaves by the face it is least deep behind.
+  // A point moving from `from` to `to` that would pass into a block (grown by `margin`)
+  // stops on the face it enters by, and may slide along it: the stop is `to` with its
+  // coordinate across that face put on the face. Over all blocks, the first side face
+  // the segment enters — also a block crossed within one step. A point coming down onto
+  // a top is not stopped (it lands there). A `from` already inside a block (the body
+  // carried the point in) leaves it by the nearest face, the top included.
   struct FaceStop {
     Eigen::Vector3d point;   // on the face [m]
     Eigen::Vector3d normal;  // the face's outward unit normal
   };
-  std::optional<FaceStop> stopAtSideFace(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double margin) const;
+  std::optional<FaceStop> stopAtFace(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double margin) const;
 
   const std::vector<Block>& blocks() const { return blocks_; }
 
