@@ -255,14 +255,13 @@ std::string trajectorySvg(const RunRecord& record, const RobotGeometry& robot, c
 
 FootHeightTraces footHeightTraces(const RunRecord& record, const RobotGeometry& robot) {
   FootHeightTraces traces;
+  const auto stance = footPoints(record, robot, FootPhase::Stance, 0.0);
+  const auto swing = footPoints(record, robot, FootPhase::Swing, 0.0);
   for (LegId leg : kAllLegs) {
-    const LegKinematics kinematics(robot.leg(leg));
-    for (const LegSensorSample& s : record.sensor(leg)) {
-      const long b = bodyIndexOf(record, s.tick);
-      if (b < 0) continue;
-      const double z = bodyPose(record.body[std::size_t(b)]).toWorld(kinematics.footPosition(s.angles)).z();
-      traces.feet[index(leg)].emplace_back(record.secondsSinceStart(s.utime), z);
-    }
+    auto& trace = traces.feet[index(leg)];
+    for (const auto* phase : {&stance, &swing})
+      for (const FootPoint& p : (*phase)[index(leg)]) trace.emplace_back(p.time_s, p.world.z());
+    std::sort(trace.begin(), trace.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
   }
   for (const BodySample& b : record.body)
     traces.body_underside.emplace_back(record.secondsSinceStart(b.utime), b.position.z() - robot.body.rest_height);

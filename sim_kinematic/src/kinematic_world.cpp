@@ -369,7 +369,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       JointAngles q = commanded[i];
       Eigen::Vector3d foot = pose.toWorld(kin.footPosition(q));
       std::array<double, 4> r{};
-      bool at_face = false;  // pressed against a side face: no touch-down on the top
+      bool at_face = false;  // stopped on a face (a side face, or the top for a foot found inside)
       if (const auto stop = terrain_.stopAtFace(previous_foot, foot, kBlockMargin)) {
         const Eigen::Vector3d normal = pose.rotation.transpose() * stop->normal;
         r[std::abs(normal.x()) >= std::abs(normal.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;

@@ -47,9 +47,10 @@ std::vector<BarRun> sweep(double height) {
         if (l.ground_contact && l.foot_world.z() > height - 0.01 && !run.stood_on_bar_s) run.stood_on_bar_s = w.time();
       }
     });
-    std::printf("bar %.2f m high at x = %.4f m: %.2f m walked, %llu falls%s, left feet up to %.2f %.2f %.2f m\n",
+    std::printf("bar %.2f m high at x = %.4f m: %.2f m walked, %llu falls (first at %.2f s), a foot on the bar "
+                "from %.2f s, left feet up to %.2f %.2f %.2f m\n",
                 height, run.bar_x, run.outcome.position.x(), static_cast<unsigned long long>(run.outcome.counters.falls),
-                run.stood_on_bar_s ? ", a foot stood on the bar" : "", run.max_swing_z[index(LegId::L1)],
+                run.first_fall_s.value_or(-1.0), run.stood_on_bar_s.value_or(-1.0), run.max_swing_z[index(LegId::L1)],
                 run.max_swing_z[index(LegId::L2)], run.max_swing_z[index(LegId::L3)]);
     runs.push_back(run);
   }
