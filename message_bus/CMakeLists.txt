@@ -4,6 +4,7 @@
 add_library(walknet_message_bus
   src/message_bus.cpp
   src/topics.cpp
+  src/wire_check.cpp
   src/process_options.cpp)
 target_include_directories(walknet_message_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_message_bus

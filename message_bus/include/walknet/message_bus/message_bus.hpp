@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <map>
 #include <string>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "walknet/message_bus/topics.hpp"
+#include "walknet/message_bus/wire_check.hpp"
 
 namespace walknet {
 
@@ -72,17 +74,21 @@ class MessageBus {
     publishRaw(topic.channel, buffer_.data(), buffer_.size());
   }
 
-  // The handler sees only messages that decode as Msg; the others are counted in drops().
+  // The handler sees only messages that pass decodeChecked as Msg (wire_check.hpp); the
+  // others are counted in drops(). An exception out of the handler is counted as a drop
+  // too: no received byte ends a process.
   template <class Msg>
   [[nodiscard]] Subscription subscribe(const Topic<Msg>& topic, std::function<void(const Msg&)> handler) {
     auto id = subscribeRaw(topic.channel, [this, handler = std::move(handler)](
                                               const std::string& channel, const void* data, std::size_t size) {
       Msg msg;
-      if (msg.decode(data, 0, static_cast<int>(size)) < 0) {
-        drops_.drop(channel, "does not decode as " + std::string(Msg::getTypeName()));
-        return;
+      std::string why;
+      if (!decodeChecked(data, size, msg, why)) return drops_.drop(channel, why);
+      try {
+        handler(msg);
+      } catch (const std::exception& e) {
+        drops_.drop(channel, std::string("its handler failed: ") + e.what());
       }
-      handler(msg);
     });
     return Subscription(this, id);
   }
