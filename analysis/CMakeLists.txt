@@ -41,4 +41,4 @@ target_link_libraries(walknet_behaviour PRIVATE
 
 # walknet_record: a logger with a deep queue, for complete logs of lockstep runs.
 add_executable(walknet_record app/record_main.cpp)
-target_link_libraries(walknet_record PRIVATE walknet::message_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)
+target_link_libraries(walknet_record PRIVATE walknet::lcm_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)

@@ -5,11 +5,13 @@ add_library(walknet_message_bus
   src/message_bus.cpp
   src/topics.cpp
   src/wire_check.cpp
+  src/lcm_packet.cpp
+  src/message_auth.cpp
   src/process_options.cpp)
 target_include_directories(walknet_message_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_message_bus
   PUBLIC walknet::lcmtypes walknet::legs CLI11::CLI11
-  PRIVATE spdlog::spdlog walknet::warnings)
+  PRIVATE spdlog::spdlog PkgConfig::SODIUM walknet::warnings)
 add_library(walknet::message_bus ALIAS walknet_message_bus)
 
 add_library(walknet_lcm_bus src/lcm_bus.cpp)
@@ -17,3 +19,6 @@ target_link_libraries(walknet_lcm_bus
   PUBLIC walknet::message_bus
   PRIVATE PkgConfig::LCM walknet::warnings)
 add_library(walknet::lcm_bus ALIAS walknet_lcm_bus)
+
+add_executable(walknet_keygen app/keygen_main.cpp)
+target_link_libraries(walknet_keygen PRIVATE walknet::message_bus CLI11::CLI11 walknet::warnings)

@@ -1,5 +1,5 @@
 // walknet_record: records every message of a run to an LCM log file, like lcm-logger, but
-// with a deep receive queue. lcm-logger subscribes with LCM's default queue of 30 messages
+// with a deep receive queue and walknet's checked udpm receiver. lcm-logger subscribes with LCM's default queue of 30 messages
 // and silently loses ticks when a lockstep world outruns it on a busy machine; a log that
 // misses ticks gives a different summary for the same run.
 #include <CLI/CLI.hpp>
@@ -9,6 +9,8 @@
 #include <csignal>
 #include <iostream>
 
+#include "walknet/message_bus/clock.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
 
 int main(int argc, char** argv) {
@@ -19,32 +21,33 @@ int main(int argc, char** argv) {
   app.add_option("--channel", channel, "channels to record (regular expression)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  lcm::LCM lcm(url);
-  if (!lcm.good()) {
-    std::cerr << "walknet_record: cannot open LCM URL '" << url << "'\n";
-    return 1;
-  }
   lcm::LogFile log(file, "w");
   if (!log.good()) {
     std::cerr << "walknet_record: cannot write " << file << "\n";
     return 1;
   }
   int64_t events = 0;
-  auto* subscription = lcm.subscribeFunction<lcm::LogFile*>(
-      channel,
-      [](const lcm::ReceiveBuffer* rbuf, const std::string& ch, lcm::LogFile* out) {
-        lcm::LogEvent event{};
-        event.timestamp = rbuf->recv_utime;
-        event.channel = ch;
-        event.datalen = static_cast<int32_t>(rbuf->data_size);
-        event.data = rbuf->data;
-        out->writeEvent(&event);
-      },
-      &log);
-  subscription->setQueueCapacity(1000000);
-  walknet::installStopHandlers();
-  while (!walknet::stopRequested())
-    if (lcm.handleTimeout(100) > 0) ++events;
+  try {
+    // Through walknet's bus, so udpm datagrams are checked before anything reads them; the
+    // messages are written as they came, authentication trailers included.
+    walknet::LcmBus bus(url);
+    const walknet::SubscriptionId id =
+        bus.subscribeRaw(channel, [&](const std::string& ch, const void* data, std::size_t size) {
+          lcm::LogEvent event{};
+          event.timestamp = walknet::wallClockUtime();
+          event.channel = ch;
+          event.datalen = static_cast<int32_t>(size);
+          event.data = const_cast<void*>(data);
+          log.writeEvent(&event);
+          ++events;
+        });
+    walknet::installStopHandlers();
+    while (!walknet::stopRequested()) bus.handle(std::chrono::milliseconds(100));
+    bus.unsubscribe(id);
+  } catch (const std::exception& e) {
+    std::cerr << "walknet_record: " << e.what() << "\n";
+    return 1;
+  }
   std::cerr << "walknet_record: " << events << " messages written to " << file << "\n";
   return 0;
 }

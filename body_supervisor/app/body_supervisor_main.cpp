@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
                                            ? walknet::SetpointProfile::constant(!stand, v_ref, yaw_rate)
                                            : walknet::loadSetpointProfile(profile_file);
     walknet::LcmBus bus(bus_options.lcm_url);
+    walknet::applyKey(bus, bus_options);
     walknet::SteadyClock clock;
     walknet::SupervisorNode node(bus, clock, walknet::Channels(bus_options.prefix), profile, rate, health);
     walknet::installStopHandlers();

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   std::string robot_file = std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml";
   double rate = 100.0;
   bool auto_activate = false;
+  bool insecure = false;
   bool lockstep = false;
   double answer_timeout = 0.5;
   app.add_option("--joint-map", joint_map_file, "joint map YAML (buses, motor ids, ranges, limits, gains)")
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate, "control cycles per second [Hz]")->check(CLI::Range(1.0, 2000.0))->capture_default_str();
   app.add_flag("--auto-activate", auto_activate,
                "enter motor mode at start; otherwise activation needs a LIFECYCLE_COMMAND (target hw_bridge, transition 1)");
+  app.add_flag("--insecure", insecure,
+               "allow motor mode without a message key (--key-file): then anyone who can reach the multicast "
+               "group can move the motors");
   app.add_flag("--lockstep", lockstep,
                "for a simulated robot only (sim_kinematic --io can --mode lockstep, which steps one period per state "
                "request): the robot's time is the cycle count times the period, the cycle waits for every live "
@@ -90,11 +94,19 @@ int main(int argc, char** argv) {
                       : wallClockUtime();
     };
     LcmBus bus(bus_options.lcm_url);
+    applyKey(bus, bus_options);
     const Channels channels(bus_options.prefix);
 
     // Opening the buses is the configuration; the lifecycle messages can still clean up
     // and configure again.
     spdlog::info("{}", bridge.transition(LifecycleTransition::Configure, bridge_clock.now()).message);
+    // Motor mode obeys the network: without a key, only when the user said so.
+    const auto motorModeAllowed = [&] {
+      if (bus.authenticator() || insecure) return true;
+      spdlog::error("not entering motor mode: no message key, so anyone on the network could command the motors; "
+                    "give --key-file (walknet_keygen makes one) or, on a closed bench, --insecure");
+      return false;
+    };
     std::uint64_t received = 0;
     std::vector<Subscription> subscriptions;
     std::array<std::int64_t, kLegCount> answered_tick;  // the tick of each leg's latest command
@@ -136,13 +148,14 @@ int main(int argc, char** argv) {
         bus.drops().drop(channels.lifecycleCommand().channel, why);
         return;
       }
+      if (*t == LifecycleTransition::Activate && !motorModeAllowed()) return;
       const TransitionResult r = bridge.transition(*t, bridge_clock.now());
       if (r.ok)
         spdlog::info("{} ({})", r.message, msg.reason);
       else
         spdlog::warn("{}", r.message);
     }));
-    if (auto_activate) {
+    if (auto_activate && motorModeAllowed()) {
       const TransitionResult r = bridge.transition(LifecycleTransition::Activate, bridge_clock.now());
       spdlog::info("{}", r.message);
     } else {

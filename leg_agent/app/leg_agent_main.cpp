@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     std::optional<walknet::TargetNet> target_net;
     if (walknet::segment(leg) != walknet::kFront) target_net = walknet::loadTargetNets(target_net_file).for_leg[walknet::index(leg)];
     walknet::LcmBus bus(bus_options.lcm_url);
+    walknet::applyKey(bus, bus_options);
     walknet::SteadyClock clock;
     walknet::LegAgentNode node(bus, clock, walknet::Channels(bus_options.prefix),
                                walknet::LegController(robot.leg(leg), parameters, target_net), parameters.timing);

@@ -1,75 +1,194 @@
-// The only file of walknet that includes LCM.
+// The only file of walknet that includes LCM. udpm:// (every multi-process run) is read and
+// written by walknet's own socket code in LCM's wire format (lcm_packet.hpp says why);
+// LCM's library serves the in-process providers (memq://) and the others it knows.
 #include "walknet/message_bus/lcm_bus.hpp"
 
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <lcm/lcm-cpp.hpp>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <array>
 #include <cerrno>
-#include <map>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+
+#include "walknet/message_bus/lcm_packet.hpp"
 
 namespace walknet {
 namespace {
+
 // LCM's default of 30 queued messages per subscription is too small for a lockstep world
 // that publishes a burst of 14 messages per tick to a slow reader.
 constexpr int kQueueCapacity = 1000;
+// The kernel's receive queue is the udpm queue: room for several lockstep bursts of every
+// process (SO_RCVBUFFORCE where allowed, else what net.core.rmem_max grants).
+constexpr int kReceiveBufferBytes = 4 << 20;
+// Datagrams read per handle() call before returning, so a flood cannot hold a loop forever.
+constexpr int kMaxDatagramsPerHandle = 4096;
+// Where dropped datagrams are counted: they have no channel that can be trusted.
+constexpr const char* kUdpmDropChannel = "(udpm datagram)";
+
+std::string effectiveUrl(const std::string& url) {
+  if (!url.empty()) return url;
+  const char* env = std::getenv("LCM_DEFAULT_URL");
+  return env && *env ? env : "udpm://239.255.76.67:7667?ttl=0";
+}
+
+std::runtime_error openError(const std::string& url, const std::string& detail) {
+  return std::runtime_error("cannot open LCM URL '" + url + "' (" + detail +
+                            "): check its spelling (e.g. udpm://239.255.76.67:7667?ttl=0 or memq://) and, for udpm, "
+                            "that a multicast route exists (ip route add 224.0.0.0/4 dev lo)");
+}
+
+// One UDP multicast group: a socket joined to it for receiving and one for sending, as
+// LCM's udpm provider sets them up (SO_REUSEADDR/SO_REUSEPORT so every process on the
+// host receives the group, multicast loopback on, the URL's TTL).
+class UdpmSocket {
+ public:
+  UdpmSocket(const std::string& url, const UdpmAddress& a) {
+    sockaddr_in group{};
+    group.sin_family = AF_INET;
+    group.sin_port = htons(a.port);
+    inet_pton(AF_INET, a.group.c_str(), &group.sin_addr);
+    group_ = group;
+
+    send_fd_ = socket(AF_INET, SOCK_DGRAM, 0);
+    recv_fd_ = socket(AF_INET, SOCK_DGRAM, 0);
+    if (send_fd_ < 0 || recv_fd_ < 0) throw openError(url, std::string("socket: ") + std::strerror(errno));
+    const unsigned char ttl = static_cast<unsigned char>(a.ttl), loop = 1;
+    if (setsockopt(send_fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) < 0 ||
+        setsockopt(send_fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) < 0)
+      throw openError(url, std::string("multicast options: ") + std::strerror(errno));
+
+    const int one = 1;
+    setsockopt(recv_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    setsockopt(recv_fd_, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one);
+    const int want = a.recv_buf_size > 0 ? a.recv_buf_size : kReceiveBufferBytes;
+    if (setsockopt(recv_fd_, SOL_SOCKET, SO_RCVBUFFORCE, &want, sizeof want) < 0)
+      setsockopt(recv_fd_, SOL_SOCKET, SO_RCVBUF, &want, sizeof want);
+    sockaddr_in any{};
+    any.sin_family = AF_INET;
+    any.sin_port = htons(a.port);
+    any.sin_addr.s_addr = htonl(INADDR_ANY);
+    if (bind(recv_fd_, reinterpret_cast<sockaddr*>(&any), sizeof any) < 0)
+      throw openError(url, std::string("bind to port ") + std::to_string(a.port) + ": " + std::strerror(errno));
+    ip_mreq membership{};
+    membership.imr_multiaddr = group.sin_addr;
+    membership.imr_interface.s_addr = htonl(INADDR_ANY);
+    if (setsockopt(recv_fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &membership, sizeof membership) < 0)
+      throw openError(url, std::string("joining the multicast group: ") + std::strerror(errno));
+    fcntl(recv_fd_, F_SETFL, fcntl(recv_fd_, F_GETFL) | O_NONBLOCK);
+  }
+  ~UdpmSocket() {
+    if (send_fd_ >= 0) close(send_fd_);
+    if (recv_fd_ >= 0) close(recv_fd_);
+  }
+  UdpmSocket(const UdpmSocket&) = delete;
+  UdpmSocket& operator=(const UdpmSocket&) = delete;
+
+  bool send(const std::vector<std::uint8_t>& datagram) {
+    return sendto(send_fd_, datagram.data(), datagram.size(), 0, reinterpret_cast<const sockaddr*>(&group_),
+                  sizeof group_) == static_cast<ssize_t>(datagram.size());
+  }
+  // Waits at most `timeout_ms` for a datagram; false on timeout or a signal.
+  bool wait(int timeout_ms) {
+    pollfd p{recv_fd_, POLLIN, 0};
+    return poll(&p, 1, timeout_ms) > 0;
+  }
+  // The next waiting datagram, or -1 when none is waiting.
+  ssize_t receive(std::uint8_t* buffer, std::size_t capacity) {
+    for (;;) {
+      const ssize_t n = recv(recv_fd_, buffer, capacity, MSG_DONTWAIT | MSG_TRUNC);
+      if (n >= 0 || errno != EINTR) return n;
+    }
+  }
+
+ private:
+  int send_fd_ = -1, recv_fd_ = -1;
+  sockaddr_in group_{};
+};
+
 }  // namespace
 
 struct LcmBus::Impl {
-  explicit Impl(const std::string& url) : lcm(url) {}
-  lcm::LCM lcm;
-  std::map<SubscriptionId, std::pair<lcm::Subscription*, RawHandler>> subscriptions;
-  SubscriptionId next_id = 1;
+  std::unique_ptr<UdpmSocket> udpm;  // udpm:// URLs
+  std::unique_ptr<lcm::LCM> lcm;     // every other URL
+  lcm::Subscription* lcm_all = nullptr;
+  std::uint32_t seqno = 0;
+  std::vector<std::uint8_t> datagram;
+  std::array<std::uint8_t, 65536> receive_buffer{};
 };
 
-LcmBus::LcmBus(const std::string& url) : impl_(std::make_unique<Impl>(url)), url_(url) {
-  if (!impl_->lcm.good())
-    throw std::runtime_error("cannot open LCM URL '" + (url.empty() ? std::string("(LCM default)") : url) +
-                             "': check its spelling (e.g. udpm://239.255.76.67:7667?ttl=0 or memq://) and, "
-                             "for udpm, that a multicast route exists (ip route add 224.0.0.0/4 dev lo)");
+LcmBus::LcmBus(const std::string& url) : impl_(std::make_unique<Impl>()), url_(effectiveUrl(url)) {
+  if (url_.compare(0, 7, "udpm://") == 0) {
+    try {
+      impl_->udpm = std::make_unique<UdpmSocket>(url_, parseUdpmUrl(url_));
+    } catch (const std::invalid_argument& e) {
+      throw openError(url_, e.what());
+    }
+    return;
+  }
+  impl_->lcm = std::make_unique<lcm::LCM>(url_);
+  if (!impl_->lcm->good()) throw openError(url_, "LCM cannot open it");
+  impl_->lcm_all = impl_->lcm->subscribeFunction<LcmBus*>(
+      ".*",
+      [](const lcm::ReceiveBuffer* rbuf, const std::string& channel, LcmBus* bus) {
+        bus->deliver(channel, rbuf->data, rbuf->data_size);
+      },
+      this);
+  impl_->lcm_all->setQueueCapacity(kQueueCapacity);
 }
 
 LcmBus::~LcmBus() {
-  for (auto& [id, entry] : impl_->subscriptions) impl_->lcm.unsubscribe(entry.first);
+  if (impl_->lcm_all) impl_->lcm->unsubscribe(impl_->lcm_all);
 }
 
 void LcmBus::publishRaw(const std::string& channel, const void* data, std::size_t size) {
-  if (impl_->lcm.publish(channel, data, static_cast<unsigned int>(size)) != 0)
+  if (impl_->udpm) {
+    if (!writeLcmPacket(impl_->seqno++, channel, data, size, impl_->datagram))
+      return drops().drop(channel, "not published: channel or message too long for one LCM datagram");
+    if (!impl_->udpm->send(impl_->datagram)) drops().drop(channel, "publish failed (network down?)");
+    return;
+  }
+  if (impl_->lcm->publish(channel, data, static_cast<unsigned int>(size)) != 0)
     drops().drop(channel, "publish failed (message too large or network down)");
 }
 
-SubscriptionId LcmBus::subscribeRaw(const std::string& channel, RawHandler handler) {
-  const SubscriptionId id = impl_->next_id++;
-  auto& entry = impl_->subscriptions[id];
-  entry.second = std::move(handler);
-  RawHandler* target = &entry.second;  // std::map nodes do not move
-  entry.first = impl_->lcm.subscribeFunction<RawHandler*>(
-      channel,
-      [](const lcm::ReceiveBuffer* rbuf, const std::string& ch, RawHandler* h) {
-        (*h)(ch, rbuf->data, rbuf->data_size);
-      },
-      target);
-  entry.first->setQueueCapacity(kQueueCapacity);
-  return id;
-}
-
-void LcmBus::unsubscribe(SubscriptionId id) {
-  auto it = impl_->subscriptions.find(id);
-  if (it == impl_->subscriptions.end()) return;
-  impl_->lcm.unsubscribe(it->second.first);
-  impl_->subscriptions.erase(it);
-}
-
 int LcmBus::handle(std::chrono::milliseconds timeout) {
-  int handled = 0;
-  int rc = impl_->lcm.handleTimeout(static_cast<int>(timeout.count()));
-  while (rc > 0) {
-    ++handled;
-    rc = impl_->lcm.handleTimeout(0);
+  if (!impl_->udpm) {
+    int handled = 0;
+    int rc = impl_->lcm->handleTimeout(static_cast<int>(timeout.count()));
+    while (rc > 0) {
+      ++handled;
+      rc = impl_->lcm->handleTimeout(0);
+    }
+    // A signal (SIGINT/SIGTERM asking the program to stop) interrupts LCM's select(): not
+    // an error, the caller's loop sees stopRequested() next.
+    if (rc < 0 && errno == EINTR) return handled;
+    if (rc < 0) throw std::runtime_error("LCM handle failed on " + url_);
+    return handled;
   }
-  // A signal (SIGINT/SIGTERM asking the program to stop) interrupts LCM's select(): not
-  // an error, the caller's loop sees stopRequested() next.
-  if (rc < 0 && errno == EINTR) return handled;
-  if (rc < 0) throw std::runtime_error("LCM handle failed on " + url_);
+  int handled = 0;
+  auto& buffer = impl_->receive_buffer;
+  if (!impl_->udpm->wait(static_cast<int>(timeout.count()))) return 0;
+  for (int n = 0; n < kMaxDatagramsPerHandle; ++n) {
+    const ssize_t size = impl_->udpm->receive(buffer.data(), buffer.size());
+    if (size < 0) break;
+    std::string why;
+    const auto packet = static_cast<std::size_t>(size) > buffer.size()
+                            ? std::nullopt
+                            : parseLcmPacket(buffer.data(), static_cast<std::size_t>(size), why);
+    if (!packet) {
+      drops().drop(kUdpmDropChannel, why.empty() ? "datagram larger than 64 KiB" : why);
+      continue;
+    }
+    if (deliver(std::string(packet->channel), packet->payload, packet->size)) ++handled;
+  }
   return handled;
 }
 

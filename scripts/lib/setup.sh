@@ -8,7 +8,7 @@ WALKNET_BUILD="${WALKNET_BUILD:-$WALKNET_ROOT/build}"
 WALKNET_PACKAGES=(
   build-essential cmake pkg-config git
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless default-jre libjchart2d-java
-  libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libsodium-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   can-utils user-mode-linux busybox-static iproute2 nftables jq openssh-client openssh-server
 )

@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     if (robot_file.empty()) robot_file = config.robot_file.empty() ? defaultRobotFile() : config.robot_file;
     KinematicWorld world(loadRobotGeometry(robot_file), config);
     LcmBus bus(bus_options.lcm_url);
+    applyKey(bus, bus_options);
     const Channels channels(bus_options.prefix);
     SteadyClock clock;
     installStopHandlers();

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   setUpLogging("scripted_legs", bus_options.log_level);
   try {
     LcmBus bus(bus_options.lcm_url);
+    applyKey(bus, bus_options);
     const Channels channels(bus_options.prefix);
     ScriptedLegs legs(bus, channels, loadRobotGeometry(robot_file), dt, params);
     installStopHandlers();

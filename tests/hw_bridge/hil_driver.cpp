@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   double duration = 5.0;
 
   app.add_option("--lcm-url", url, "LCM URL")->required();
+  BusOptions key;
+  addKeyOption(app, key);
   app.add_option("--prefix", prefix, "channel prefix");
   app.add_option("--legs", legs_text, "legs to command (L1 ... R3)")->delimiter(',')->required();
   app.add_option("--joint-map", joint_map_file, "joint map of the bridge");
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
   const JointMap map = loadJointMap(joint_map_file);
   const MitMotorCodec codec(map.host_id);
   LcmBus bus(url);
+  applyKey(bus, key);
   const Channels channels(prefix);
   SteadyClock clock;
   // Until the bridge is active and publishing, the scenario clock stands at 0 (or runs

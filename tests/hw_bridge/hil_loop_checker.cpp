@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   int kill_pid = 0;
   std::string kill_leg_name = "R3";
   app.add_option("--lcm-url", url, "LCM URL")->required();
+  BusOptions key;
+  addKeyOption(app, key);
   app.add_option("--prefix", prefix, "channel prefix");
   app.add_option("--joint-map", joint_map_file, "joint map of the bridge and the simulator");
   app.add_option("--walk", walk, "seconds to walk before the checks [s]")->capture_default_str();
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
   const JointMap map = loadJointMap(joint_map_file);
   const MitMotorCodec codec(map.host_id);
   LcmBus bus(url);
+  applyKey(bus, key);
   const Channels channels(prefix);
   SteadyClock clock;
   hil::CanWatch watch(map);

@@ -1,6 +1,7 @@
 #pragma once
-// The LCM implementation of MessageBus. This header does not include LCM; lcm_bus.cpp is
-// the one file of the project that does.
+// The LCM transport of MessageBus: udpm:// in LCM's wire format by walknet's own checked
+// socket code (lcm_packet.hpp), memq:// and LCM's other providers by LCM's library. This
+// header does not include LCM; lcm_bus.cpp is the one file of the project that does.
 
 #include <memory>
 #include <string>
@@ -18,8 +19,6 @@ class LcmBus final : public MessageBus {
   ~LcmBus() override;
 
   void publishRaw(const std::string& channel, const void* data, std::size_t size) override;
-  SubscriptionId subscribeRaw(const std::string& channel, RawHandler handler) override;
-  void unsubscribe(SubscriptionId id) override;
   int handle(std::chrono::milliseconds timeout) override;
 
 

@@ -1,7 +1,9 @@
 #pragma once
 // The message bus every process is wired to: publish/subscribe of raw byte buffers by
-// channel, and a typed layer on top for the lcm-gen message types. Components take a
-// MessageBus& and never see LCM; the one LCM implementation is LcmBus (lcm_bus.hpp).
+// channel, and a typed layer on top for the lcm-gen message types that checks every
+// received byte (wire_check.hpp) and, with a key, who sent it (message_auth.hpp).
+// Subscriptions and their dispatch live here; a transport only moves bytes. Components
+// take a MessageBus& and never see LCM; the one transport is LcmBus (lcm_bus.hpp).
 
 #include <chrono>
 #include <cstddef>
@@ -9,6 +11,7 @@
 #include <exception>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,43 +47,63 @@ class Subscription {
 // Messages that arrived but could not be used: counted per channel, never thrown.
 class DropCounter {
  public:
-  // Counts one dropped message and logs it (every drop up to 10 per channel, then every 1000th).
+  // Counts one dropped message and logs it: the first 10 of each channel, then at most
+  // one line a second with the count since the last one (a flood does not flood the log).
   void drop(const std::string& channel, const std::string& why);
   std::uint64_t total() const { return total_; }
   std::uint64_t on(const std::string& channel) const;
 
+  // Channels beyond this many are counted together under kOtherChannels: a sender of
+  // made-up channel names cannot grow the table.
+  static constexpr std::size_t kMaxChannels = 256;
+  static constexpr const char* kOtherChannels = "(other channels)";
+
  private:
   std::map<std::string, std::uint64_t> per_channel_;
   std::uint64_t total_ = 0;
+  std::uint64_t unlogged_ = 0;
+  std::chrono::steady_clock::time_point last_log_{};
 };
+
+class MessageAuthenticator;
 
 class MessageBus {
  public:
-  virtual ~MessageBus() = default;
+  MessageBus();
+  virtual ~MessageBus();
 
+  // Sends `data` on `channel` as it is (no signature: publish() signs).
   virtual void publishRaw(const std::string& channel, const void* data, std::size_t size) = 0;
-  // `channel` is a channel name or a regular expression anchored at both ends.
-  virtual SubscriptionId subscribeRaw(const std::string& channel, RawHandler handler) = 0;
-  virtual void unsubscribe(SubscriptionId id) = 0;
   // Dispatches the messages that are waiting, waiting at most `timeout` for the first one.
-  // Returns the number of messages dispatched.
+  // Returns the number of messages dispatched to at least one subscription.
   virtual int handle(std::chrono::milliseconds timeout) = 0;
+
+  // Every message on `channel` (a channel name or a regular expression anchored at both
+  // ends) as it arrived: unchecked, with its authentication trailer. For recorders.
+  SubscriptionId subscribeRaw(const std::string& channel, RawHandler handler);
+  void unsubscribe(SubscriptionId id);
+
+  // With an authenticator, publish() signs every message and subscribe() delivers only
+  // messages it verifies (message_auth.hpp); without, neither.
+  void setAuthenticator(std::unique_ptr<MessageAuthenticator> authenticator);
+  const MessageAuthenticator* authenticator() const { return authenticator_.get(); }
 
   template <class Msg>
   void publish(const Topic<Msg>& topic, const Msg& msg) {
     const int size = msg.getEncodedSize();
     buffer_.resize(static_cast<std::size_t>(size));
     msg.encode(buffer_.data(), 0, size);
+    sign(topic.channel, buffer_);
     publishRaw(topic.channel, buffer_.data(), buffer_.size());
   }
 
-  // The handler sees only messages that pass decodeChecked as Msg (wire_check.hpp); the
-  // others are counted in drops(). An exception out of the handler is counted as a drop
-  // too: no received byte ends a process.
+  // The handler sees only messages that are authentic (when the bus has a key) and pass
+  // decodeChecked as Msg (wire_check.hpp); the others are counted in drops(). An exception
+  // out of the handler is counted as a drop too: no received byte ends a process.
   template <class Msg>
   [[nodiscard]] Subscription subscribe(const Topic<Msg>& topic, std::function<void(const Msg&)> handler) {
-    auto id = subscribeRaw(topic.channel, [this, handler = std::move(handler)](
-                                              const std::string& channel, const void* data, std::size_t size) {
+    auto id = subscribeChecked(topic.channel, [this, handler = std::move(handler)](
+                                                  const std::string& channel, const void* data, std::size_t size) {
       Msg msg;
       std::string why;
       if (!decodeChecked(data, size, msg, why)) return drops_.drop(channel, why);
@@ -96,9 +119,23 @@ class MessageBus {
   DropCounter& drops() { return drops_; }
   const DropCounter& drops() const { return drops_; }
 
+ protected:
+  // Transports call this once per received message. Returns true if a subscription matched.
+  bool deliver(const std::string& channel, const void* data, std::size_t size);
+
  private:
+  struct Entry;
+  // Like subscribeRaw, but the handler gets the payload only, after authentication.
+  SubscriptionId subscribeChecked(const std::string& channel, RawHandler handler);
+  SubscriptionId add(const std::string& channel, RawHandler handler, bool checked);
+  void sign(const std::string& channel, std::vector<std::uint8_t>& message);
+
   std::vector<std::uint8_t> buffer_;
   DropCounter drops_;
+  std::unique_ptr<MessageAuthenticator> authenticator_;
+  std::map<SubscriptionId, std::unique_ptr<Entry>> entries_;
+  SubscriptionId next_id_ = 1;
+  int dispatch_depth_ = 0;
 };
 
 }  // namespace walknet

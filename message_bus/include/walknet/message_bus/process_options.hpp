@@ -10,7 +10,17 @@ struct BusOptions {
   std::string lcm_url;   // empty: LCM's default, i.e. LCM_DEFAULT_URL or udpm://239.255.76.67:7667?ttl=0
   std::string prefix;    // channel prefix, a robot name such as HEX1_
   std::string log_level = "info";
+  std::string key_file;  // the deployment's message key (message_auth.hpp); empty: none
 };
+
+class MessageBus;
+
+inline void addKeyOption(CLI::App& app, BusOptions& options) {
+  app.add_option("--key-file", options.key_file,
+                 "the deployment's message key (64 hex digits, chmod 600; walknet_keygen makes one): every "
+                 "message sent is signed, every one received must be; default: $WALKNET_KEY_FILE")
+      ->envname("WALKNET_KEY_FILE");
+}
 
 inline void addBusOptions(CLI::App& app, BusOptions& options) {
   app.add_option("--lcm-url", options.lcm_url,
@@ -19,7 +29,13 @@ inline void addBusOptions(CLI::App& app, BusOptions& options) {
                  "channel prefix (robot name, e.g. HEX1_) so several robots share a network");
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  addKeyOption(app, options);
 }
+
+// Gives `bus` the key of --key-file and logs the key's id (never the key); without a key,
+// warns that messages are neither signed nor checked. Throws std::runtime_error naming
+// the file and what is wrong with it.
+void applyKey(MessageBus& bus, const BusOptions& options);
 
 // Applies --log-level to spdlog and names the process in every log line.
 void setUpLogging(const std::string& process_name, const std::string& level);
