@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "walknet/config_file.hpp"
 #include "walknet/launcher/deployment.hpp"
 #include "walknet/launcher/process_group.hpp"
+#include "walknet/message_bus/message_auth.hpp"
 #include "walknet/message_bus/process_options.hpp"
 
 namespace fs = std::filesystem;
@@ -75,7 +77,8 @@ int main(int argc, char** argv) {
   }
   if (dry_run) {
     for (const auto& p : deployment.processes)
-      std::printf("%s@%s: %s\n", p.name.c_str(), p.host.c_str(), join(walknet::launchCommand(deployment, p)).c_str());
+      std::printf("%s@%s: %s\n", p.name.c_str(), p.host.c_str(),
+                  join(walknet::launchCommand(deployment, p, deployment.key != walknet::Deployment::kNoKey)).c_str());
     return 0;
   }
   std::error_code ec;
@@ -84,13 +87,44 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "walknet_launch: cannot create the log folder %s: %s\n", log_dir.c_str(), ec.message().c_str());
     return 2;
   }
+  // The message key of the run (docs/security.md): made fresh in a folder only this user
+  // reads, and removed when the run ends; or the deployment's key file, checked here.
+  std::string key_file;
+  fs::path fresh_key_dir;
+  try {
+    if (deployment.key == walknet::Deployment::kFreshKey) {
+      char pattern[] = "/tmp/walknet-launch-XXXXXX";
+      if (!mkdtemp(pattern)) throw std::runtime_error(std::string("cannot make a folder for the key: ") + std::strerror(errno));
+      fresh_key_dir = pattern;
+      key_file = (fresh_key_dir / "key").string();
+      std::ofstream(key_file) << walknet::newAuthKeyHex() << "\n";
+      fs::permissions(key_file, fs::perms::owner_read | fs::perms::owner_write);
+    } else if (deployment.key != walknet::Deployment::kNoKey) {
+      key_file = deployment.key;
+    }
+    if (!key_file.empty())
+      std::fprintf(stderr, "[launch] messages are signed with key %s%s\n", walknet::keyId(walknet::loadAuthKey(key_file)).c_str(),
+                   fresh_key_dir.empty() ? "" : " (made for this run)");
+    else
+      std::fprintf(stderr, "[launch] key: none — messages are neither signed nor checked (docs/security.md)\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walknet_launch: %s: key: %s\n", deployment_file.c_str(), e.what());
+    return 2;
+  }
+  struct RemoveOnExit {
+    fs::path dir;
+    ~RemoveOnExit() {
+      std::error_code ec;
+      if (!dir.empty()) fs::remove_all(dir, ec);
+    }
+  } remove_fresh_key{fresh_key_dir};
   walknet::installStopHandlers();
   std::fprintf(stderr, "[launch] %s: %zu processes on %zu hosts, LCM %s, prefix '%s', logs in %s\n",
                deployment_file.c_str(), deployment.processes.size(), deployment.hosts.size(), deployment.lcm_url.c_str(),
                deployment.prefix.c_str(), log_dir.c_str());
   int rc = 0;
   try {
-    walknet::ProcessGroup group(deployment, log_dir, restart_delay);
+    walknet::ProcessGroup group(deployment, log_dir, restart_delay, key_file);
     const auto started = std::chrono::steady_clock::now();
     auto last_status = started - std::chrono::hours(1);
     std::string why = "interrupted";

@@ -1,5 +1,7 @@
 #include "walknet/launcher/deployment.hpp"
 
+#include <filesystem>
+
 #include <regex>
 #include <set>
 
@@ -69,13 +71,17 @@ std::optional<int> udpmTtl(const std::string& lcm_url) {
 namespace {
 Deployment fromConfig(const ConfigNode& root, const std::string& default_bin_dir) {
   const std::string origin = root.file();
-  root.allowOnly({"lcm_url", "prefix", "hosts", "processes"});
+  root.allowOnly({"lcm_url", "prefix", "key", "hosts", "processes"});
   Deployment d;
   d.file = origin;
   d.lcm_url = root["lcm_url"].text();
   d.prefix = root.textOr("prefix", "");
   if (!std::regex_match(d.prefix, std::regex("[A-Za-z0-9_]*")))
     root["prefix"].fail("a channel prefix uses letters, digits and '_' (a robot name such as HEX1_)");
+  d.key = root.textOr("key", Deployment::kFreshKey);
+  if (d.key.empty()) root["key"].fail("expected fresh, none or the path of a key file (walknet_keygen makes one)");
+  if (d.key != Deployment::kFreshKey && d.key != Deployment::kNoKey && d.key[0] != '/')
+    d.key = (std::filesystem::path(origin).parent_path() / d.key).lexically_normal().string();
   const ConfigNode hosts = root["hosts"];
   for (const auto& key : hosts.keys()) d.hosts[key] = parseHost(key, hosts[key], default_bin_dir);
   std::set<std::string> names;
@@ -136,16 +142,22 @@ std::string shellQuote(const std::string& word) {
   return out + "'";
 }
 
-std::string stopOnHangupScript(const std::vector<std::string>& command) {
+std::string stopOnHangupScript(const std::vector<std::string>& command, bool key_on_stdin) {
   std::string quoted;
   for (const auto& w : command) quoted += (quoted.empty() ? "" : " ") + shellQuote(w);
+  // The key never appears on a command line (ps shows those to every user of the host);
+  // mktemp makes a file only its owner can read.
+  const std::string key = key_on_stdin ? "k=$(mktemp) || exit 1; trap 'rm -f \"$k\"' EXIT; "
+                                         "IFS= read -r line; printf '%s\\n' \"$line\" > \"$k\"; "
+                                         "export WALKNET_KEY_FILE=\"$k\"; "
+                                       : "";
   // fd 3 keeps the connection's stdin: a background job's own stdin is /dev/null.
-  return "exec 3<&0; " + quoted + " </dev/null & pid=$!; "
+  return key + "exec 3<&0; " + quoted + " </dev/null & pid=$!; "
          "{ read -r _ <&3; kill -TERM $pid 2>/dev/null; } & watcher=$!; "
          "wait $pid; rc=$?; kill $watcher 2>/dev/null; exit $rc";
 }
 
-std::vector<std::string> launchCommand(const Deployment& d, const ProcessSpec& p) {
+std::vector<std::string> launchCommand(const Deployment& d, const ProcessSpec& p, bool key_on_stdin) {
   const HostSpec& h = d.hosts.at(p.host);
   std::vector<std::string> cmd = programCommand(d, p);
   switch (h.kind) {
@@ -163,7 +175,7 @@ std::vector<std::string> launchCommand(const Deployment& d, const ProcessSpec& p
                                    "-o", "ServerAliveCountMax=3"};
       out.insert(out.end(), h.ssh_options.begin(), h.ssh_options.end());
       out.push_back(h.address);
-      out.push_back("sh -c " + shellQuote(stopOnHangupScript(cmd)));
+      out.push_back("sh -c " + shellQuote(stopOnHangupScript(cmd, key_on_stdin)));
       return out;
     }
   }

@@ -56,12 +56,18 @@ const char* stateName(ProcessState s) {
   return "?";
 }
 
-ProcessGroup::ProcessGroup(const Deployment& deployment, std::string log_dir, double restart_delay_s)
-    : log_dir_(std::move(log_dir)), restart_delay_(restart_delay_s), launched_(Clock::now()) {
+ProcessGroup::ProcessGroup(const Deployment& deployment, std::string log_dir, double restart_delay_s,
+                           std::string key_file)
+    : log_dir_(std::move(log_dir)), key_file_(std::move(key_file)), restart_delay_(restart_delay_s), launched_(Clock::now()) {
+  if (!key_file_.empty()) {
+    std::ifstream in(key_file_);
+    std::getline(in, key_line_);
+    if (key_line_.empty()) throw std::runtime_error("cannot read the key file " + key_file_);
+  }
   for (const auto& spec : deployment.processes) {
     ManagedProcess p;
     p.spec = spec;
-    p.command = launchCommand(deployment, spec);
+    p.command = launchCommand(deployment, spec, !key_file_.empty());
     p.via_ssh = deployment.hosts.at(spec.host).kind == HostKind::Ssh;
     p.log_file = log_dir_ + "/" + spec.name + ".log";
     processes_.push_back(std::move(p));
@@ -90,6 +96,10 @@ void ProcessGroup::start(ManagedProcess& p) {
     dup2(log_fd, 1);
     dup2(log_fd, 2);
     if (p.via_ssh) close(in_pipe[1]);
+    if (!key_file_.empty())
+      setenv("WALKNET_KEY_FILE", key_file_.c_str(), 1);
+    else
+      unsetenv("WALKNET_KEY_FILE");
     execvp(argv[0], argv.data());
     const std::string msg = std::string("walknet_launch: cannot run ") + argv[0] + ": " + std::strerror(errno) + "\n";
     (void)!write(2, msg.data(), msg.size());
@@ -101,6 +111,10 @@ void ProcessGroup::start(ManagedProcess& p) {
     ::close(in_pipe[0]);
     fcntl(in_pipe[1], F_SETFD, FD_CLOEXEC);
     p.stdin_fd = in_pipe[1];
+    if (!key_line_.empty()) {
+      const std::string line = key_line_ + "\n";  // the remote script's first line: the key
+      (void)!::write(p.stdin_fd, line.data(), line.size());
+    }
   }
   p.pid = pid;
   p.state = ProcessState::Running;

@@ -39,6 +39,12 @@ struct Deployment {
   std::string file;
   std::string lcm_url;
   std::string prefix;
+  // The message key every process gets (docs/security.md): kFreshKey (the default: the
+  // launcher makes one for the run and forgets it after), kNoKey, or a key file's path
+  // (relative paths from the deployment file's folder).
+  std::string key = kFreshKey;
+  static constexpr const char* kFreshKey = "fresh";
+  static constexpr const char* kNoKey = "none";
   std::map<std::string, HostSpec> hosts;
   std::vector<ProcessSpec> processes;  // in start order
 
@@ -55,14 +61,18 @@ std::optional<int> udpmTtl(const std::string& lcm_url);
 
 // The program and its arguments as the process itself sees them.
 std::vector<std::string> programCommand(const Deployment& d, const ProcessSpec& p);
-// What the launcher executes on this machine to run `p` on its host.
-std::vector<std::string> launchCommand(const Deployment& d, const ProcessSpec& p);
+// What the launcher executes on this machine to run `p` on its host. A local or netns
+// process finds the key through $WALKNET_KEY_FILE (set by the launcher); an ssh one reads
+// it from the first line of its standard input when `key_on_stdin` (stopOnHangupScript).
+std::vector<std::string> launchCommand(const Deployment& d, const ProcessSpec& p, bool key_on_stdin = false);
 
 // Quotes one word for a POSIX shell ('...' with ' as '\'').
 std::string shellQuote(const std::string& word);
 // The remote shell script run through ssh: starts the command and stops it with SIGTERM
 // when its standard input closes — the launcher stopping, or the ssh connection dropping —
 // so no process is left behind on a remote host. Exits with the command's exit status.
-std::string stopOnHangupScript(const std::vector<std::string>& command);
+// With `key_on_stdin`, the first line of standard input is the message key: written to a
+// file only its owner reads, given to the command as $WALKNET_KEY_FILE, removed at exit.
+std::string stopOnHangupScript(const std::vector<std::string>& command, bool key_on_stdin = false);
 
 }  // namespace walknet

@@ -33,7 +33,9 @@ struct ManagedProcess {
 class ProcessGroup {
  public:
   using Clock = std::chrono::steady_clock;
-  ProcessGroup(const Deployment& deployment, std::string log_dir, double restart_delay_s = 1.0);
+  // `key_file`: the deployment's message key, handed to every process (empty: none).
+  ProcessGroup(const Deployment& deployment, std::string log_dir, double restart_delay_s = 1.0,
+               std::string key_file = "");
   ~ProcessGroup();
 
   // Starts what is due (start_delay, restarts) and reaps what exited. Returns true while
@@ -55,6 +57,8 @@ class ProcessGroup {
 
   std::vector<ManagedProcess> processes_;
   std::string log_dir_;
+  std::string key_file_;
+  std::string key_line_;  // the key file's contents, for ssh hosts
   std::chrono::duration<double> restart_delay_;
   Clock::time_point launched_;
   bool stopping_ = false;
