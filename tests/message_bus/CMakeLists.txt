@@ -9,3 +9,6 @@ set_target_properties(bus_echo_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 walknet_add_test(udpm_bus_test.cpp LIBS walknet::lcm_bus)
 add_dependencies(udpm_bus_test bus_echo_peer)
 target_compile_definitions(udpm_bus_test PRIVATE BUS_ECHO_PEER="$<TARGET_FILE:bus_echo_peer>")
+walknet_add_test(wire_check_test.cpp LIBS walknet::message_bus)
+walknet_add_test(lcm_packet_test.cpp LIBS walknet::message_bus)
+walknet_add_test(message_auth_test.cpp LIBS walknet::lcm_bus)
