@@ -8,6 +8,9 @@
 #include <chrono>
 #include <optional>
 
+#include <thread>
+
+#include "../common/hostile_datagrams.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 
 extern char** environ;
@@ -71,6 +74,50 @@ TEST(UdpmBus, TwoProcessesExchangeMessagesAndSurviveCorruption) {
   });
   ASSERT_TRUE(second) << "the peer stopped answering after a corrupted buffer";
   EXPECT_GE(second->messages_dropped, 1);
+}
+
+// The input that kills LCM's own udpm receiver (lcm-logger, from Debian's liblcm-bin, is
+// LCM's C library receiving), sent to a walknet process: it survives, counts it, answers.
+TEST(UdpmBus, TheDatagramThatKillsLcmsOwnReceiverIsCountedAndDropped) {
+  const std::string url = "udpm://239.255.76.67:7713?ttl=0";
+  const std::string log = ::testing::TempDir() + "walknet_killed_logger.lcm";
+  pid_t logger = -1;
+  const std::string url_option = "--lcm-url=" + url;
+  const char* logger_argv[] = {"lcm-logger", url_option.c_str(), "--force", "-q", log.c_str(), nullptr};
+  ASSERT_EQ(posix_spawnp(&logger, "lcm-logger", nullptr, nullptr, const_cast<char**>(logger_argv), environ), 0);
+  test::RawSender sender(url);
+  int status = 0;
+  // Again and again until it is dead or 10 s have passed: it may still be starting.
+  for (int i = 0; i < 100 && waitpid(logger, &status, WNOHANG) == 0; ++i) {
+    for (const auto& d : test::lcmReceiverKiller()) {
+      sender.send(d);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  const bool died = WIFSIGNALED(status);
+  if (!died) {
+    kill(logger, SIGKILL);
+    waitpid(logger, nullptr, 0);
+  }
+  EXPECT_TRUE(died && WTERMSIG(status) == SIGSEGV) << "LCM's own receiver survived the datagrams: are they still hostile?";
+  std::remove(log.c_str());
+
+  Peer peer;  // on kUrl
+  ASSERT_TRUE(peer.started());
+  LcmBus bus(kUrl);
+  const Channels channels(kPrefix);
+  supervisor_command_t command{};
+  command.seq = 1;
+  ASSERT_TRUE(roundTrip(bus, channels, 1, [&] { bus.publish(channels.supervisorCommand(), command); }));
+  test::RawSender attacker(kUrl);
+  command.seq = 2;
+  const auto reply = roundTrip(bus, channels, 2, [&] {
+    for (const auto& d : test::lcmReceiverKiller()) attacker.send(d);
+    bus.publish(channels.supervisorCommand(), command);
+  });
+  ASSERT_TRUE(reply) << "the walknet process stopped answering after the datagrams that kill LCM's receiver";
+  EXPECT_GE(reply->messages_dropped, 2);
 }
 
 }  // namespace
