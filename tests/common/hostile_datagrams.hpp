@@ -7,7 +7,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,6 +69,73 @@ inline std::vector<Datagram> lcmReceiverKiller() {
   appendBigEndian(short_fragment, 1, 4);    // sequence number
   appendBigEndian(short_fragment, 100, 4);  // message size
   return {stale, short_fragment};
+}
+
+}  // namespace walknet::test
+
+#include <random>
+
+#include "walknet/message_bus/topics.hpp"
+#include "walknet/message_bus/wire_check.hpp"
+
+namespace walknet::test {
+
+// The schema of a channel-table type name ("walknet.leg_command_t").
+inline const Schema* schemaNamed(const std::string& type_name) {
+  for (const Schema* s : {&schemaOf<body_state_t>(), &schemaOf<emergency_stop_t>(), &schemaOf<fault_t>(),
+                          &schemaOf<leg_command_t>(), &schemaOf<leg_coordination_t>(), &schemaOf<leg_sensor_t>(),
+                          &schemaOf<lifecycle_command_t>(), &schemaOf<process_status_t>(),
+                          &schemaOf<supervisor_command_t>()})
+    if (type_name == std::string("walknet.") + s->type_name) return s;
+  return nullptr;
+}
+
+// A payload laid out as `schema` with random values: whole numbers anywhere in their range
+// (wrong leg ids and states, stale and future ticks), doubles that are sometimes NaN or
+// infinite, strings that sometimes have a hostile length. `hostile` = 0 gives a
+// well-formed message; higher values give more broken fields.
+// With `hostile` > 0 at least one field is broken, so the payload is never well-formed.
+inline Datagram craftedPayload(const Schema& schema, std::int64_t hash, std::mt19937_64& rng, double hostile) {
+  Datagram d;
+  appendBigEndian(d, static_cast<std::uint64_t>(hash), 8);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::size_t> breakable;  // fields that can be broken: doubles, booleans, strings
+  for (std::size_t k = 0; k < schema.fields.size(); ++k)
+    if (schema.fields[k].type == WireType::Double || schema.fields[k].type == WireType::Boolean ||
+        schema.fields[k].type == WireType::String)
+      breakable.push_back(k);
+  const std::size_t surely_broken = hostile > 0 && !breakable.empty() ? breakable[rng() % breakable.size()] : schema.fields.size();
+  for (std::size_t k = 0; k < schema.fields.size(); ++k) {
+    const WireField& f = schema.fields[k];
+    const double p = k == surely_broken ? 1.0 : hostile;
+    for (int i = 0; i < f.count; ++i) switch (f.type) {
+        case WireType::Int8: appendBigEndian(d, rng(), 1); break;
+        case WireType::Int16: appendBigEndian(d, rng(), 2); break;
+        case WireType::Int32: appendBigEndian(d, rng(), 4); break;
+        case WireType::Int64: appendBigEndian(d, rng(), 8); break;
+        case WireType::Boolean: d.push_back(unit(rng) < p ? static_cast<std::uint8_t>(2 + rng() % 254) : rng() & 1); break;
+        case WireType::Double: {
+          double v = (unit(rng) - 0.5) * 20.0;
+          if (unit(rng) < p) v = unit(rng) < 0.5 ? std::nan("") : std::numeric_limits<double>::infinity();
+          std::uint64_t bits;
+          std::memcpy(&bits, &v, sizeof bits);
+          appendBigEndian(d, bits, 8);
+          break;
+        }
+        case WireType::String: {
+          const std::size_t n = rng() % 20;
+          if (unit(rng) < p) {
+            appendBigEndian(d, rng() | 0x80000000u, 4);  // a negative length
+          } else {
+            appendBigEndian(d, n + 1, 4);
+          }
+          for (std::size_t k = 0; k < n; ++k) d.push_back(static_cast<std::uint8_t>('a' + rng() % 26));
+          d.push_back(0);
+          break;
+        }
+      }
+  }
+  return d;
 }
 
 }  // namespace walknet::test

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/message_auth.hpp"
 
 namespace walknet::ops_test {
 
@@ -129,6 +130,7 @@ struct BodyObservation {
   double t;  // wall seconds since the observer started
   int64_t tick;
   double x;
+  double yaw;
   bool fallen;
 };
 struct FaultObservation {
@@ -143,9 +145,12 @@ struct CommandObservation {
 // Listens on the run's URL like an operator's lcm-spy would.
 class Observer {
  public:
-  Observer(const std::string& url, const std::string& prefix) : bus_(url), channels_(prefix), start_(WallClock::now()) {
+  // With `key_file`, it sees only messages signed with that key, as the robot's processes do.
+  Observer(const std::string& url, const std::string& prefix, const std::string& key_file = "")
+      : bus_(url), channels_(prefix), start_(WallClock::now()) {
+    if (!key_file.empty()) bus_.setAuthenticator(std::make_unique<MessageAuthenticator>(loadAuthKey(key_file)));
     subs_.push_back(bus_.subscribe<body_state_t>(channels_.bodyState(), [this](const body_state_t& m) {
-      body.push_back({now(), m.tick, m.position[0], m.fallen != 0});
+      body.push_back({now(), m.tick, m.position[0], m.orientation[2], m.fallen != 0});
     }));
     subs_.push_back(bus_.subscribe<fault_t>(channels_.fault(), [this](const fault_t& m) { faults.push_back({now(), m}); }));
     subs_.push_back(bus_.subscribe<supervisor_command_t>(channels_.supervisorCommand(), [this](const supervisor_command_t& m) {
@@ -196,10 +201,12 @@ class Observer {
 };
 
 // The system on one machine: supervisor, six agents, the simulator in realtime mode.
+// `key`: the deployment's key field (fresh, none or a key file).
 inline std::string oneMachineDeployment(const std::string& url, const std::string& prefix, const std::string& agent_restart,
                                         const std::string& sim_restart, const std::string& sim_args = "[--mode, realtime]",
-                                        const std::string& sim_extra = "") {
-  std::string y = "lcm_url: \"" + url + "\"\nprefix: " + prefix + "\nhosts:\n  here: {local: true}\nprocesses:\n";
+                                        const std::string& sim_extra = "", const std::string& key = "fresh") {
+  std::string y = "lcm_url: \"" + url + "\"\nprefix: " + prefix + "\nkey: " + key +
+                  "\nhosts:\n  here: {local: true}\nprocesses:\n";
   y += "  - {name: body_supervisor, host: here, program: body_supervisor, args: [--v-ref, \"0.2\"]}\n";
   for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"})
     y += std::string("  - {name: leg_agent_") + leg + ", host: here, program: leg_agent, args: [--leg, " + leg +
