@@ -22,3 +22,8 @@ add_library(walknet::lcm_bus ALIAS walknet_lcm_bus)
 
 add_executable(walknet_keygen app/keygen_main.cpp)
 target_link_libraries(walknet_keygen PRIVATE walknet::message_bus CLI11::CLI11 walknet::warnings)
+
+if(WALKNET_BUILD_BENCHMARKS)
+  add_executable(message_check_benchmark bench/message_check_benchmark.cpp)
+  target_link_libraries(message_check_benchmark PRIVATE walknet::message_bus benchmark::benchmark walknet::warnings)
+endif()

@@ -119,8 +119,8 @@ void MessageAuthenticator::sign(std::string_view channel, std::vector<std::uint8
   std::memcpy(trailer + kHeaderBytes + kMacBytes, kTrailerMagic, 4);
 }
 
-std::optional<std::size_t> MessageAuthenticator::verify(std::string_view channel, const std::uint8_t* data,
-                                                        std::size_t size, std::string& why) {
+std::optional<std::size_t> MessageAuthenticator::authentic(std::string_view channel, const std::uint8_t* data,
+                                                           std::size_t size, std::string& why) const {
   if (size < kAuthTrailerBytes || std::memcmp(data + size - 4, kTrailerMagic, 4) != 0) {
     why = "not signed (this deployment authenticates every message: give the sender the key)";
     return std::nullopt;
@@ -133,6 +133,14 @@ std::optional<std::size_t> MessageAuthenticator::verify(std::string_view channel
     why = "authentication failed (forged, altered, another key, or sent on another channel)";
     return std::nullopt;
   }
+  return payload_size;
+}
+
+std::optional<std::size_t> MessageAuthenticator::verify(std::string_view channel, const std::uint8_t* data,
+                                                        std::size_t size, std::string& why) {
+  const auto payload_size = authentic(channel, data, size, why);
+  if (!payload_size) return std::nullopt;
+  const std::uint8_t* trailer = data + *payload_size;
   const auto sent = static_cast<std::int64_t>(getBigEndian64(trailer + 16));
   const std::int64_t offset = wall_clock_() - sent;
   if (offset > kMaxClockOffsetUs || offset < -kMaxClockOffsetUs) {
@@ -167,7 +175,7 @@ std::optional<std::size_t> MessageAuthenticator::verify(std::string_view channel
     }
   }
   it->second.last_heard = ++heard_;
-  return payload_size;
+  return *payload_size;
 }
 
 }  // namespace walknet

@@ -16,6 +16,15 @@ DUMP=$!
 EMU=$!
 "$BIN/hw_bridge" --joint-map "$SRC/tests/hw_bridge/data/joint_map_hil.yaml" --rate 50 --lcm-url "$URL" --prefix $P > bridge.log 2>&1 &
 BRIDGE=$!
+# A host without the key floods the bridge for 2 s — forged activations, e-stop releases,
+# leg commands, replays of its own messages, malformed datagrams: it must stay inactive.
+sleep 0.5
+"$TESTBIN/attacker" --lcm-url "$URL" --prefix $P --duration 2 --rate 1000 > attacker.log 2>&1
+if grep -q "motor mode entered" bridge.log || ! kill -0 $BRIDGE 2>/dev/null; then
+  echo "HIL_CHECK forged_activation_ignored FAIL"; tail -n 5 bridge.log
+else
+  echo "HIL_CHECK forged_activation_ignored PASS ($(grep "forged lifecycle activate" attacker.log | tr -s ' '))"
+fi
 "$TESTBIN/hil_driver" --lcm-url "$URL" --prefix $P --legs L3 --duration 30 > agent_l3.log 2>&1 &
 AGENT=$!
 sleep 0.2

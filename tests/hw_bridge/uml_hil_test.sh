@@ -32,7 +32,7 @@ while :; do
   grep -E "HIL_CHECK|HIL_RESULT|CANDUMP|hil:|hil_loop_checker:|sim_kinematic \(CAN\) done" "$LOG" || true
   if ! grep -q "UML_HIL_DONE" "$LOG"; then
     why="the VM did not finish"; tail -n 40 "$LOG"
-  elif ! grep -q "HIL_RESULT PASS" "$LOG"; then
+  elif ! grep -q "HIL_RESULT PASS" "$LOG" || grep -q "HIL_CHECK .* FAIL" "$LOG"; then
     why="HIL checks failed"
   elif ! grep -q "CANDUMP_OK" "$LOG"; then
     why="candump did not see the expected traffic"

@@ -18,3 +18,7 @@ ip link set up lo
 ip route add 224.0.0.0/4 dev lo
 mkdir -p /run/walknet-hil
 cd /run/walknet-hil
+# Every process of the VM signs and checks its messages with a key made for the run, as a
+# real deployment does (docs/security.md); without one, hw_bridge would not enter motor mode.
+"$BIN/walknet_keygen" /run/walknet-hil/key 2>/dev/null || { echo "hil: walknet_keygen failed"; finish; }
+export WALKNET_KEY_FILE=/run/walknet-hil/key

@@ -1,5 +1,5 @@
-// An attacker on the robot's multicast group, against the real processes walking in real
-// time (walknet_launch, udpm:// ttl=0 on a private port): tests/security/attacker.cpp
+// An attacker on the robot's multicast group, against the real processes walking in
+// lockstep (the same summary as without it) and in real (walknet_launch, udpm:// ttl=0 on a private port): tests/security/attacker.cpp
 // floods every channel with ~3000 hostile datagrams a second for 8 s. No process dies or
 // restarts, the robot neither falls nor turns nor changes its speed, and every receiver
 // reports what it dropped.
@@ -13,6 +13,7 @@
 #include <spawn.h>
 
 #include <cmath>
+#include <optional>
 
 #include "../operations/ops_harness.hpp"
 
@@ -25,9 +26,10 @@ const char* kProcesses[] = {"body_supervisor", "sim_kinematic", "leg_agent_L1", 
                             "leg_agent_L3",    "leg_agent_R1",  "leg_agent_R2", "leg_agent_R3"};
 
 struct Attack {
-  Attack(const std::string& url, const std::string& prefix, bool malformed_only, const fs::path& out) {
+  Attack(const std::string& url, const std::string& prefix, bool malformed_only, const fs::path& out,
+         int seconds = 8) {
     std::vector<std::string> args = {std::string(WALKNET_BINARY_DIR) + "/tests/attacker", "--lcm-url", url, "--prefix",
-                                     prefix, "--duration", "8", "--rate", "3000"};
+                                     prefix, "--duration", std::to_string(seconds), "--rate", "3000"};
     if (malformed_only) args.push_back("--malformed-only");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -100,6 +102,37 @@ void attackWhileWalking(const std::string& url, const std::string& prefix, bool 
   std::printf("[ measured ] speed %.3f m/s before, %.3f m/s during the attack; turned %.3f rad\n", speed_before,
               speed_during, turned);
   EXPECT_EQ(launch.stop(), 0) << launch.transcript();
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+// scripts/walk in lockstep (a fresh key per run): its summary.json is the same with the
+// attacker flooding its URL as without. Lockstep runs are deterministic, so any forged,
+// replayed or altered message that got through — to the world, an agent, the supervisor
+// or the log the summary is computed from — would change the numbers.
+nlohmann::json lockstepWalk(int port, const fs::path& out, bool attacked) {
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0&recv_buf_size=4194304";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::optional<Attack> attack;
+  if (attacked) attack.emplace(url, "LOCKSTEP_", false, out.parent_path() / (out.filename().string() + "_attacker.txt"), 30);
+  const std::string command = "WALKNET_BUILD='" WALKNET_BINARY_DIR "' '" WALKNET_SOURCE_DIR
+                              "/scripts/walk' --no-build --duration 10 --prefix LOCKSTEP_ --port " +
+                              std::to_string(port) + " --out '" + out.string() + "' > '" + out.string() + ".txt' 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << slurp(out.string() + ".txt");
+  std::ifstream in(out / "summary.json");
+  if (!in) return {};
+  return nlohmann::json::parse(in);
+}
+
+TEST(Attack, ALockstepWalkUnderAttackGivesTheSameSummaryAsWithout) {
+  const fs::path dir = fs::temp_directory_path() / ("walknet_attack_lockstep_" + std::to_string(getpid()));
+  const nlohmann::json quiet = lockstepWalk(7733, dir / "quiet", false);
+  const nlohmann::json attacked = lockstepWalk(7734, dir / "attacked", true);
+  ASSERT_FALSE(quiet.is_null());
+  ASSERT_FALSE(attacked.is_null());
+  EXPECT_GT(quiet["distance_m"].get<double>(), 1.0);
+  EXPECT_EQ(quiet.dump(1), attacked.dump(1));
+  std::printf("[ attacker ]\n%s", slurp(dir / "attacked_attacker.txt").c_str());
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 

@@ -8,8 +8,8 @@
 //    future ticks, any v_ref; unsigned, and signed with the attacker's own key;
 //  - the robot's own (signed) messages captured off the bus: replayed as they are, on
 //    another channel of the same type, with a byte flipped;
-//  - forged commands: SUPERVISOR_COMMAND v_ref 0.6 yaw 1.0, an e-stop release, a lifecycle
-//    deactivation.
+//  - forged commands: SUPERVISOR_COMMAND v_ref 0.6 yaw 1.0, an e-stop release, lifecycle
+//    activations and deactivations.
 // --malformed-only leaves out the well-formed ones (a system without a key accepts those
 // by design). Prints what it sent.
 #include <CLI/CLI.hpp>
@@ -169,11 +169,12 @@ int main(int argc, char** argv) {
         lifecycle_command_t l{};
         l.utime = wallClockUtime();
         l.target = "hw_bridge";
-        l.transition = 2;
+        l.transition = static_cast<std::int8_t>(rng() % 2 ? 1 : 2);
         l.reason = "attack";
         Datagram dl(static_cast<std::size_t>(l.getEncodedSize()));
         l.encode(dl.data(), 0, static_cast<int>(dl.size()));
-        send("forged lifecycle deactivate", channels.lifecycleCommand().channel, dl);
+        send(l.transition == 1 ? "forged lifecycle activate" : "forged lifecycle deactivate",
+             channels.lifecycleCommand().channel, dl);
         break;
       }
     }

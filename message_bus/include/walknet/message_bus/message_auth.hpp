@@ -60,6 +60,10 @@ class MessageAuthenticator {
   // The payload size of a genuine, fresh message; nullopt with the reason otherwise.
   std::optional<std::size_t> verify(std::string_view channel, const std::uint8_t* data, std::size_t size,
                                     std::string& why);
+  // The payload size of a genuine message, fresh or not: for reading a recorded run,
+  // whose messages are old and may have been recorded twice.
+  std::optional<std::size_t> authentic(std::string_view channel, const std::uint8_t* data, std::size_t size,
+                                       std::string& why) const;
 
   const std::string& keyName() const { return key_id_; }
 
