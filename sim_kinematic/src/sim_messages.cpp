@@ -21,7 +21,9 @@ body_state_t toBodyStateMessage(const BodyOutput& body, std::int64_t tick, std::
   m.legs_in_stance = static_cast<int8_t>(body.legs_in_stance);
   m.supported = body.supported;
   m.fallen = body.fallen;
-  m.stability_margin = body.stability_margin;
+  // No message carries a non-finite number (wire_check.hpp): fewer than three feet down
+  // (no support polygon, -infinity) is sent as -1 m, as the hardware bridge does.
+  m.stability_margin = std::isfinite(body.stability_margin) ? body.stability_margin : -1.0;
   // Both are stance-foot residuals: strain (feet that disagree with a rigid motion) and
   // slip (feet the legs could not hold); the larger is what went wrong this tick.
   m.slip = std::max(body.strain, body.slip);

@@ -119,12 +119,14 @@ TEST(SimNode, CommandsAreCheckedCountedAndAppliedOnlyForTheirTick) {
   EXPECT_GT(world.body().pose.translation.x(), 0.0) << "all stance legs retracted: the body moved forward";
   EXPECT_NEAR(world.leg(LegId::L1).velocity.x(), -0.3, 0.05) << "the duplicate was ignored";
 
-  // A non-finite command is dropped: that leg keeps its joints still.
+  // A non-finite command is dropped by the bus's wire check before the node sees it: that
+  // leg keeps its joints still.
   leg_command_t bad = commandFor(LegId::R1, 1, 0.0);
   bad.velocity[1] = std::nan("");
   bus.publish(channels.legCommand(LegId::R1), bad);
   bus.handle(std::chrono::milliseconds(10));
-  EXPECT_EQ(node.stats().rejected_commands, 2u);
+  EXPECT_EQ(bus.drops().on("T_LEG_COMMAND_R1"), 1u);
+  EXPECT_EQ(node.stats().rejected_commands, 1u);
   node.stepWorld();
   EXPECT_TRUE(world.leg(LegId::R1).velocity.allFinite());
   EXPECT_EQ(world.counters().non_finite_commands, 0u) << "never reached the world";

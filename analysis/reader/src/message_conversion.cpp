@@ -1,5 +1,7 @@
 #include "walknet/analysis/message_conversion.hpp"
 
+#include <limits>
+
 namespace walknet::analysis {
 
 BodySample toBodySample(const body_state_t& msg) {
@@ -14,7 +16,9 @@ BodySample toBodySample(const body_state_t& msg) {
   s.legs_in_stance = msg.legs_in_stance;
   s.supported = msg.supported;
   s.fallen = msg.fallen;
-  s.stability_margin = msg.stability_margin;
+  // The message says -1 m for "no support polygon" (it carries only finite numbers); the
+  // record keeps that as -infinity, which no margin of a polygon can be.
+  s.stability_margin = msg.legs_in_stance < 3 ? -std::numeric_limits<double>::infinity() : msg.stability_margin;
   s.slip = msg.slip;
   return s;
 }
