@@ -62,6 +62,15 @@ TEST(Deployment, ReadsHostsProcessesAndPolicies) {
   EXPECT_TRUE(d.spansHosts());
 }
 
+TEST(Deployment, TheKeyIsFreshByDefaultNoneOrAFileBesideTheDeployment) {
+  EXPECT_EQ(parseDeployment(kThreeHosts, "/etc/walknet/d.yaml", "/bin").key, Deployment::kFreshKey);
+  const std::string one = "lcm_url: \"udpm://239.255.76.67:7667?ttl=0\"\nhosts: {here: {local: true}}\n"
+                          "processes: [{name: a, host: here, program: leg_agent}]\n";
+  EXPECT_EQ(parseDeployment("key: none\n" + one, "/etc/walknet/d.yaml", "/bin").key, Deployment::kNoKey);
+  EXPECT_EQ(parseDeployment("key: keys/hex1.key\n" + one, "/etc/walknet/d.yaml", "/bin").key, "/etc/walknet/keys/hex1.key");
+  EXPECT_EQ(parseDeployment("key: /srv/k\n" + one, "/etc/walknet/d.yaml", "/bin").key, "/srv/k");
+}
+
 TEST(Deployment, CommandLinesForEachKindOfHost) {
   const Deployment d = parseDeployment(kThreeHosts, "d.yaml", "/work/build/bin");
   EXPECT_THAT(launchCommand(d, d.processes[0]),
@@ -173,6 +182,42 @@ TEST(Deployment, RemoteScriptStopsItsProgramWhenStdinCloses) {
   m >> word;
   EXPECT_EQ(word, "terminated");
   fs::remove(marker);
+}
+
+// With the key on stdin the remote script gives its program the key as a file only its
+// owner reads, and removes the file when the program ends; the key is on no command line.
+TEST(Deployment, RemoteScriptHandsTheKeyFromStdinToItsProgram) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("walknet_keyline_" + std::to_string(getpid()));
+  const std::vector<std::string> program{
+      "sh", "-c", "{ cat \"$WALKNET_KEY_FILE\"; stat -c %a \"$WALKNET_KEY_FILE\"; echo \"$WALKNET_KEY_FILE\"; } > " + out.string()};
+  const std::string script = stopOnHangupScript(program, true);
+  const std::string key = std::string(64, 'a');
+  EXPECT_EQ(script.find(key), std::string::npos);
+  int in[2];
+  ASSERT_EQ(pipe(in), 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(in[0], 0);
+    close(in[1]);
+    execlp("sh", "sh", "-c", script.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(in[0]);
+  const std::string line = key + "\n";
+  ASSERT_EQ(write(in[1], line.data(), line.size()), static_cast<ssize_t>(line.size()));
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  close(in[1]);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  std::ifstream result(out);
+  std::string got_key, mode, file;
+  result >> got_key >> mode >> file;
+  EXPECT_EQ(got_key, key);
+  EXPECT_EQ(mode, "600");
+  EXPECT_FALSE(file.empty());
+  EXPECT_FALSE(fs::exists(file)) << "the key file outlived the program";
+  fs::remove(out);
 }
 
 }  // namespace
