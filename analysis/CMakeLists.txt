@@ -15,15 +15,16 @@ target_link_libraries(walknet_analysis_core
   PRIVATE walknet::warnings)
 add_library(walknet::analysis_core ALIAS walknet_analysis_core)
 
-# The log reader: run_log_reader.cpp is the analyser's one file that includes LCM
-# (lcm::LogFile; a log file is not the bus).
+# The log reader: its own bounds-checked reader of the LCM log format (lcm_log_file.cpp;
+# no LCM library: every byte of a log is hostile), every message through decodeChecked.
 add_library(walknet_analysis_log_reader
+  reader/src/lcm_log_file.cpp
   reader/src/message_conversion.cpp
   reader/src/run_log_reader.cpp)
 target_include_directories(walknet_analysis_log_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reader/include)
 target_link_libraries(walknet_analysis_log_reader
   PUBLIC walknet::analysis_core walknet::lcmtypes
-  PRIVATE walknet::message_bus PkgConfig::LCM walknet::warnings)
+  PRIVATE walknet::message_bus walknet::warnings)
 add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
 
 add_executable(walknet_analyse app/main.cpp)

@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
     if (log.undecodable + log.mismatched > 0)
       spdlog::warn("{} messages did not decode as their channel's type, {} named the wrong leg or state; dropped",
                    log.undecodable, log.mismatched);
+    if (log.damage.any()) spdlog::warn("{} is damaged: {}; read what could be read", log_path, describe(log.damage));
 
     const RunSummary summary = summarise(log.record, options);
     const GaitTimeline timeline = buildGaitTimeline(log.record);

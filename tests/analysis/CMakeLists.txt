@@ -5,5 +5,7 @@ walknet_add_test(run_log_reader_test.cpp
   LIBS walknet::analysis_log_reader walknet::analysis_core walknet::message_bus PkgConfig::LCM)
 add_dependencies(run_log_reader_test walknet_analyse)
 target_compile_definitions(run_log_reader_test PRIVATE WALKNET_ANALYSE="$<TARGET_FILE:walknet_analyse>")
+# The bounds-checked LCM log format reader on hand-made bytes.
+walknet_add_test(lcm_log_file_test.cpp LIBS walknet::analysis_log_reader)
 walknet_add_test(plots_test.cpp LIBS walknet::analysis_core walknet::kinematics)
 walknet_add_test(behaviour_metrics_test.cpp LIBS walknet::analysis_core walknet::kinematics walknet::config_file)

@@ -1,16 +1,19 @@
 // The log reader and walknet_analyse on real LCM log files that the test writes itself
 // with lcm::LogFile: decoding, prefixes, republished ticks, wrong types, logger
-// timestamps ignored, and the clear errors for missing, empty and BODY_STATE-less logs.
+// timestamps ignored, the clear errors for missing, empty and BODY_STATE-less logs, and
+// damaged logs (cut off, garbage, bad and huge lengths) read as far as they can be.
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <unistd.h>
 
 #include "synthetic_run.hpp"
+#include "walknet/analysis/lcm_log_file.hpp"
 #include "walknet/analysis/message_conversion.hpp"
 #include "walknet/analysis/run_log_reader.hpp"
 #include "walknet/analysis/run_summary.hpp"
@@ -259,6 +262,135 @@ TEST(RunLogReader, MissingAndEmptyLogsAreClearErrors) {
   EXPECT_NE(errorOf(dir / "empty.lcmlog").find("holds no LCM events"), std::string::npos);
   std::ofstream(dir / "text.lcmlog") << "this is not an LCM log\n";
   EXPECT_NE(errorOf(dir / "text.lcmlog").find("holds no LCM events"), std::string::npos);
+}
+
+// Damaged logs (every byte of a file is hostile): the reader reads what can be read and
+// counts the rest. LCM 1.3.1's reader stopped at the first damage (garbage, bad lengths)
+// and read into a failed allocation on a data length of 2^31 - 1.
+std::vector<std::uint8_t> readBytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void writeBytes(const fs::path& file, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+// The offset of the first event that starts at or after `from`.
+std::size_t eventStartAfter(const std::vector<std::uint8_t>& bytes, std::size_t from) {
+  for (std::size_t i = from; i + 4 <= bytes.size(); ++i)
+    if (bytes[i] == 0xED && bytes[i + 1] == 0xA1 && bytes[i + 2] == 0xDA && bytes[i + 3] == 0x01) return i;
+  return bytes.size();
+}
+std::vector<std::uint8_t> fakeHeader(std::int32_t channel_len, std::int32_t data_len) {
+  LcmLogEvent e;
+  e.channel = "";
+  std::vector<std::uint8_t> h = encodeLcmLogEvent(e);
+  for (int i = 0; i < 4; ++i) {
+    h[std::size_t(20 + i)] = std::uint8_t(std::uint32_t(channel_len) >> (24 - 8 * i));
+    h[std::size_t(24 + i)] = std::uint8_t(std::uint32_t(data_len) >> (24 - 8 * i));
+  }
+  return h;
+}
+
+class DamagedLog : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    {
+      LogWriter log(dir_ / "clean.lcmlog");
+      writeTripodLog(log, "");
+    }
+    clean_ = readBytes(dir_ / "clean.lcmlog");
+    reference_ = readRunLog((dir_ / "clean.lcmlog").string(), "");
+    ASSERT_FALSE(reference_.damage.any());
+    middle_ = eventStartAfter(clean_, clean_.size() / 2);
+    ASSERT_LT(middle_, clean_.size());
+  }
+  // The clean log with `bytes` inserted between two events in its middle.
+  RunLog readWithInserted(const std::vector<std::uint8_t>& bytes) {
+    std::vector<std::uint8_t> damaged(clean_.begin(), clean_.begin() + std::ptrdiff_t(middle_));
+    damaged.insert(damaged.end(), bytes.begin(), bytes.end());
+    damaged.insert(damaged.end(), clean_.begin() + std::ptrdiff_t(middle_), clean_.end());
+    writeBytes(dir_ / "damaged.lcmlog", damaged);
+    return readRunLog((dir_ / "damaged.lcmlog").string(), "");
+  }
+  void expectEverythingRead(const RunLog& log) {
+    EXPECT_EQ(log.events, reference_.events);
+    EXPECT_EQ(log.record.body.size(), reference_.record.body.size());
+    EXPECT_EQ(log.channel_counts, reference_.channel_counts);
+    EXPECT_EQ(log.undecodable, reference_.undecodable);
+  }
+
+  ScratchDir dir_;
+  std::vector<std::uint8_t> clean_;
+  RunLog reference_;
+  std::size_t middle_ = 0;
+};
+
+TEST_F(DamagedLog, ACutOffTailIsCountedAndTheRestRead) {
+  for (std::size_t cut : {std::size_t(1), std::size_t(5), std::size_t(30)}) {
+    std::vector<std::uint8_t> damaged(clean_.begin(), clean_.end() - std::ptrdiff_t(cut));
+    writeBytes(dir_ / "cut.lcmlog", damaged);
+    const RunLog log = readRunLog((dir_ / "cut.lcmlog").string(), "");
+    EXPECT_EQ(log.events, reference_.events - 1) << cut;
+    EXPECT_TRUE(log.damage.truncated) << cut;
+    EXPECT_EQ(log.damage.rejected_events, 0u);
+  }
+}
+
+TEST_F(DamagedLog, GarbageBetweenEventsIsSkippedAndReadingGoesOn) {
+  std::vector<std::uint8_t> garbage(1000);
+  for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = std::uint8_t(i * 7 + 3);
+  const RunLog log = readWithInserted(garbage);
+  expectEverythingRead(log);
+  EXPECT_EQ(log.damage.skipped_bytes, garbage.size());
+  EXPECT_EQ(log.damage.rejected_events, 0u);
+}
+
+TEST_F(DamagedLog, BadLengthsAreRejectedAndReadingGoesOn) {
+  for (const auto& [channel_len, data_len] : std::vector<std::pair<std::int32_t, std::int32_t>>{
+           {1000, 4}, {5000, 4}, {64, 4}, {-3, 4}, {0, 4}, {4, -1}}) {
+    const RunLog log = readWithInserted(fakeHeader(channel_len, data_len));
+    expectEverythingRead(log);
+    EXPECT_EQ(log.damage.rejected_events, 1u) << channel_len << " " << data_len;
+  }
+}
+
+TEST_F(DamagedLog, AHugeDataLengthIsRejectedWithoutAllocatingIt) {
+  for (std::int32_t data_len : {0x7FFFFFFF, 0x7FFFFFFE, 0x40000000, 0x00200000}) {
+    std::vector<std::uint8_t> bytes = fakeHeader(10, data_len);
+    const std::string channel = "BODY_STATE";
+    bytes.insert(bytes.end(), channel.begin(), channel.end());
+    bytes.insert(bytes.end(), 64, 0x00);
+    const RunLog log = readWithInserted(bytes);
+    expectEverythingRead(log);
+    EXPECT_EQ(log.damage.rejected_events, 1u) << data_len;
+  }
+}
+
+TEST_F(DamagedLog, ALyingDataLengthDoesNotSwallowTheNextEvents) {
+  // A BODY_STATE event whose data length claims 4000 bytes: the next events' bytes.
+  std::vector<std::uint8_t> bytes = fakeHeader(10, 4000);
+  const std::string channel = "BODY_STATE";
+  bytes.insert(bytes.end(), channel.begin(), channel.end());
+  const RunLog log = readWithInserted(bytes);
+  expectEverythingRead(log);
+  EXPECT_EQ(log.damage.rejected_events, 1u);
+}
+
+TEST(RunLogReader, ReadsALogFromMemory) {
+  const ScratchDir dir;
+  {
+    LogWriter log(dir / "run.lcmlog");
+    writeTripodLog(log, "");
+  }
+  const std::vector<std::uint8_t> bytes = readBytes(dir / "run.lcmlog");
+  std::istringstream in(std::string(bytes.begin(), bytes.end()));
+  const RunLog memory = readRunLog(in, "memory", "");
+  const RunLog file = readRunLog((dir / "run.lcmlog").string(), "");
+  EXPECT_EQ(memory.events, file.events);
+  EXPECT_EQ(memory.record.body.size(), file.record.body.size());
+  std::istringstream nothing("");
+  EXPECT_THROW(readRunLog(nothing, "memory", ""), RunLogError);
 }
 
 TEST(MessageConversion, ConvertsHandBuiltMessages) {

@@ -1,13 +1,17 @@
 #pragma once
-// Reads one run's LCM log (as written by lcm-logger) into a RunRecord. This header does
-// not include LCM; run_log_reader.cpp is the one file of the analyser that does (a log
-// file is not the bus, so it does not go through MessageBus).
+// Reads one run's LCM log (as written by lcm-logger) into a RunRecord. Neither this
+// reader nor its log-format reader (lcm_log_file.hpp) uses the LCM library: every byte of
+// the file is hostile, a damaged log is read as far as it can be, and every message
+// passes walknet::decodeChecked (wire_check.hpp) before it is used.
 
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <stdexcept>
 #include <string>
+
+#include "walknet/analysis/lcm_log_file.hpp"
 
 #include "walknet/analysis/run_record.hpp"
 
@@ -23,8 +27,9 @@ struct RunLog {
   RunRecord record;
   std::map<std::string, std::uint64_t> channel_counts;  // every channel in the log, with its message count
   std::uint64_t events = 0;
-  std::uint64_t undecodable = 0;  // messages of a known channel that did not decode as its type
+  std::uint64_t undecodable = 0;  // messages of a known channel that did not pass decodeChecked as its type
   std::uint64_t mismatched = 0;   // e.g. a leg_sensor_t with leg = R2 on LEG_SENSOR_L1
+  LcmLogDamage damage;            // garbage, rejected events, a cut-off tail (describe(damage) says it)
 };
 
 // Called every few thousand events with the number read so far; returning false stops
@@ -35,5 +40,8 @@ using ReadProgress = std::function<bool(std::uint64_t events_read)>;
 // RunLogError with what is wrong and what to do for a missing or empty log, and for a log
 // without BODY_STATE on that prefix (naming the channels it does hold).
 RunLog readRunLog(const std::string& path, const std::string& prefix, const ReadProgress& progress = {});
+// The same from a stream (`name` stands for the file in errors), e.g. a log in memory.
+RunLog readRunLog(std::istream& in, const std::string& name, const std::string& prefix,
+                  const ReadProgress& progress = {});
 
 }  // namespace walknet::analysis
