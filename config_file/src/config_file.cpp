@@ -7,6 +7,26 @@
 
 namespace walknet {
 
+namespace {
+std::string withoutControlCharacters(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (unsigned char c : text) {
+    if (c < 0x20 || c == 0x7F) {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xF];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+ConfigError::ConfigError(const std::string& what) : std::runtime_error(withoutControlCharacters(what)) {}
+
 ConfigNode ConfigNode::loadFile(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw ConfigError(file + ": cannot open the file (does it exist and is it readable?)");
@@ -54,7 +74,12 @@ std::optional<ConfigNode> ConfigNode::optional(const std::string& key) const {
 std::vector<std::string> ConfigNode::keys() const {
   if (!node_.IsMap()) fail("expected a map, found " + found());
   std::vector<std::string> out;
-  for (const auto& item : node_) out.push_back(item.first.as<std::string>());
+  for (const auto& item : node_) {
+    // as<std::string>() throws YAML::BadConversion (not a ConfigError) on a key that is a
+    // list or a map, e.g. "? [a, b]: 1" or "{[1]: 2}".
+    if (!item.first.IsScalar()) fail("expected a map with plain keys, found a key that is empty, a list or a map");
+    out.push_back(item.first.Scalar());
+  }
   return out;
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -21,9 +22,11 @@ std::string describe(std::uint32_t error_class) {
 }  // namespace can_error
 
 bool operator==(const CanFrame& a, const CanFrame& b) {
-  if (a.id != b.id || a.extended != b.extended || a.error != b.error || a.length != b.length) return false;
+  if (a.id != b.id || a.extended != b.extended || a.rtr != b.rtr || a.error != b.error || a.length != b.length)
+    return false;
   if (a.error && a.error_class != b.error_class) return false;
-  for (int i = 0; i < a.length; ++i)
+  const int n = std::min<int>(a.length, static_cast<int>(a.data.size()));  // a hostile length reads no further
+  for (int i = 0; i < n; ++i)
     if (a.data[static_cast<std::size_t>(i)] != b.data[static_cast<std::size_t>(i)]) return false;
   return true;
 }
@@ -36,10 +39,13 @@ std::string toString(const CanFrame& frame) {
   }
   std::snprintf(buffer, sizeof buffer, frame.extended ? "%08X#" : "%03X#", static_cast<unsigned>(frame.id));
   std::string out = buffer;
-  for (int i = 0; i < frame.length; ++i) {
+  if (frame.rtr) return out + "R";
+  const int n = std::min<int>(frame.length, static_cast<int>(frame.data.size()));
+  for (int i = 0; i < n; ++i) {
     std::snprintf(buffer, sizeof buffer, "%02X", frame.data[static_cast<std::size_t>(i)]);
     out += buffer;
   }
+  if (frame.length > frame.data.size()) out += " (length " + std::to_string(frame.length) + ")";
   return out;
 }
 

@@ -11,12 +11,22 @@
 namespace walknet {
 namespace {
 
+// A gear ratio outside these makes the gains through the gear (kp / ratio^2) overflow or
+// vanish (0 / 0 is NaN): no hexapod joint has one.
+constexpr double kMinGearRatio = 0.01, kMaxGearRatio = 1000.0;
+
 constexpr std::initializer_list<const char*> kJointFields = {
     "bus", "motor_id", "model", "direction", "zero_offset", "gear_ratio", "limits", "max_velocity", "kp", "kd"};
 
 ValueRange range(const ConfigNode& node) {
   const auto v = node.numbers<2>();
   if (!(v[0] < v[1])) node.fail("expected [min, max] with min < max");
+  if (!validRange({v[0], v[1]})) {
+    std::ostringstream msg;
+    msg << "expected [min, max] within +-" << kMaxRangeMagnitude << " and at least " << kMinRangeSpan
+        << " wide, found [" << v[0] << ", " << v[1] << "]";
+    node.fail(msg.str());
+  }
   return {v[0], v[1]};
 }
 
@@ -147,7 +157,7 @@ JointMap jointMapFrom(const ConfigNode& root) {
       c.direction = dir.number();
       if (c.direction != 1.0 && c.direction != -1.0) dir.fail("expected 1 or -1, found " + text(c.direction));
       c.zero_offset = pick(node, defaults, "zero_offset").number();
-      c.gear_ratio = pick(node, defaults, "gear_ratio").positive();
+      c.gear_ratio = pick(node, defaults, "gear_ratio").numberIn(kMinGearRatio, kMaxGearRatio);
       const ConfigNode lim = pick(node, defaults, "limits");
       const ValueRange l = range(lim);
       c.limits = {l.min, l.max};

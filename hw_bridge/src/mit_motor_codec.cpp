@@ -34,15 +34,21 @@ std::string toString(SpecialCommand command) {
 // Single-precision arithmetic in the order of the firmware's float_to_uint, so that the
 // frames are bit-identical to the reference implementation.
 std::uint32_t floatToUint(double x, const ValueRange& range, int bits) {
+  // A range the joint map would not accept (validRange) or a NaN gives 0, never UB.
+  if (!validRange(range) || std::isnan(x) || bits < 1 || bits > 16) return 0;
   const float lo = static_cast<float>(range.min), hi = static_cast<float>(range.max);
-  const float clamped = std::min(std::max(static_cast<float>(x), lo), hi);  // +-inf clamp, NaN excluded by callers
+  // Clamped as a double first: a double beyond float's range cannot be cast (UB).
+  const float clamped = std::min(std::max(static_cast<float>(std::clamp(x, range.min, range.max)), lo), hi);
   const float span = hi - lo;
   const std::uint32_t top = (1u << bits) - 1u;
   const float scaled = (clamped - lo) * static_cast<float>(top) / span;
-  return std::min(static_cast<std::uint32_t>(std::max(scaled, 0.0f)), top);
+  if (!(scaled > 0.0f)) return 0;  // also NaN: never cast to an integer
+  return scaled >= static_cast<float>(top) ? top : static_cast<std::uint32_t>(scaled);
 }
 
 double uintToFloat(std::uint32_t x, const ValueRange& range, int bits) {
+  if (!validRange(range) || bits < 1 || bits > 16) return 0.0;
+  x = std::min(x, (1u << bits) - 1u);
   const float lo = static_cast<float>(range.min), hi = static_cast<float>(range.max);
   const float span = hi - lo;
   return static_cast<double>(static_cast<float>(x) * span / static_cast<float>((1u << bits) - 1u) + lo);
@@ -83,7 +89,7 @@ CanFrame MitMotorCodec::encodeSpecial(int motor_id, SpecialCommand command) cons
 }
 
 std::optional<int> MitMotorCodec::replyMotorId(const CanFrame& f) const {
-  if (f.error || f.extended || f.id != host_id_ || (f.length != 6 && f.length != 8)) return std::nullopt;
+  if (f.error || f.extended || f.rtr || f.id != host_id_ || (f.length != 6 && f.length != 8)) return std::nullopt;
   return f.data[0];
 }
 
@@ -108,7 +114,7 @@ std::optional<MotorReply> MitMotorCodec::decodeReply(const CanFrame& f, const Mo
 std::vector<CanFilter> MitMotorCodec::replyFilters() const { return {CanFilter{host_id_, 0x7FF}}; }
 
 std::optional<int> MitMotorCodec::commandMotorId(const CanFrame& f) const {
-  if (f.error || f.extended || f.length != 8 || f.id == host_id_) return std::nullopt;
+  if (f.error || f.extended || f.rtr || f.length != 8 || f.id == host_id_ || f.id > 0x7FF) return std::nullopt;
   return static_cast<int>(f.id);
 }
 

@@ -72,6 +72,7 @@ SocketCanBus::~SocketCanBus() {
 bool SocketCanBus::send(const CanFrame& frame) {
   can_frame raw{};
   raw.can_id = frame.extended ? ((frame.id & CAN_EFF_MASK) | CAN_EFF_FLAG) : (frame.id & CAN_SFF_MASK);
+  if (frame.rtr) raw.can_id |= CAN_RTR_FLAG;
   raw.can_dlc = frame.length > 8 ? 8 : frame.length;
   std::memcpy(raw.data, frame.data.data(), raw.can_dlc);
   return ::write(fd_, &raw, sizeof raw) == static_cast<ssize_t>(sizeof raw);
@@ -96,6 +97,7 @@ std::size_t SocketCanBus::receive(std::vector<CanFrame>& out) {
       f.error_class = raw.can_id & CAN_ERR_MASK;
     }
     f.extended = (raw.can_id & CAN_EFF_FLAG) != 0;
+    f.rtr = (raw.can_id & CAN_RTR_FLAG) != 0;  // the filters keep them out; the codec drops any that come
     f.id = raw.can_id & (f.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
     f.length = raw.can_dlc > 8 ? 8 : raw.can_dlc;
     std::memcpy(f.data.data(), raw.data, f.length);

@@ -59,7 +59,7 @@ RobotGeometry robotGeometryFrom(const ConfigNode& root) {
     g.insertion = vector3(pick(leg, defaults, "insertion"));
     g.azimuth = pick(leg, defaults, "azimuth_deg").numberIn(-180, 180) * kDegree;
     if (sideSign(id) * g.azimuth <= 0)
-      leg["azimuth_deg"].fail(std::string("a ") + (sideSign(id) > 0 ? "left" : "right") + " leg must point to its own side (" +
+      pick(leg, defaults, "azimuth_deg").fail(std::string("a ") + (sideSign(id) > 0 ? "left" : "right") + " leg must point to its own side (" +
                               (sideSign(id) > 0 ? "0 < azimuth < 180" : "-180 < azimuth < 0") + ")");
     g.coxa = pick(leg, defaults, "coxa").number();
     if (g.coxa < 0) pick(leg, defaults, "coxa").fail("expected a length >= 0");

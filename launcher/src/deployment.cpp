@@ -1,6 +1,6 @@
 #include "walknet/launcher/deployment.hpp"
 
-#include <regex>
+#include <algorithm>
 #include <set>
 
 #include "walknet/config_file.hpp"
@@ -8,7 +8,15 @@
 namespace walknet {
 namespace {
 
-bool validName(const std::string& s) { return std::regex_match(s, std::regex("[A-Za-z0-9_.-]+")); }
+// Plain loops, not std::regex: libstdc++'s regex matcher recurses once per character, and
+// a long enough name in a hostile file overflows the stack.
+bool nameChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+}
+bool validName(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return nameChar(c) || c == '.' || c == '-'; });
+}
+bool validPrefix(const std::string& s) { return std::all_of(s.begin(), s.end(), nameChar); }
 
 HostSpec parseHost(const std::string& name, const ConfigNode& n, const std::string& default_bin_dir) {
   HostSpec h;
@@ -61,8 +69,16 @@ bool Deployment::spansHosts() const {
 
 std::optional<int> udpmTtl(const std::string& lcm_url) {
   if (lcm_url.rfind("udpm://", 0) != 0) return std::nullopt;
-  std::smatch m;
-  if (std::regex_search(lcm_url, m, std::regex("[?&]ttl=([0-9]+)"))) return std::stoi(m[1]);
+  // The first "?ttl=" or "&ttl=" followed by digits; more than 255 (a byte) reads as 256,
+  // never as an integer overflow (std::stoi threw std::out_of_range).
+  for (std::size_t at = lcm_url.find("ttl="); at != std::string::npos; at = lcm_url.find("ttl=", at + 1)) {
+    if (at == 0 || (lcm_url[at - 1] != '?' && lcm_url[at - 1] != '&')) continue;
+    std::size_t i = at + 4;
+    if (i >= lcm_url.size() || lcm_url[i] < '0' || lcm_url[i] > '9') continue;
+    int ttl = 0;
+    for (; i < lcm_url.size() && lcm_url[i] >= '0' && lcm_url[i] <= '9'; ++i) ttl = std::min(ttl * 10 + (lcm_url[i] - '0'), 256);
+    return ttl;
+  }
   return 0;
 }
 
@@ -74,7 +90,7 @@ Deployment fromConfig(const ConfigNode& root, const std::string& default_bin_dir
   d.file = origin;
   d.lcm_url = root["lcm_url"].text();
   d.prefix = root.textOr("prefix", "");
-  if (!std::regex_match(d.prefix, std::regex("[A-Za-z0-9_]*")))
+  if (!validPrefix(d.prefix))
     root["prefix"].fail("a channel prefix uses letters, digits and '_' (a robot name such as HEX1_)");
   const ConfigNode hosts = root["hosts"];
   for (const auto& key : hosts.keys()) d.hosts[key] = parseHost(key, hosts[key], default_bin_dir);
@@ -83,6 +99,7 @@ Deployment fromConfig(const ConfigNode& root, const std::string& default_bin_dir
     n.allowOnly({"name", "host", "program", "args", "bus", "restart", "ends_run", "start_delay"});
     ProcessSpec p;
     p.program = n["program"].text();
+    if (p.program.empty()) n["program"].fail("expected the name or absolute path of a program, found nothing");
     p.name = n.textOr("name", p.program);
     if (!validName(p.name)) n.fail("process names use letters, digits, '_', '.', '-' (found '" + p.name + "')");
     if (!names.insert(p.name).second) n.fail("a second process named '" + p.name + "': give each a unique 'name'");

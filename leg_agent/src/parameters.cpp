@@ -97,4 +97,8 @@ ControllerParameters loadControllerParameters(const std::string& file) {
   return controllerParametersFrom(ConfigNode::loadFile(file));
 }
 
+ControllerParameters parseControllerParameters(const std::string& yaml_text, const std::string& origin) {
+  return controllerParametersFrom(ConfigNode::parse(yaml_text, origin));
+}
+
 }  // namespace walknet

@@ -3,6 +3,8 @@
 
 WALKNET_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 WALKNET_BUILD="${WALKNET_BUILD:-$WALKNET_ROOT/build}"
+# The libFuzzer build (clang, sanitizers; fuzz/, docs/fuzzing.md), used by ./scripts/test.
+WALKNET_FUZZ_BUILD="${WALKNET_FUZZ_BUILD:-$WALKNET_ROOT/build-fuzz}"
 
 # Debian packages the build, the tests and the scripts need.
 WALKNET_PACKAGES=(
@@ -11,6 +13,7 @@ WALKNET_PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   can-utils user-mode-linux busybox-static iproute2 nftables jq openssh-client openssh-server
+  clang libclang-rt-14-dev
 )
 
 walknet_log() { printf '[walknet] %s\n' "$*" >&2; }
@@ -58,6 +61,32 @@ walknet_build() {
   if [ "$rc" -ne 0 ]; then
     tail -n 20 "$WALKNET_BUILD.build.log" >&2
     walknet_log "build failed (log: $WALKNET_BUILD.build.log)"
+    return 1
+  fi
+}
+
+# The fuzz harnesses only (target walknet_fuzzers): clang with libFuzzer, ASan and UBSan on
+# the libraries they link; the rest of the tree is not built there.
+walknet_build_fuzz() {
+  local jobs
+  jobs="$(nproc 2>/dev/null || echo 2)"
+  if [ ! -f "$WALKNET_FUZZ_BUILD/CMakeCache.txt" ]; then
+    walknet_log "configuring the fuzz harnesses (clang) in $WALKNET_FUZZ_BUILD"
+    cmake -S "$WALKNET_ROOT" -B "$WALKNET_FUZZ_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DWALKNET_FUZZ=ON -DWALKNET_BUILD_TESTS=OFF -DWALKNET_BUILD_BENCHMARKS=OFF \
+      >"$WALKNET_FUZZ_BUILD.configure.log" 2>&1 || {
+      cat "$WALKNET_FUZZ_BUILD.configure.log" >&2
+      walknet_log "cmake configure of the fuzz build failed (log above)"
+      return 1
+    }
+  fi
+  walknet_log "building the fuzz harnesses ($jobs jobs)"
+  local rc=0
+  cmake --build "$WALKNET_FUZZ_BUILD" --target walknet_fuzzers -j "$jobs" >"$WALKNET_FUZZ_BUILD.build.log" 2>&1 || rc=$?
+  grep -E "error|warning" "$WALKNET_FUZZ_BUILD.build.log" >&2 || true
+  if [ "$rc" -ne 0 ]; then
+    tail -n 20 "$WALKNET_FUZZ_BUILD.build.log" >&2
+    walknet_log "fuzz build failed (log: $WALKNET_FUZZ_BUILD.build.log)"
     return 1
   fi
 }

@@ -5,6 +5,8 @@ walknet_add_test(hardware_bridge_test.cpp LIBS walknet::hw_bridge_core walknet::
 walknet_add_test(joint_map_test.cpp LIBS walknet::hw_bridge_core walknet::config_file)
 walknet_add_test(bridge_messages_test.cpp LIBS walknet::hw_bridge_messages)
 walknet_add_test(fake_can_bus_test.cpp LIBS walknet::can)
+# Hostile frames at the codec, the bridge and the emulator (docs/fuzzing.md).
+walknet_add_test(hostile_frames_test.cpp LIBS walknet::hw_bridge_core walknet::kinematics walknet::config_file)
 
 # The scripted agents and checks of the hardware-in-the-loop test.
 add_executable(hil_driver hil_driver.cpp)

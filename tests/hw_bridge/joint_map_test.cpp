@@ -117,5 +117,17 @@ TEST(BusLoad, FrameBitsAndTheShippedMapAt100Hz) {
   EXPECT_NEAR(loads[0].worst_case_load, 6 * 270 * 100.0 / 1e6, 1e-9);
 }
 
+// Hostile maps (docs/fuzzing.md): ranges a float cannot scale and gear ratios whose
+// gains through the gear overflow or are 0 / 0 are errors naming the field.
+TEST(JointMap, RangesAndGearRatiosThatBreakTheArithmeticAreErrors) {
+  const std::string huge = errorOf(replaced("position: [-12.5, 12.5]", "position: [-1e300, 1e300]"));
+  EXPECT_NE(huge.find("map.yaml: motor_models.ak80_9.position: expected [min, max] within +-1e+06"), std::string::npos)
+      << huge;
+  const std::string tiny = errorOf(replaced("kd: [0.0, 5.0]", "kd: [1e-300, 1e-299]"));
+  EXPECT_NE(tiny.find("map.yaml: motor_models.ak80_9.kd: expected [min, max] within"), std::string::npos) << tiny;
+  const std::string gear = errorOf(replaced("gear_ratio: 1.0", "gear_ratio: 1e-200"));
+  EXPECT_NE(gear.find("map.yaml: joint_defaults.gear_ratio: expected a number in [0.01, 1000]"), std::string::npos) << gear;
+}
+
 }  // namespace
 }  // namespace walknet

@@ -86,5 +86,15 @@ TEST(RobotGeometry, MissingFileIsAClearError) {
   }
 }
 
+// Hostile files (docs/fuzzing.md): a key that is a list or a map is a ConfigError (yaml-cpp
+// threw YAML::BadConversion past every handler), and a NUL or escape sequence in a key
+// appears as \xNN instead of cutting the message short or reaching the terminal.
+TEST(RobotGeometry, HostileKeysAreErrorsNamingTheFile) {
+  const std::string list_key = errorOf(replaced(validText(), "name: test", "? [a, b]\n: 1\nname: test"));
+  EXPECT_NE(list_key.find("robot.yaml: (top level): expected a map with plain keys"), std::string::npos) << list_key;
+  const std::string nul_key = errorOf(replaced(validText(), "name: test", "\"bad\\0key\\e[2J\": 1\nname: test"));
+  EXPECT_NE(nul_key.find("robot.yaml: bad\\x00key\\x1B[2J: unknown field"), std::string::npos) << nul_key;
+}
+
 }  // namespace
 }  // namespace walknet

@@ -175,5 +175,22 @@ TEST(Deployment, RemoteScriptStopsItsProgramWhenStdinCloses) {
   fs::remove(marker);
 }
 
+// Hostile files (docs/fuzzing.md): std::stoi threw std::out_of_range past every handler on
+// a long ttl, and std::regex overflowed the stack on a long name (a 100 000-character
+// name segfaulted).
+TEST(Deployment, HostileValuesAreHandled) {
+  EXPECT_EQ(udpmTtl("udpm://239.255.76.67:7667?ttl=99999999999999999999"), 256);
+  EXPECT_EQ(udpmTtl("udpm://239.255.76.67:7667?xttl=5&ttl=2"), 2);
+  EXPECT_EQ(udpmTtl("udpm://239.255.76.67:7667?ttl=&ttl=4"), 4);
+  const std::string long_name(300000, 'a');
+  EXPECT_EQ(errorOf("lcm_url: \"udpm://239.255.76.67:7667?ttl=0\"\nhosts: {a: {local: true}}\nprocesses: [{name: " +
+                    long_name + ", host: a, program: p}]"),
+            "(no error)");
+  EXPECT_THAT(errorOf("lcm_url: \"memq://\"\nprefix: " + long_name + "-\nhosts: {a: {local: true}}\nprocesses: [{host: a, program: p}]"),
+              HasSubstr("d.yaml: prefix: a channel prefix uses"));
+  EXPECT_THAT(errorOf("lcm_url: \"memq://\"\nhosts: {a: {local: true}}\nprocesses: [{name: x, host: a, program: \"\"}]"),
+              HasSubstr("d.yaml: processes[0].program: expected the name or absolute path of a program"));
+}
+
 }  // namespace
 }  // namespace walknet

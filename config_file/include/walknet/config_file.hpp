@@ -14,9 +14,12 @@
 
 namespace walknet {
 
+// The message names the file and the field; the bytes of a hostile file it quotes (keys,
+// values) appear with control characters as \xNN, so that a NUL cannot cut the message
+// short and an escape sequence cannot reach the terminal.
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& what);
 };
 
 class ConfigNode {

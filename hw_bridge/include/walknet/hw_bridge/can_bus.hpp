@@ -31,15 +31,17 @@ std::string describe(std::uint32_t error_class);
 struct CanFrame {
   std::uint32_t id = 0;                    // 11-bit (or 29-bit when extended) identifier
   bool extended = false;
+  bool rtr = false;                        // a remote transmission request: no data, never a reply or a command
   bool error = false;                      // an error frame: `error_class` says what happened
   std::uint32_t error_class = 0;           // can_error::* bits, only for error frames
-  std::uint8_t length = 0;                 // data length 0..8
+  std::uint8_t length = 0;                 // data length 0..8 (more is malformed: receivers drop it)
   std::array<std::uint8_t, 8> data{};
   std::int64_t timestamp_us = 0;           // receive time (wall clock) [us], 0 when unknown
 };
 
 bool operator==(const CanFrame& a, const CanFrame& b);  // id, flags, length and data only
-// "123#DEADBEEF", the notation of cansend/candump; error frames as "ERR#<class>".
+// "123#DEADBEEF", the notation of cansend/candump; "123#R" for a remote request, error
+// frames as "ERR#<class>"; a length beyond 8 shows 8 bytes and "(length N)".
 std::string toString(const CanFrame& frame);
 
 // Accept a frame when (frame.id & mask) == (id & mask), as CAN_RAW_FILTER does.

@@ -15,6 +15,18 @@ struct ValueRange {
   double min = 0.0;
   double max = 0.0;
 };
+// Protocol ranges beyond this are not a motor's [rad, rad/s, N m, ...]; they would not
+// even fit a float, in which the firmware scales.
+inline constexpr double kMaxRangeMagnitude = 1e6;
+// ... nor narrower than this.
+inline constexpr double kMinRangeSpan = 1e-3;
+// min < max, both within kMaxRangeMagnitude, at least kMinRangeSpan wide, also in single
+// precision (the firmware's arithmetic; [1e6, 1e6 + 0.01] is 0 wide in a float): the joint
+// map accepts nothing else.
+inline bool validRange(const ValueRange& r) {
+  return r.min < r.max && r.min >= -kMaxRangeMagnitude && r.max <= kMaxRangeMagnitude &&
+         r.max - r.min >= kMinRangeSpan && static_cast<float>(r.max) - static_cast<float>(r.min) > 0.0f;
+}
 
 // The ranges over which a motor's firmware scales each field to its integer; they differ
 // between motor models and firmware versions, so they always come from configuration.

@@ -91,5 +91,7 @@ struct ControllerParameters {
 ControllerParameters controllerParametersFrom(const ConfigNode& root);
 // Throws ConfigError naming the file and the field.
 ControllerParameters loadControllerParameters(const std::string& file);
+// The same from YAML text; `origin` stands for the file name in errors.
+ControllerParameters parseControllerParameters(const std::string& yaml_text, const std::string& origin);
 
 }  // namespace walknet

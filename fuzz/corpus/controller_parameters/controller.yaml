@@ -1,0 +1,66 @@
+# Leg-controller parameters, shared by all six leg agents (leg_agent --config). Every
+# field is required; units in brackets. Values from the model notes
+# (docs/walknet-model.md in shared/, reaCog numbers scaled to this robot) unless marked
+# "tuned", which means chosen here so that the behaviour targets hold (docs/controller.md).
+
+step:
+  body_height: 0.20          # reference height of the leg insertions above ground [m]
+  stance_width: 0.243        # foot distance from the insertion, sideways, at the AEP [m]
+  aep_x: {front: 0.12, middle: 0.08, hind: 0.00}   # AEP along the body, from the insertion [m]
+  step_length: 0.16          # PEP = AEP - step_length [m]
+  posterior_limit: 0.06      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m]
+  min_stance_travel: 0.10    # rules 2/3 never move the PEP closer than this to the AEP [m] tuned
+  max_height_calibration: 0.2  # a leg's height reading at its first ground contact (standing start) is its zero, up to this offset; 0 = off [m] (added here: injured leg, docs/controller.md)
+
+selector:
+  swing_starter: 0.2         # ground contact is ignored this long after lift-off [s]
+
+swing:
+  k_alpha: 9.0               # [1/s] tuned
+  k_beta: 6.0                # [1/s] tuned
+  k_gamma: 6.0               # [1/s] tuned
+  lift_beta: 4.0             # beta up per rad of alpha still to go [1/s] tuned
+  lift_gamma: -2.0           # tibia flexes while far from the target [1/s] tuned
+  beta_target_offset: -0.15  # aim below the target so the foot searches for the ground [rad] tuned
+  lift_velocity: 3.0         # extra beta velocity at lift-off, decaying [rad/s] tuned
+  lift_time: 0.08            # ... with this time constant [s] tuned
+  protraction_ramp: 0.08     # alpha speeds up from 0 over this time after lift-off [s] tuned
+  max_joint_speed: 6.2       # [rad/s]
+  avoidance:                 # added per unit obstacle input: [alpha, beta, gamma] [rad/s]
+    r1: [0.0, 4.0, 10.0]     # foot blocked in front: lift the femur, extend the tibia tuned
+    r2: [0.0, 4.0, 10.0]     # tibia touches: the same tuned
+    r3: [-2.0, 5.0, 0.0]     # knee touches: lift the femur
+    r4: [0.0, 3.0, -1.0]     # foot blocked sideways: lift
+  avoidance_time: 0.15       # an obstacle input decays this slowly after the contact ends [s] (added here: obstacle) tuned
+stance:
+  feedback_gain: 1.0         # positive velocity feedback on alpha [-]
+  gamma_feedback_gain: 0.0   # on gamma [-]; the paper uses 1, see docs/controller.md ("open") tuned
+  walking_on_velocity: 0.05  # alpha always retracts at least this fast when walking [rad/s]
+  speed_gain: 10.0            # speed factor = clamp(1 + speed_gain * (v_ref - v)) [s/m] tuned
+  speed_factor_min: 0.8      # [-] tuned
+  speed_factor_max: 1.5      # [-] tuned
+  yaw_gain: 1.0              # front/hind alpha velocity per rad/s yaw error [-] tuned
+  height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
+  ground_search_velocity: 0.5  # a stance foot without ground contact is lowered this fast [rad/s] tuned
+  max_joint_speed: 6.2       # [rad/s]
+
+coordination:
+  reference_step_length: 0.16   # the weights below are for this step; scaled to step.length
+  rule1_ipsilateral: -0.2       # caudal -> rostral, while the sender swings [m]
+  rule1_contralateral: -0.13    # between the two legs of a segment [m]
+  rule1_rostral: -0.2           # rostral -> caudal: no two neighbours swing at once [m] (added here)
+  rule1_after_touch_down: 0.25  # sender activity just after its touch-down [-]
+  rule1_hold: 0.1               # ... for this long [s]
+  rule2_ipsilateral: 0.09       # caudal -> rostral, shortly after the sender's touch-down [m] (reaCog 0.08) tuned
+  rule2_contralateral: 0.02     # [m]
+  rule2_start: 0.02             # window after the sender's touch-down [s]
+  rule2_end: 0.12               # [s]
+  rule3_ipsilateral: {front: 0.0, middle: 0.045, hind: 0.06}      # rostral -> caudal [m]
+  rule3_contralateral: {front: 0.1, middle: 0.0, hind: 0.033}     # [m]
+  rule3_window_start: 0.5       # sender's step position (1 = AEP, 0 = PEP) where rule 3 starts [-]
+  rule3_window_end: 0.1         # ... and ends [-]
+
+timing:
+  supervisor_timeout: 1.0    # no supervisor command for this long: stand still [s]
+  neighbour_timeout: 0.5     # no coordination message for this long: neighbour is silent [s]
+  input_timeout: 0.25        # longest wait for a tick's inputs before acting on what is there [s]

@@ -1,0 +1,14 @@
+# Speed sweep, v_ref = 0.05 m/s on flat ground (Cruse et al. 1998, p. 634 and Fig. 1;
+# walknet-model.md "Behaviour targets": tetrapod, back-to-front wave at low speed,
+# tripod-like at high speed; the period shortens mainly through a shorter stance).
+# scripts/behaviour tabulates step period, stance and swing of the whole sweep.
+name: speed_0.05
+description: Flat ground, straight walk at v_ref = 0.05 m/s.
+robot: ../../robots/stick_insect.yaml
+run: {duration: 24, v_ref: 0.05, yaw_rate: 0}
+expect:
+  fell: false
+  mean_speed_mps: {min: 0.0375, max: 0.0625}   # speed follows v_ref (within 25 %)
+  min_legs_in_stance: {min: 4}            # >= 4 legs on the ground throughout
+  metachronal_back_to_front.left: true      # swings run hind -> middle -> front
+  metachronal_back_to_front.right: true

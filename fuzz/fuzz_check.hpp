@@ -1,0 +1,50 @@
+#pragma once
+// Shared by the harnesses: a failed check prints what is wrong and aborts, so that
+// libFuzzer keeps the input as a crash (fuzz/corpus/README.md, docs/fuzzing.md).
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "walknet/config_file.hpp"
+
+namespace walknet::fuzz {
+
+// `text` with every byte outside printable ASCII as \xNN, for the report.
+inline std::string escaped(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
+[[noreturn]] inline void fail(const std::string& what) {
+  std::fprintf(stderr, "fuzz check failed: %s\n", escaped(what).c_str());
+  std::abort();
+}
+
+inline void check(bool ok, const std::string& what) {
+  if (!ok) fail(what);
+}
+
+inline void checkFinite(double x, const std::string& what) {
+  if (!std::isfinite(x)) fail(what + " is not finite");
+}
+
+// A config parser's error must name the file (the origin given) and say something.
+inline void checkConfigError(const ConfigError& e, const std::string& origin) {
+  const std::string what = e.what();
+  check(what.rfind(origin + ": ", 0) == 0, "the error does not start with the file name: " + what);
+  check(what.size() > origin.size() + 4, "the error says nothing: " + what);
+  for (unsigned char c : what) check(c >= 0x20 && c != 0x7F, "a control character in the error: " + what);
+}
+
+}  // namespace walknet::fuzz

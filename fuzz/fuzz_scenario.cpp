@@ -1,0 +1,21 @@
+// parseScenario (loadScenario's parser) on arbitrary text.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_check.hpp"
+#include "walknet/sim_kinematic/world_config.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace walknet;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const WorldConfig w = parseScenario(text, "/fuzz/scenario.yaml");
+    fuzz::check(w.dt >= 1e-4 && w.dt <= 0.1, "dt in range");
+    for (const Block& b : w.blocks) fuzz::check(b.x_lo < b.x_hi && b.y_lo < b.y_hi && b.height > 0, "block");
+    for (const auto& p : w.pull) fuzz::check(p.window.from < p.window.to, "pull window");
+    for (const auto& c : w.clamp_foot) fuzz::check(c.window.from < c.window.to, "clamp window");
+  } catch (const ConfigError& e) {
+    fuzz::checkConfigError(e, "/fuzz/scenario.yaml");
+  }
+  return 0;
+}
