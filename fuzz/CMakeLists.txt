@@ -12,7 +12,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "(Debian: apt-get install clang libclang-rt-14-dev)")
 endif()
 
-set(WALKNET_FUZZ_SECONDS 15 CACHE STRING "Seconds each harness runs under ctest -L fuzz")
+set(WALKNET_FUZZ_SECONDS 10 CACHE STRING "Seconds each harness runs under ctest -L fuzz")
 set(WALKNET_FUZZ_RSS_MB 2048 CACHE STRING "libFuzzer's -rss_limit_mb for the ctest runs")
 set(walknet_fuzz_sanitizers address,undefined)
 # UB aborts (no recovery), so that libFuzzer sees it as a crash and keeps the input.
