@@ -23,8 +23,8 @@ add_library(walknet_analysis_log_reader
   reader/src/run_log_reader.cpp)
 target_include_directories(walknet_analysis_log_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reader/include)
 target_link_libraries(walknet_analysis_log_reader
-  PUBLIC walknet::analysis_core walknet::lcmtypes
-  PRIVATE walknet::message_bus walknet::warnings)
+  PUBLIC walknet::analysis_core walknet::lcmtypes walknet::message_bus
+  PRIVATE walknet::warnings)
 add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
 
 add_executable(walknet_analyse app/main.cpp)

@@ -14,6 +14,7 @@
 #include "walknet/analysis/run_summary.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/kinematics/geometry.hpp"
+#include "walknet/message_bus/message_auth.hpp"
 #include "walknet/message_bus/process_options.hpp"
 #include "walknet/sim_kinematic/world_config.hpp"
 
@@ -92,6 +93,8 @@ int main(int argc, char** argv) {
       ->check(secondsAtLeast(0.0, false));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  walknet::BusOptions key;
+  walknet::addKeyOption(app, key);
   CLI11_PARSE(app, argc, argv);
   setUpLogging("walknet_analyse", log_level);
   installStopHandlers();
@@ -106,14 +109,22 @@ int main(int argc, char** argv) {
     options.robot = robot;
     // Status about once a second while a long log is read.
     auto last_status = std::chrono::steady_clock::now();
-    const RunLog log = readRunLog(log_path, prefix, [&](std::uint64_t events) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_status >= std::chrono::seconds(1)) {
-        spdlog::info("read {} events of {}", events, log_path);
-        last_status = now;
-      }
-      return !stopRequested();
-    });
+    const std::optional<walknet::AuthKey> run_key =
+        key.key_file.empty() ? std::nullopt : std::optional<walknet::AuthKey>(walknet::loadAuthKey(key.key_file));
+    const RunLog log = readRunLog(
+        log_path, prefix,
+        [&](std::uint64_t events) {
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last_status >= std::chrono::seconds(1)) {
+            spdlog::info("read {} events of {}", events, log_path);
+            last_status = now;
+          }
+          return !stopRequested();
+        },
+        run_key);
+    if (log.unauthentic > 0)
+      spdlog::warn("{} messages were not signed with the run's key (forged, or from another run); dropped",
+                   log.unauthentic);
     if (log.undecodable + log.mismatched > 0)
       spdlog::warn("{} messages did not decode as their channel's type, {} named the wrong leg or state; dropped",
                    log.undecodable, log.mismatched);

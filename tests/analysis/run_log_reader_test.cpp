@@ -487,5 +487,52 @@ TEST(WalknetAnalyse, FailsClearlyOnABadRobotFile) {
   EXPECT_NE(err.find("body"), std::string::npos) << err;  // the missing field
 }
 
+// A signed run's log read with the run's key: a forger's messages (unsigned, or signed
+// with another key) are dropped and counted; without the key the trailers are stripped
+// and every well-formed message is read.
+TEST(RunLogReader, WithTheRunsKeyOnlyItsSignedMessagesAreRead) {
+  ScratchDir dir;
+  const fs::path file = dir / "signed.lcmlog";
+  AuthKey run_key, other_key;
+  run_key.fill(1);
+  other_key.fill(2);
+  MessageAuthenticator run(run_key), forger(other_key);
+  {
+    LogWriter log(file);
+    const Channels ch;
+    auto encoded = [](const auto& m) {
+      std::vector<std::uint8_t> b(std::size_t(m.getEncodedSize()));
+      m.encode(b.data(), 0, int(b.size()));
+      return b;
+    };
+    for (int tick = 0; tick < 10; ++tick) {
+      body_state_t body{};
+      body.tick = tick;
+      body.utime = tick * 10000;
+      body.position[0] = 0.01 * tick;
+      auto genuine = encoded(body);
+      run.sign(ch.bodyState().channel, genuine);
+      log.writeRaw(ch.bodyState().channel, genuine);
+    }
+    body_state_t fake{};
+    fake.tick = 100;
+    fake.utime = 1000000;
+    fake.position[0] = 5.0;
+    log.writeRaw(ch.bodyState().channel, encoded(fake));
+    fake.tick = 101;
+    fake.utime = 1010000;
+    auto signed_fake = encoded(fake);
+    forger.sign(ch.bodyState().channel, signed_fake);
+    log.writeRaw(ch.bodyState().channel, signed_fake);
+  }
+  const RunLog checked = readRunLog(file.string(), "", {}, run_key);
+  EXPECT_EQ(checked.record.body.size(), 10u);
+  EXPECT_EQ(checked.unauthentic, 2u);
+  EXPECT_EQ(checked.undecodable, 0u);
+  const RunLog unchecked = readRunLog(file.string(), "");
+  EXPECT_EQ(unchecked.record.body.size(), 12u) << "without the key the forgeries are read too";
+  EXPECT_EQ(unchecked.unauthentic, 0u);
+}
+
 }  // namespace
 }  // namespace walknet::analysis

@@ -131,7 +131,14 @@ TEST(Attack, ALockstepWalkUnderAttackGivesTheSameSummaryAsWithout) {
   ASSERT_FALSE(quiet.is_null());
   ASSERT_FALSE(attacked.is_null());
   EXPECT_GT(quiet["distance_m"].get<double>(), 1.0);
-  EXPECT_EQ(quiet.dump(1), attacked.dump(1));
+  // The recorder logs what reaches it, replays of genuine messages included: the analyser
+  // counts those as duplicate ticks. Every other number is the same.
+  EXPECT_EQ(quiet["duplicate_ticks_dropped"], 0);
+  EXPECT_GT(attacked["duplicate_ticks_dropped"].get<int>(), 0);
+  nlohmann::json quiet_walk = quiet, attacked_walk = attacked;
+  quiet_walk.erase("duplicate_ticks_dropped");
+  attacked_walk.erase("duplicate_ticks_dropped");
+  EXPECT_EQ(quiet_walk.dump(1), attacked_walk.dump(1));
   std::printf("[ attacker ]\n%s", slurp(dir / "attacked_attacker.txt").c_str());
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }

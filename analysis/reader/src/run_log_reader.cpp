@@ -14,10 +14,17 @@
 namespace walknet::analysis {
 namespace {
 
-template <class Msg>
-bool decode(const LcmLogEvent& event, Msg& msg) {
+struct Payload {
+  const std::uint8_t* data;
+  std::size_t size;
+};
+
+// The payload of an event: signed with the run's key when there is one, its trailer
+// stripped when there is none.
+std::optional<std::size_t> payloadSize(const LcmLogEvent& event, const MessageAuthenticator* key) {
   std::string why;
-  return decodeChecked(event.data.data(), event.data.size(), msg, why);
+  if (key) return key->authentic(event.channel, event.data.data(), event.data.size(), why);
+  return sizeWithoutTrailer(event.data.data(), event.data.size());
 }
 
 std::string channelList(const std::map<std::string, std::uint64_t>& counts) {
@@ -39,16 +46,18 @@ std::string prefixHint(const std::map<std::string, std::uint64_t>& counts) {
 
 }  // namespace
 
-RunLog readRunLog(const std::string& path, const std::string& prefix, const ReadProgress& progress) {
+RunLog readRunLog(const std::string& path, const std::string& prefix, const ReadProgress& progress,
+                  const std::optional<AuthKey>& key) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw RunLogError("cannot read the log " + path + ": no such file (give the file lcm-logger wrote)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RunLogError("cannot open the log " + path + " for reading (check its permissions)");
-  return readRunLog(in, path, prefix, progress);
+  return readRunLog(in, path, prefix, progress, key);
 }
 
-RunLog readRunLog(std::istream& in, const std::string& path, const std::string& prefix, const ReadProgress& progress) {
+RunLog readRunLog(std::istream& in, const std::string& path, const std::string& prefix, const ReadProgress& progress,
+                  const std::optional<AuthKey>& key) {
   Channels channels;
   try {
     channels = Channels(prefix);
@@ -59,35 +68,42 @@ RunLog readRunLog(std::istream& in, const std::string& path, const std::string& 
 
   RunLog result;
   RunRecordBuilder builder;
+  const std::optional<MessageAuthenticator> authenticator =
+      key ? std::optional<MessageAuthenticator>(std::in_place, *key) : std::nullopt;
+  // A handler gets the authenticated payload, which it decodes through decodeChecked.
+  const auto decode = [](const Payload& p, auto& msg) {
+    std::string why;
+    return decodeChecked(p.data, p.size, msg, why);
+  };
   std::int64_t last_body_tick = std::numeric_limits<std::int64_t>::min();
 
   // What to do with each channel the analyser understands.
-  using Handler = std::function<void(const LcmLogEvent&)>;
+  using Handler = std::function<void(const Payload&)>;
   std::unordered_map<std::string, Handler> handlers;
-  handlers[channels.bodyState().channel] = [&](const LcmLogEvent& e) {
+  handlers[channels.bodyState().channel] = [&](const Payload& e) {
     body_state_t msg;
     if (!decode(e, msg)) return void(++result.undecodable);
     builder.addBody(toBodySample(msg));
     last_body_tick = msg.tick;
   };
-  handlers[channels.supervisorCommand().channel] = [&](const LcmLogEvent& e) {
+  handlers[channels.supervisorCommand().channel] = [&](const Payload& e) {
     supervisor_command_t msg;
     if (!decode(e, msg)) return void(++result.undecodable);
     builder.addSupervisor(toSupervisorSample(msg, last_body_tick));
   };
-  handlers[channels.fault().channel] = [&](const LcmLogEvent& e) {
+  handlers[channels.fault().channel] = [&](const Payload& e) {
     fault_t msg;
     if (!decode(e, msg)) return void(++result.undecodable);
     builder.addFault(msg.active);
   };
   for (LegId leg : kAllLegs) {
-    handlers[channels.legSensor(leg).channel] = [&, leg](const LcmLogEvent& e) {
+    handlers[channels.legSensor(leg).channel] = [&, leg](const Payload& e) {
       leg_sensor_t msg;
       if (!decode(e, msg)) return void(++result.undecodable);
       if (msg.leg != index(leg)) return void(++result.mismatched);
       builder.addSensor(leg, toLegSensorSample(msg));
     };
-    handlers[channels.legCommand(leg).channel] = [&, leg](const LcmLogEvent& e) {
+    handlers[channels.legCommand(leg).channel] = [&, leg](const Payload& e) {
       leg_command_t msg;
       if (!decode(e, msg)) return void(++result.undecodable);
       const auto sample = toLegCommandSample(msg);
@@ -100,10 +116,14 @@ RunLog readRunLog(std::istream& in, const std::string& path, const std::string& 
   while (log.next(event)) {
     ++result.events;
     ++result.channel_counts[event.channel];
-    const auto handler = handlers.find(event.channel);
-    if (handler != handlers.end()) handler->second(event);
     if (progress && result.events % 4096 == 0 && !progress(result.events))
       throw RunLogError("stopped while reading " + path);
+    const auto handler = handlers.find(event.channel);
+    if (handler == handlers.end()) continue;
+    if (const auto size = payloadSize(event, authenticator ? &*authenticator : nullptr))
+      handler->second(Payload{event.data.data(), *size});
+    else
+      ++result.unauthentic;
   }
   result.damage = log.damage();
   if (result.events == 0)
