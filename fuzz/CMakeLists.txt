@@ -98,3 +98,12 @@ target_link_libraries(walknet_make_log_seed PRIVATE walknet::analysis_log_reader
 set_target_properties(walknet_make_log_seed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 # It links instrumented libraries, so it is linked with the sanitizers too.
 target_link_options(walknet_make_log_seed PRIVATE -fsanitize=fuzzer-no-link,${walknet_fuzz_sanitizers})
+
+# Every received datagram through the bus (framing, delivery, signatures, wire check,
+# decode) for every channel of the robot.
+walknet_add_fuzzer(message_bus LIBS walknet::message_bus)
+# The generator of fuzz/corpus/message_bus/ (not a harness; not built by walknet_fuzzers).
+add_executable(walknet_make_message_seeds EXCLUDE_FROM_ALL make_message_seeds.cpp)
+target_link_libraries(walknet_make_message_seeds PRIVATE walknet::message_bus walknet::warnings)
+set_target_properties(walknet_make_message_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+target_link_options(walknet_make_message_seeds PRIVATE -fsanitize=fuzzer-no-link,${walknet_fuzz_sanitizers})
