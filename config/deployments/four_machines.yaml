@@ -8,6 +8,9 @@
 # ttl=1: multicast crosses the switch but no router.
 lcm_url: "udpm://239.255.76.67:7667?ttl=1"
 prefix: HEX1_
+# Every message is signed with a key made for this launch (docs/security.md); a key
+# file of your own: key: /path/to/file (walknet_keygen makes one); no key: key: none.
+key: fresh
 hosts:
   brain: {local: true}
   front: {ssh: walknet@legs-front.local, bin_dir: /opt/walknet/bin}

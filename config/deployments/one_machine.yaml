@@ -3,6 +3,9 @@
 # ttl=0 keeps the multicast on this host (docs/operations.md, "Multicast and TTL").
 lcm_url: "udpm://239.255.76.67:7667?ttl=0"
 prefix: HEX1_
+# Every message is signed with a key made for this launch (docs/security.md); a key
+# file of your own: key: /path/to/file (walknet_keygen makes one); no key: key: none.
+key: fresh
 hosts:
   here: {local: true}
 processes:

@@ -29,7 +29,7 @@ void DropCounter::drop(const std::string& channel, const std::string& why) {
     it = per_channel_.emplace(per_channel_.size() < kMaxChannels ? channel : kOtherChannels, 0).first;
   const std::uint64_t n = ++it->second;
   ++total_;
-  if (n <= 10) return spdlog::warn("dropped message #{} on channel {}: {}", n, it->first, why);
+  if (total_ <= 10) return spdlog::warn("dropped message #{} on channel {}: {}", n, it->first, why);
   ++unlogged_;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_log_ < std::chrono::seconds(1)) return;

@@ -47,8 +47,8 @@ class Subscription {
 // Messages that arrived but could not be used: counted per channel, never thrown.
 class DropCounter {
  public:
-  // Counts one dropped message and logs it: the first 10 of each channel, then at most
-  // one line a second with the count since the last one (a flood does not flood the log).
+  // Counts one dropped message and logs it: the first 10, then at most one line a second
+  // with the count since the last one and the last reason (a flood does not flood the log).
   void drop(const std::string& channel, const std::string& why);
   std::uint64_t total() const { return total_; }
   std::uint64_t on(const std::string& channel) const;
