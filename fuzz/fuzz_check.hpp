@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the harnesses: a failed check prints what is wrong and aborts, so that
-// libFuzzer keeps the input as a crash (fuzz/corpus/README.md, docs/fuzzing.md).
+// libFuzzer keeps the input as a crash (docs/fuzzing.md).
 
 #include <cmath>
 #include <cstdio>
