@@ -9,20 +9,14 @@
 #include "walknet/message_bus/lcm_packet.hpp"
 #include "walknet/message_bus/message_auth.hpp"
 #include "walknet/message_bus/topics.hpp"
+#include "walknet/message_bus/wire_check.hpp"
 
 namespace {
 
 template <class Msg>
-std::vector<std::uint8_t> payload(const Msg& m) {
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  return buf;
-}
-
-template <class Msg>
 void write(const std::string& dir, walknet::MessageAuthenticator& signer, const walknet::Topic<Msg>& topic, const Msg& m) {
   for (bool sign : {false, true}) {
-    std::vector<std::uint8_t> message = payload(m), datagram;
+    std::vector<std::uint8_t> message = walknet::encodePayload(m), datagram;
     if (sign) signer.sign(topic.channel, message);
     walknet::writeLcmPacket(1, topic.channel, message.data(), message.size(), datagram);
     std::ofstream(dir + "/" + topic.channel + (sign ? ".signed" : ".plain"), std::ios::binary)

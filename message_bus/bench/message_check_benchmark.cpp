@@ -20,12 +20,7 @@ leg_sensor_t sensor() {
   return m;
 }
 
-std::vector<std::uint8_t> encoded() {
-  const leg_sensor_t m = sensor();
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  return buf;
-}
+std::vector<std::uint8_t> encoded() { return encodePayload(sensor()); }
 
 AuthKey key() {
   AuthKey k;

@@ -18,6 +18,7 @@
 #include "walknet/analysis/run_log_reader.hpp"
 #include "walknet/analysis/run_summary.hpp"
 #include "walknet/message_bus/topics.hpp"
+#include "walknet/message_bus/wire_check.hpp"
 
 namespace walknet::analysis {
 namespace {
@@ -500,11 +501,7 @@ TEST(RunLogReader, WithTheRunsKeyOnlyItsSignedMessagesAreRead) {
   {
     LogWriter log(file);
     const Channels ch;
-    auto encoded = [](const auto& m) {
-      std::vector<std::uint8_t> b(std::size_t(m.getEncodedSize()));
-      m.encode(b.data(), 0, int(b.size()));
-      return b;
-    };
+    const auto encoded = [](const auto& m) { return encodePayload(m); };
     for (int tick = 0; tick < 10; ++tick) {
       body_state_t body{};
       body.tick = tick;

@@ -167,8 +167,7 @@ TEST(AuthenticatedBus, OnlySignedMessagesArriveEachOnceToEverySubscriber) {
   bus.publishRaw(channels.supervisorCommand().channel, raw.data(), raw.size());
   supervisor_command_t forged{};
   forged.v_ref = 0.6;
-  std::vector<std::uint8_t> forged_bytes(static_cast<std::size_t>(forged.getEncodedSize()));
-  forged.encode(forged_bytes.data(), 0, static_cast<int>(forged_bytes.size()));
+  const std::vector<std::uint8_t> forged_bytes = encodePayload(forged);
   bus.publishRaw(channels.supervisorCommand().channel, forged_bytes.data(), forged_bytes.size());
   bus.handle(std::chrono::milliseconds(50));
   bus.unsubscribe(recorder);
@@ -184,8 +183,7 @@ TEST(AuthenticatedBus, AReceiverWithoutAKeyStillReadsSignedMessages) {
   auto sub = bus.subscribe<supervisor_command_t>(channels.supervisorCommand(), [&](const auto& m) { seqs.push_back(m.seq); });
   supervisor_command_t m{};
   m.seq = 5;
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  std::vector<std::uint8_t> bytes = encodePayload(m);
   MessageAuthenticator(keyOf(9)).sign(channels.supervisorCommand().channel, bytes);
   bus.publishRaw(channels.supervisorCommand().channel, bytes.data(), bytes.size());
   bus.handle(std::chrono::milliseconds(50));

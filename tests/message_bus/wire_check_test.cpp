@@ -16,9 +16,7 @@ namespace {
 
 template <class Msg>
 std::vector<std::uint8_t> encoded(const Msg& m) {
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  return buf;
+  return encodePayload(m);
 }
 
 template <class Msg>

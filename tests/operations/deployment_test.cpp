@@ -148,15 +148,11 @@ TEST(Deployment, TheShippedDeploymentFilesLoad) {
 
 // The remote half of an ssh host, run locally through sh: closing its stdin (what the
 // launcher does, and what a dropped connection does) must SIGTERM the program.
-TEST(Deployment, RemoteScriptStopsItsProgramWhenStdinCloses) {
-  namespace fs = std::filesystem;
-  const fs::path marker = fs::temp_directory_path() / ("walknet_hangup_" + std::to_string(getpid()));
-  fs::remove(marker);
-  const std::vector<std::string> program{
-      "sh", "-c", "trap 'echo terminated > " + marker.string() + "; exit 7' TERM; while :; do sleep 0.05; done"};
-  const std::string script = stopOnHangupScript(program);
+// `sh -c script` with its standard input from a pipe, as ssh gives the remote script;
+// `stdin_fd` is the pipe's end to write to (closing it is the hang-up).
+pid_t startScript(const std::string& script, int& stdin_fd) {
   int in[2];
-  ASSERT_EQ(pipe(in), 0);
+  if (pipe(in) != 0) return -1;
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(in[0], 0);
@@ -165,10 +161,22 @@ TEST(Deployment, RemoteScriptStopsItsProgramWhenStdinCloses) {
     _exit(127);
   }
   close(in[0]);
+  stdin_fd = in[1];
+  return pid;
+}
+
+TEST(Deployment, RemoteScriptStopsItsProgramWhenStdinCloses) {
+  namespace fs = std::filesystem;
+  const fs::path marker = fs::temp_directory_path() / ("walknet_hangup_" + std::to_string(getpid()));
+  fs::remove(marker);
+  const std::vector<std::string> program{
+      "sh", "-c", "trap 'echo terminated > " + marker.string() + "; exit 7' TERM; while :; do sleep 0.05; done"};
+  int stdin_fd = -1;
+  const pid_t pid = startScript(stopOnHangupScript(program), stdin_fd);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   int status = 0;
   EXPECT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the program runs while the connection is open";
-  close(in[1]);
+  close(stdin_fd);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   pid_t r = 0;
   while ((r = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
@@ -194,21 +202,13 @@ TEST(Deployment, RemoteScriptHandsTheKeyFromStdinToItsProgram) {
   const std::string script = stopOnHangupScript(program, true);
   const std::string key = std::string(64, 'a');
   EXPECT_EQ(script.find(key), std::string::npos);
-  int in[2];
-  ASSERT_EQ(pipe(in), 0);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(in[0], 0);
-    close(in[1]);
-    execlp("sh", "sh", "-c", script.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(in[0]);
+  int stdin_fd = -1;
+  const pid_t pid = startScript(script, stdin_fd);
   const std::string line = key + "\n";
-  ASSERT_EQ(write(in[1], line.data(), line.size()), static_cast<ssize_t>(line.size()));
+  ASSERT_EQ(write(stdin_fd, line.data(), line.size()), static_cast<ssize_t>(line.size()));
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  close(in[1]);
+  close(stdin_fd);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   std::ifstream result(out);
   std::string got_key, mode, file;

@@ -152,9 +152,7 @@ int main(int argc, char** argv) {
         c.walking_on = 1;
         c.v_ref = 0.6;
         c.yaw_rate_ref = 1.0;
-        Datagram d(static_cast<std::size_t>(c.getEncodedSize()));
-        c.encode(d.data(), 0, static_cast<int>(d.size()));
-        send("forged SUPERVISOR_COMMAND", channels.supervisorCommand().channel, d, rng() % 2);
+        send("forged SUPERVISOR_COMMAND", channels.supervisorCommand().channel, encodePayload(c), rng() % 2);
         break;
       }
       case 10: {
@@ -163,18 +161,14 @@ int main(int argc, char** argv) {
         e.source = "attacker";
         e.engaged = 0;
         e.reason = "release";
-        Datagram d(static_cast<std::size_t>(e.getEncodedSize()));
-        e.encode(d.data(), 0, static_cast<int>(d.size()));
-        send("forged e-stop release", channels.emergencyStop().channel, d);
+        send("forged e-stop release", channels.emergencyStop().channel, encodePayload(e));
         lifecycle_command_t l{};
         l.utime = wallClockUtime();
         l.target = "hw_bridge";
         l.transition = static_cast<std::int8_t>(rng() % 2 ? 1 : 2);
         l.reason = "attack";
-        Datagram dl(static_cast<std::size_t>(l.getEncodedSize()));
-        l.encode(dl.data(), 0, static_cast<int>(dl.size()));
         send(l.transition == 1 ? "forged lifecycle activate" : "forged lifecycle deactivate",
-             channels.lifecycleCommand().channel, dl);
+             channels.lifecycleCommand().channel, encodePayload(l));
         break;
       }
     }

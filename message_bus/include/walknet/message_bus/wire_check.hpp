@@ -53,6 +53,14 @@ std::int64_t fingerprint(const Schema& schema);
 // is wrong, in one line.
 std::string checkWire(const Schema& schema, std::int64_t hash, const void* data, std::size_t size);
 
+// A message as lcm-gen encodes it: the payload of an LCM datagram, before any signature.
+template <class Msg>
+std::vector<std::uint8_t> encodePayload(const Msg& msg) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(msg.getEncodedSize()));
+  msg.encode(out.data(), 0, static_cast<int>(out.size()));
+  return out;
+}
+
 template <class Msg>
 bool decodeChecked(const void* data, std::size_t size, Msg& msg, std::string& why) {
   why = checkWire(schemaOf<Msg>(), Msg::getHash(), data, size);
