@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <exception>
 #include <optional>
 #include <regex>
 
@@ -102,17 +103,22 @@ bool MessageBus::deliver(const std::string& channel, const void* data, std::size
   for (auto& [id, e] : entries_) {
     if (e->removed || !e->matches(channel)) continue;
     matched = true;
-    if (!e->checked) {
-      e->handler(channel, data, size);
-      continue;
+    std::size_t handed = size;
+    if (e->checked) {
+      if (!payload) {
+        std::string why;
+        payload = authenticator_ ? authenticator_->verify(channel, bytes, size, why)
+                                 : std::optional<std::size_t>(sizeWithoutTrailer(bytes, size));
+        if (!*payload) drops_.drop(channel, why);
+      }
+      if (!*payload) continue;
+      handed = **payload;
     }
-    if (!payload) {
-      std::string why;
-      payload = authenticator_ ? authenticator_->verify(channel, bytes, size, why)
-                               : std::optional<std::size_t>(sizeWithoutTrailer(bytes, size));
-      if (!*payload) drops_.drop(channel, why);
+    try {
+      e->handler(channel, data, handed);
+    } catch (const std::exception& error) {
+      drops_.drop(channel, std::string("its handler failed: ") + error.what());
     }
-    if (*payload) e->handler(channel, data, **payload);
   }
   if (--dispatch_depth_ == 0)
     for (auto it = entries_.begin(); it != entries_.end();) it = it->second->removed ? entries_.erase(it) : std::next(it);

@@ -2,6 +2,8 @@
 // unsubscription, prefix isolation, and corrupted buffers counted and dropped.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <vector>
 
 #include "walknet/message_bus/lcm_bus.hpp"
@@ -97,6 +99,21 @@ TEST(MemqBus, CorruptedBufferIsCountedDroppedAndTheSubscriberKeepsWorking) {
   EXPECT_EQ(seqs, std::vector<int64_t>{8});
   EXPECT_EQ(bus.drops().on(channels.supervisorCommand().channel), 3u);
   EXPECT_EQ(bus.drops().total(), 3u);
+}
+
+TEST(MemqBus, AHandlerThatThrowsIsCountedAndTheOthersStillRun) {
+  LcmBus bus("memq://");
+  const Channels channels;
+  int after = 0;
+  auto thrower = bus.subscribe<supervisor_command_t>(channels.supervisorCommand(), [](const auto&) {
+    throw std::length_error("basic_string::_M_replace");
+  });
+  auto counter = bus.subscribe<supervisor_command_t>(channels.supervisorCommand(), [&](const auto&) { ++after; });
+  bus.publish(channels.supervisorCommand(), command(1, 0.1));
+  bus.publish(channels.supervisorCommand(), command(2, 0.1));
+  EXPECT_EQ(bus.handle(milliseconds(100)), 2);
+  EXPECT_EQ(after, 2);
+  EXPECT_EQ(bus.drops().on(channels.supervisorCommand().channel), 2u);
 }
 
 TEST(MemqBus, BadUrlIsAClearError) {

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <map>
 #include <memory>
@@ -98,8 +97,7 @@ class MessageBus {
   }
 
   // The handler sees only messages that are authentic (when the bus has a key) and pass
-  // decodeChecked as Msg (wire_check.hpp); the others are counted in drops(). An exception
-  // out of the handler is counted as a drop too: no received byte ends a process.
+  // decodeChecked as Msg (wire_check.hpp); the others are counted in drops().
   template <class Msg>
   [[nodiscard]] Subscription subscribe(const Topic<Msg>& topic, std::function<void(const Msg&)> handler) {
     auto id = subscribeChecked(topic.channel, [this, handler = std::move(handler)](
@@ -107,11 +105,7 @@ class MessageBus {
       Msg msg;
       std::string why;
       if (!decodeChecked(data, size, msg, why)) return drops_.drop(channel, why);
-      try {
-        handler(msg);
-      } catch (const std::exception& e) {
-        drops_.drop(channel, std::string("its handler failed: ") + e.what());
-      }
+      handler(msg);
     });
     return Subscription(this, id);
   }
@@ -121,6 +115,7 @@ class MessageBus {
 
  protected:
   // Transports call this once per received message. Returns true if a subscription matched.
+  // An exception out of a handler is counted as a drop: no received byte ends a process.
   bool deliver(const std::string& channel, const void* data, std::size_t size);
 
  private:
