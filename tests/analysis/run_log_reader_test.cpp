@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <unistd.h>
 
@@ -401,6 +402,7 @@ TEST(MessageConversion, ConvertsHandBuiltMessages) {
   b.position[1] = 0.5;
   b.orientation[2] = -1.0;
   b.fallen = true;
+  b.legs_in_stance = 4;
   b.stability_margin = -0.02;
   const BodySample body = toBodySample(b);
   EXPECT_EQ(body.tick, 9);
@@ -408,6 +410,10 @@ TEST(MessageConversion, ConvertsHandBuiltMessages) {
   EXPECT_EQ(body.roll_pitch_yaw.z(), -1.0);
   EXPECT_TRUE(body.fallen);
   EXPECT_EQ(body.stability_margin, -0.02);
+  // Fewer than three feet down: no polygon; the message's -1 m becomes the record's -inf.
+  b.legs_in_stance = 2;
+  b.stability_margin = -1.0;
+  EXPECT_EQ(toBodySample(b).stability_margin, -std::numeric_limits<double>::infinity());
 
   leg_command_t c{};
   c.state = 2;
