@@ -3,6 +3,8 @@
 // libFuzzer keeps the input as a crash (docs/fuzzing.md).
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -46,5 +48,29 @@ inline void checkConfigError(const ConfigError& e, const std::string& origin) {
   check(what.size() > origin.size() + 4, "the error says nothing: " + what);
   for (unsigned char c : what) check(c >= 0x20 && c != 0x7F, "a control character in the error: " + what);
 }
+
+// The fuzz input read as a sequence of values; past its end every read gives 0.
+class Input {
+ public:
+  Input(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  bool more() const { return pos_ < size_; }
+  std::uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
+  std::uint32_t u32() {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v = (v << 8) | byte();
+    return v;
+  }
+  double f64() {
+    std::uint64_t bits = (std::uint64_t{u32()} << 32) | u32();
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    return x;
+  }
+
+ private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
 
 }  // namespace walknet::fuzz

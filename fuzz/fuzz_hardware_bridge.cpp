@@ -22,29 +22,8 @@
 namespace {
 
 using namespace walknet;
+using walknet::fuzz::Input;
 
-class Input {
- public:
-  Input(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  bool more() const { return pos_ < size_; }
-  std::uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
-  std::uint32_t u32() {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v = (v << 8) | byte();
-    return v;
-  }
-  double f64() {
-    std::uint64_t bits = (std::uint64_t{u32()} << 32) | u32();
-    double x;
-    std::memcpy(&x, &bits, sizeof x);
-    return x;
-  }
-
- private:
-  const std::uint8_t* data_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
-};
 
 // A bus that hands the bridge exactly what the input puts on it.
 class FuzzBus final : public CanBus {
