@@ -11,6 +11,7 @@
 #include "walknet/hw_bridge/fake_can_bus.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "ak_ranges.hpp"
 #include "walknet/hw_bridge/motor_emulator.hpp"
 
 namespace walknet {
@@ -18,15 +19,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-MotorRanges ak() {
-  MotorRanges r;
-  r.position = {-12.5, 12.5};
-  r.velocity = {-50.0, 50.0};
-  r.kp = {0.0, 500.0};
-  r.kd = {0.0, 5.0};
-  r.torque = {-18.0, 18.0};
-  return r;
-}
+MotorRanges ak() { return test::akRanges(); }
 
 // A well-formed 8-byte reply of motor `motor` on host id 0, position mid-range.
 CanFrame reply(int motor) {

@@ -7,22 +7,14 @@
 #include <limits>
 
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "ak_ranges.hpp"
 
 namespace walknet {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// CubeMars AK80-9 style ranges.
-MotorRanges ak() {
-  MotorRanges r;
-  r.position = {-12.5, 12.5};
-  r.velocity = {-50.0, 50.0};
-  r.kp = {0.0, 500.0};
-  r.kd = {0.0, 5.0};
-  r.torque = {-18.0, 18.0};
-  return r;
-}
+MotorRanges ak() { return test::akRanges(); }
 
 CanFrame frame(std::uint32_t id, std::initializer_list<int> bytes) {
   CanFrame f;
