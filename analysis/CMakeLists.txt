@@ -17,13 +17,21 @@ add_library(walknet::analysis_core ALIAS walknet_analysis_core)
 
 # The log reader: its own bounds-checked reader of the LCM log format (lcm_log_file.cpp;
 # no LCM library: every byte of a log is hostile), every message through decodeChecked.
+# Messages into the core's samples (no bus: the robustness benchmark records its in-process
+# runs through it too, so that both see a run alike).
+add_library(walknet_analysis_messages reader/src/message_conversion.cpp)
+target_include_directories(walknet_analysis_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reader/include)
+target_link_libraries(walknet_analysis_messages
+  PUBLIC walknet::analysis_core walknet::lcmtypes
+  PRIVATE walknet::warnings)
+add_library(walknet::analysis_messages ALIAS walknet_analysis_messages)
+
 add_library(walknet_analysis_log_reader
   reader/src/lcm_log_file.cpp
-  reader/src/message_conversion.cpp
   reader/src/run_log_reader.cpp)
 target_include_directories(walknet_analysis_log_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reader/include)
 target_link_libraries(walknet_analysis_log_reader
-  PUBLIC walknet::analysis_core walknet::lcmtypes walknet::message_bus
+  PUBLIC walknet::analysis_core walknet::analysis_messages walknet::lcmtypes walknet::message_bus
   PRIVATE walknet::warnings)
 add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
 

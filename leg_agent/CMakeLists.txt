@@ -22,11 +22,17 @@ add_executable(train_target_net tools/train_target_net.cpp)
 target_link_libraries(train_target_net PRIVATE walknet::leg_agent_core CLI11::CLI11 walknet::warnings)
 target_compile_definitions(train_target_net PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_library(walknet_leg_agent_node
-  src/messages.cpp
-  src/leg_agent_node.cpp)
+# The converter between the LCM types and the controller's structs (no bus: the robustness
+# benchmark's in-process loop uses it too).
+add_library(walknet_leg_agent_messages src/messages.cpp)
+target_link_libraries(walknet_leg_agent_messages
+  PUBLIC walknet::leg_agent_core walknet::lcmtypes
+  PRIVATE walknet::warnings)
+add_library(walknet::leg_agent_messages ALIAS walknet_leg_agent_messages)
+
+add_library(walknet_leg_agent_node src/leg_agent_node.cpp)
 target_link_libraries(walknet_leg_agent_node
-  PUBLIC walknet::leg_agent_core walknet::message_bus
+  PUBLIC walknet::leg_agent_core walknet::leg_agent_messages walknet::message_bus
   PRIVATE spdlog::spdlog walknet::warnings)
 add_library(walknet::leg_agent_node ALIAS walknet_leg_agent_node)
 

@@ -37,12 +37,9 @@ std::string describeAll(const std::array<PhaseEstimate, N>& phases) {
 
 }  // namespace
 
-PhaseEstimate relativePhase(LegId leg, const LegSteps& leg_steps, LegId reference, const LegSteps& reference_steps) {
-  PhaseEstimate estimate;
-  estimate.leg = leg;
-  estimate.reference = reference;
+std::vector<PhaseSample> phaseSamples(const LegSteps& leg_steps, const LegSteps& reference_steps) {
+  std::vector<PhaseSample> samples;
   const std::vector<double>& ref = reference_steps.lift_offs;
-  double sum_cos = 0.0, sum_sin = 0.0;
   for (double t : leg_steps.lift_offs) {
     // The reference cycle that contains t: a_k <= t < a_(k+1).
     const auto next = std::upper_bound(ref.begin(), ref.end(), t);
@@ -50,9 +47,19 @@ PhaseEstimate relativePhase(LegId leg, const LegSteps& leg_steps, LegId referenc
     const double a_k = *(next - 1);
     const double period = *next - a_k;
     if (period <= 0.0) continue;
-    const double angle = kTwoPi * (t - a_k) / period;
-    sum_cos += std::cos(angle);
-    sum_sin += std::sin(angle);
+    samples.push_back({t, (t - a_k) / period});
+  }
+  return samples;
+}
+
+PhaseEstimate relativePhase(LegId leg, const LegSteps& leg_steps, LegId reference, const LegSteps& reference_steps) {
+  PhaseEstimate estimate;
+  estimate.leg = leg;
+  estimate.reference = reference;
+  double sum_cos = 0.0, sum_sin = 0.0;
+  for (const PhaseSample& sample : phaseSamples(leg_steps, reference_steps)) {
+    sum_cos += std::cos(kTwoPi * sample.phase);
+    sum_sin += std::sin(kTwoPi * sample.phase);
     ++estimate.samples;
   }
   if (estimate.samples == 0) return estimate;

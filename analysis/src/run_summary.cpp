@@ -289,6 +289,18 @@ SupportSummary summariseSupport(const RunRecord& record, const GaitTimeline& tim
   return s;
 }
 
+GaitSummary summariseGait(const RunRecord& record, const GaitTimeline& timeline, const TimeWindow& window) {
+  GaitSummary g;
+  g.support = summariseSupport(record, timeline, window);
+  for (LegId leg : kAllLegs) {
+    g.steps[index(leg)] = findSteps(timeline, leg, window.start_s, window.end_s);
+    g.legs[index(leg)] = summariseLeg(leg, timeline.source[index(leg)], g.steps[index(leg)]);
+  }
+  g.coordination = summariseCoordination(g.steps, g.legs, g.support);
+  g.leg_means = legMeans(g.legs);
+  return g;
+}
+
 RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
   if (record.body.empty()) throw std::invalid_argument("the run has no body states, so nothing can be analysed");
   if (!(options.skip_s >= 0.0))
@@ -312,17 +324,16 @@ RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
 
   s.motion = summariseMotion(record, s.window);
   s.falls = summariseFalls(record);
-  s.support = summariseSupport(record, timeline, s.window);
-  std::array<LegSteps, kLegCount> steps;
-  for (LegId leg : kAllLegs) {
-    steps[index(leg)] = findSteps(timeline, leg, s.window.start_s, s.window.end_s);
-    s.legs[index(leg)] = summariseLeg(leg, timeline.source[index(leg)], steps[index(leg)]);
+  GaitSummary gait = summariseGait(record, timeline, s.window);
+  s.support = gait.support;
+  s.legs = gait.legs;
+  s.coordination = gait.coordination;
+  s.leg_means = gait.leg_means;
+  const std::array<LegSteps, kLegCount>& steps = gait.steps;
+  for (LegId leg : kAllLegs)
     if (timeline.source[index(leg)] == StanceSource::None)
       s.warnings.push_back("leg " + std::string(name(leg)) +
                            " has neither LEG_SENSOR nor LEG_COMMAND messages: its swing/stance is unknown");
-  }
-  s.coordination = summariseCoordination(steps, s.legs, s.support);
-  s.leg_means = legMeans(s.legs);
   const MetricWindow window{s.window.start_s, s.window.end_s};
   s.turning = summariseTurning(record, window);
   s.body_height = summariseHeight(record, window);

@@ -1,7 +1,9 @@
 #include "walknet/analysis/sweep_plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "svg_writer.hpp"
 
@@ -56,6 +58,47 @@ std::string xyPlotSvg(const std::vector<PlotSeries>& series, const XyPlotOptions
   svg.text(left + plot_w / 2.0, options.height_px - 12.0, options.x_label, "text-anchor=\"middle\"");
   svg.text(15.0, top + plot_h / 2.0, options.y_label,
            "text-anchor=\"middle\" transform=\"rotate(-90 15 " + svgNumber(top + plot_h / 2.0) + ")\"");
+  return svg.finish();
+}
+
+std::string heatMapSvg(const HeatMap& map) {
+  const double left = 70.0, top = 40.0, cell_w = 64.0, cell_h = 34.0, legend = 150.0;
+  const double plot_w = cell_w * map.x_cells, plot_h = cell_h * map.y_cells;
+  SvgWriter svg(left + plot_w + legend, top + plot_h + 55.0);
+  auto colour = [&](double rate) {
+    const double f = std::clamp(rate / map.rate_full, 0.0, 1.0);
+    const int gb = int(std::lround(255.0 * (1.0 - f)));
+    return "rgb(255," + std::to_string(gb) + "," + std::to_string(gb) + ")";
+  };
+  for (int j = 0; j < map.y_cells; ++j)
+    for (int i = 0; i < map.x_cells; ++i) {
+      const std::size_t c = std::size_t(i + map.x_cells * j);
+      const int n = c < map.trials.size() ? map.trials[c] : 0, k = c < map.hits.size() ? map.hits[c] : 0;
+      const double x = left + cell_w * i, y = top + plot_h - cell_h * (j + 1);
+      svg.rect(x, y, cell_w, cell_h,
+               "fill=\"" + (n > 0 ? colour(double(k) / n) : std::string("#dddddd")) + "\" stroke=\"#999999\"");
+      svg.text(x + cell_w / 2.0, y + cell_h / 2.0 + 4.0, n > 0 ? std::to_string(k) + "/" + std::to_string(n) : "-",
+               "text-anchor=\"middle\" font-size=\"11\"");
+    }
+  const double x_step = (map.x_hi - map.x_lo) / map.x_cells, y_step = (map.y_hi - map.y_lo) / map.y_cells;
+  for (int i = 0; i <= map.x_cells; ++i)
+    svg.text(left + cell_w * i, top + plot_h + 15.0, tickLabel(map.x_lo + x_step * i, x_step / 2.0),
+             "text-anchor=\"middle\"");
+  for (int j = 0; j <= map.y_cells; ++j)
+    svg.text(left - 5.0, top + plot_h - cell_h * j + 4.0, tickLabel(map.y_lo + y_step * j, y_step / 2.0),
+             "text-anchor=\"end\"");
+  svg.text(left, 20.0, map.title, "font-size=\"14\"");
+  svg.text(left + plot_w / 2.0, top + plot_h + 40.0, map.x_label, "text-anchor=\"middle\"");
+  svg.text(15.0, top + plot_h / 2.0, map.y_label,
+           "text-anchor=\"middle\" transform=\"rotate(-90 15 " + svgNumber(top + plot_h / 2.0) + ")\"");
+  const double lx = left + plot_w + 20.0;
+  for (int s = 0; s <= 4; ++s) {
+    const double rate = map.rate_full * s / 4.0;
+    svg.rect(lx, top + 22.0 * s, 18.0, 18.0, "fill=\"" + colour(rate) + "\" stroke=\"#999999\"");
+    svg.text(lx + 24.0, top + 22.0 * s + 13.0, (s == 4 ? ">= " : "") + tickLabel(100.0 * rate, 0.1) + " %");
+  }
+  svg.rect(lx, top + 22.0 * 5, 18.0, 18.0, "fill=\"#dddddd\" stroke=\"#999999\"");
+  svg.text(lx + 24.0, top + 22.0 * 5 + 13.0, "no trials");
   return svg.finish();
 }
 

@@ -13,6 +13,7 @@ walknet_add_test(obstacle_sweep_test.cpp
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(closed_loop_benchmark closed_loop_benchmark.cpp)
   target_link_libraries(closed_loop_benchmark PRIVATE walknet::sim_kinematic_node walknet::leg_agent_node
-    walknet::body_supervisor_node walknet::lcm_bus walknet::config_file benchmark::benchmark walknet::warnings)
+    walknet::body_supervisor_node walknet::lcm_bus walknet::config_file walknet::robustness_core benchmark::benchmark
+    walknet::warnings)
   target_compile_definitions(closed_loop_benchmark PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -23,6 +23,12 @@ struct PhaseEstimate {
   int samples = 0;
 };
 
+// One lift-off of `leg` at time_s and its phase in [0, 1) within the reference's cycle.
+struct PhaseSample {
+  double time_s = 0.0;
+  double phase = 0.0;
+};
+std::vector<PhaseSample> phaseSamples(const LegSteps& leg_steps, const LegSteps& reference_steps);
 PhaseEstimate relativePhase(LegId leg, const LegSteps& leg_steps, LegId reference, const LegSteps& reference_steps);
 
 // The pairs the summary reports, as (leg, reference). Ipsilateral: the rostral leg

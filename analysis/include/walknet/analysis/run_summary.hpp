@@ -117,6 +117,18 @@ MotionSummary summariseMotion(const RunRecord& record, const TimeWindow& window)
 FallSummary summariseFalls(const RunRecord& record);
 SupportSummary summariseSupport(const RunRecord& record, const GaitTimeline& timeline, const TimeWindow& window);
 
+// The stepping of the legs inside one window: each leg's steps, their means and the gait
+// named from the phases. summarise() computes it over the run's window; the robustness
+// benchmark over every held reference of a run.
+struct GaitSummary {
+  SupportSummary support;
+  std::array<LegSteps, kLegCount> steps;
+  std::array<LegSummary, kLegCount> legs{};
+  LegMeans leg_means;
+  CoordinationSummary coordination;
+};
+GaitSummary summariseGait(const RunRecord& record, const GaitTimeline& timeline, const TimeWindow& window);
+
 // summary.json, fields in a fixed, readable order. Missing values (no steps, no supervisor commands) are null, never NaN.
 nlohmann::ordered_json toJson(const RunSummary& summary);
 

@@ -1,0 +1,193 @@
+// walknet_robustness: runs N seeded, randomised episodes of the closed loop in one process
+// (the real leg controllers, world and setpoint profile, the tick rule of the programs),
+// in parallel over the cores, and writes what they did (docs/robustness.md).
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "walknet/analysis/gait_timeline.hpp"
+#include "walknet/analysis/plots.hpp"
+#include "walknet/config_file.hpp"
+#include "walknet/robustness/benchmark.hpp"
+#include "walknet/robustness/report.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace walknet::robustness;
+
+void writeFile(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string() + " (is the --out directory writable?)");
+}
+
+std::string machine() {
+  char host[256] = "?";
+  gethostname(host, sizeof host - 1);
+  std::string cpu = "?";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+// "[#####.....] 120/1000  falls 3  ETA 4 min" on a terminal, a line per 10 % otherwise.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+  void update(int done, int total, bool fell) {
+    falls_ += fell ? 1 : 0;
+    if (quiet_) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+    if (tty_) {
+      const int width = 30, filled = total > 0 ? width * done / total : width;
+      std::fprintf(stderr, "\r[%s%s] %d/%d  falls %d  ETA %.0f s ", std::string(std::size_t(filled), '#').c_str(),
+                   std::string(std::size_t(width - filled), '.').c_str(), done, total, falls_, eta);
+      if (done == total) std::fprintf(stderr, "\n");
+    } else if (done == total || done * 10 / total != (done - 1) * 10 / total) {
+      std::fprintf(stderr, "walknet_robustness: %d/%d episodes, %d fell, ETA %.0f s\n", done, total, falls_, eta);
+    }
+  }
+
+ private:
+  bool quiet_, tty_;
+  std::chrono::steady_clock::time_point start_;
+  int falls_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string config_dir = std::string(WALKNET_SOURCE_DIR) + "/config/";
+  std::string controller_file = config_dir + "controller.yaml";
+  std::string target_net_file = config_dir + "target_net.yaml";
+  std::string robot_file = config_dir + "robots/stick_insect.yaml";
+  std::string seed_set = "A", ground = "mixed", out_dir = "robustness", report_file;
+  int episodes = 200, first = 0, jobs = 0, worst = 3;
+  double duration = 30.0;
+  bool quiet = false;
+
+  CLI::App app{
+      "walknet_robustness: N seeded, randomised episodes of the closed loop in one process — random start "
+      "postures, reference profiles (v_ref 0.02-0.5 m/s, yaw rate up to 0.5 rad/s at a turning radius of at "
+      "least 0.5 m; held, stepped, ramped, stopped), pulls, blocked stances, changed legs, flat and compliant "
+      "ground. Writes results.json, report.md, fall_rate.svg, the gait diagrams of the worst episodes, and "
+      "every episode that fell as a scenario file (failing/) that ./scripts/walk --scenario replays."};
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a later option wins (scripts/robustness)
+  app.add_option("-n,--episodes", episodes, "how many episodes")->check(CLI::Range(1, 1000000))->capture_default_str();
+  app.add_option("--first", first, "index of the first episode (episode i is the same on every run)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--seed-set", seed_set, "name of the seed set the episodes are drawn from")->capture_default_str();
+  app.add_option("-j,--jobs", jobs, "threads (0: one per core)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--duration", duration, "simulated seconds per episode")->check(CLI::Range(5.0, 600.0))->capture_default_str();
+  app.add_option("--ground", ground, "flat, compliant, or mixed (each episode draws one)")
+      ->check(CLI::IsMember({"flat", "compliant", "mixed"}))->capture_default_str();
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  app.add_option("--report", report_file, "also write the report here (docs/robustness.md), with its pictures and the worst episodes' scenario files in a folder of the report's name beside it");
+  app.add_option("--worst", worst, "gait diagrams of this many worst episodes")->check(CLI::Range(0, 50))->capture_default_str();
+  app.add_option("--config", controller_file, "controller parameters (YAML)")->capture_default_str();
+  app.add_option("--target-net", target_net_file, "rule-4 target nets (YAML)")->capture_default_str();
+  app.add_option("--robot", robot_file, "the nominal robot (YAML); episodes change one leg of it")->capture_default_str();
+  app.add_flag("-q,--quiet", quiet, "no progress bar");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    BenchmarkSetup setup = loadBenchmarkSetup(controller_file, target_net_file, robot_file);
+    setup.seed_set = seed_set;
+    setup.ranges.duration_s = duration;
+    if (ground != "mixed") setup.ranges.ground = ground == "flat" ? GroundKind::Flat : GroundKind::Compliant;
+    if (jobs == 0) jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+
+    ProgressBar bar(quiet);
+    const auto started = std::chrono::steady_clock::now();
+    const std::vector<EpisodeRun> runs =
+        runBenchmark(setup, first, episodes, jobs, [&](int done, int total, const EpisodeRun& run) {
+          bar.update(done, total, run.result.fell);
+        });
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+    const fs::path out(out_dir);
+    fs::create_directories(out);
+    ReportContext context;
+    context.command = "walknet_robustness --episodes " + std::to_string(episodes) + " --seed-set " + seed_set +
+                      (first ? " --first " + std::to_string(first) : "") + " --ground " + ground;
+    context.machine = machine();
+    context.wall_seconds = wall;
+    context.jobs = jobs;
+    context.heat_map_file = "fall_rate.svg";
+    writeFile(out / context.heat_map_file, walknet::analysis::heatMapSvg(fallRateMap(runs)));
+    int failing = 0;
+    for (const EpisodeRun& run : runs)
+      if (run.result.fell) {
+        writeEpisode(run.episode, (out / "failing").string());
+        ++failing;
+      }
+    if (failing > 0) context.failing_dir = "failing/";
+    for (const EpisodeRun* run : worstEpisodes(runs, std::size_t(worst))) {
+      // Re-run (episodes are deterministic) to draw what it did.
+      const walknet::analysis::RunRecord record = runClosedLoop(closedLoopSetup(setup, run->episode));
+      walknet::analysis::GaitDiagramOptions options;
+      options.window_s = run->episode.duration_s;
+      options.width_px = 1400;
+      const std::string file = "gait_" + run->episode.id + ".svg";
+      writeFile(out / file, walknet::analysis::gaitDiagramSvg(walknet::analysis::buildGaitTimeline(record), options));
+      context.worst.emplace_back(run->episode.id, file);
+    }
+    const BenchmarkFigures figures = benchmarkFigures(runs);
+    writeFile(out / "report.md", reportMarkdown(runs, figures, context));
+    if (!report_file.empty()) {
+      // The report for the docs: its pictures and the worst episodes' scenario files beside
+      // it in <report name>/ (the full outputs, results.json and every failing episode, stay
+      // in --out).
+      const fs::path report = fs::absolute(report_file);
+      const fs::path assets = report.parent_path() / report.stem();
+      fs::create_directories(assets);
+      const std::string prefix = report.stem().string() + "/";
+      ReportContext linked = context;
+      fs::copy_file(out / context.heat_map_file, assets / context.heat_map_file, fs::copy_options::overwrite_existing);
+      linked.heat_map_file = prefix + context.heat_map_file;
+      for (auto& [id, picture] : linked.worst) {
+        fs::copy_file(out / picture, assets / picture, fs::copy_options::overwrite_existing);
+        picture = prefix + picture;
+      }
+      linked.failing_dir.clear();
+      for (const EpisodeRun* run : worstEpisodes(runs, std::size_t(worst)))
+        if (run->result.fell) {
+          writeEpisode(run->episode, (assets / "episodes").string());
+          linked.failing_dir = prefix + "episodes/";
+        }
+      writeFile(report, reportMarkdown(runs, figures, linked));
+    }
+    writeFile(out / "results.json", resultsJson(runs).dump(1) + "\n");
+
+    double simulated = 0;
+    for (const EpisodeRun& r : runs) simulated += r.episode.duration_s;
+    std::printf("%d episodes (%s), %.0f simulated s in %.1f s on %d threads: %.0f sim s per wall s per thread\n",
+                episodes, seed_set.c_str(), simulated, wall, jobs, simulated / wall / jobs);
+    std::printf("no fall: %d of %d (%.2f %%, 95 %% CI %.2f-%.2f %%); %d fell -> %s\n", figures.no_fall.hits,
+                figures.no_fall.trials, 100 * figures.no_fall.rate(), 100 * figures.no_fall.low(),
+                100 * figures.no_fall.high(), failing, (out / "failing").string().c_str());
+    std::printf("speed within 10 %%: %.1f %% of %d held references; yaw rate within 25 %%: %.1f %% of %d\n",
+                100 * figures.speed_within_10.rate(), figures.speed_within_10.trials, 100 * figures.yaw_within_25.rate(),
+                figures.yaw_within_25.trials);
+    std::printf("slow gait pattern: %.1f %% of %d; tripod at >= 0.4 m/s: %.1f %% of %d; settled within 5 steps: %.1f %% of %d\n",
+                100 * figures.slow_gait.rate(), figures.slow_gait.trials, 100 * figures.fast_tripod.rate(),
+                figures.fast_tripod.trials, 100 * figures.settled_within_5.rate(), figures.settled_within_5.trials);
+    std::printf("report: %s\n", (out / "report.md").string().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walknet_robustness: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+#pragma once
+// The closed loop of walknet in one thread, without a bus: six LegControllers, the
+// KinematicWorld and the supervisor's setpoint profile, stepped by the tick rule of the
+// lockstep programs (docs/channels.md, "Timing"): at tick k each leg computes from its
+// sensors and the body state of tick k and from its neighbours' coordination messages and
+// the supervisor command of tick k-1; the world then steps with the six commands of tick
+// k. Every value passes through the same message converters as between the processes,
+// and the run is recorded as the analyser's RunRecord, so that a run here and the same
+// scenario run by the programs give the same summary (tests/robustness).
+
+#include <functional>
+
+#include "walknet/analysis/run_record.hpp"
+#include "walknet/body_supervisor/setpoint_profile.hpp"
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/leg_agent/parameters.hpp"
+#include "walknet/leg_agent/target_net.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
+#include "walknet/sim_kinematic/world_config.hpp"
+
+namespace walknet::robustness {
+
+struct ClosedLoopSetup {
+  RobotGeometry world_robot;       // the robot the world moves
+  RobotGeometry controller_robot;  // the nominal geometry the leg controllers know
+  ControllerParameters parameters;
+  TargetNetSet target_nets;
+  WorldConfig world;
+  SetpointProfile profile = SetpointProfile::constant(true, 0.0, 0.0);
+  double duration_s = 30.0;
+};
+
+// Runs the loop until the world's time reaches duration_s (the last tick is recorded, as
+// the world publishes it, but not stepped). `observe` sees the world after every step.
+analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
+                                  const std::function<void(const KinematicWorld&)>& observe = {});
+
+}  // namespace walknet::robustness

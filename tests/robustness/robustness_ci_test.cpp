@@ -1,0 +1,65 @@
+// The CI-sized robustness benchmark: a fixed seed set of randomised episodes (start
+// postures, references, pulls, blocked stances, changed legs, flat and compliant ground)
+// through the in-process loop, on every core. Two tests:
+//  - RegressionGuard asserts the figures this controller reaches on this seed set, with a
+//    margin of about two standard errors below them, so that a change that makes the walk
+//    worse fails here;
+//  - IssueTargets asserts the figures the controller is meant to reach (issue #12). They do
+//    not hold yet: labelled robustness_pending, left out of ./scripts/test, run by
+//    ./scripts/test -L pending. The numbers both were set from are in docs/robustness.md.
+#include <gtest/gtest.h>
+
+#include "walknet/robustness/benchmark.hpp"
+
+namespace walknet::robustness {
+namespace {
+
+const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
+constexpr int kEpisodes = 400;
+// Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
+// errors: raise them when the controller gets better.
+constexpr double kGuardNoFall = 0.55;  // measured 0.598 (239 of 400)
+constexpr double kGuardSpeed = 0.27;   // measured 0.314 (197 of 628)
+constexpr double kGuardYaw = 0.34;     // measured 0.379 (238 of 628)
+
+const BenchmarkFigures& figures() {
+  static const BenchmarkFigures f = [] {
+    BenchmarkSetup setup =
+        loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
+    setup.seed_set = "ci";
+    setup.ranges.duration_s = 20.0;
+    return benchmarkFigures(runBenchmark(setup, 0, kEpisodes, 0));
+  }();
+  return f;
+}
+
+void report(const char* what, const Proportion& p) {
+  std::printf("%-40s %5.1f %% (%d of %d)\n", what, 100 * p.rate(), p.hits, p.trials);
+}
+
+TEST(RobustnessCi, RegressionGuard) {
+  const BenchmarkFigures& f = figures();
+  report("episodes without a fall", f.no_fall);
+  report("speed within 10 %", f.speed_within_10);
+  report("yaw rate within 25 %", f.yaw_within_25);
+  report("slow gait pattern (v_ref <= 0.1)", f.slow_gait);
+  report("tripod (v_ref >= 0.4)", f.fast_tripod);
+  report("settled within 5 steps", f.settled_within_5);
+  ASSERT_EQ(f.no_fall.trials, kEpisodes);
+  EXPECT_GE(f.no_fall.rate(), kGuardNoFall);
+  EXPECT_GE(f.speed_within_10.rate(), kGuardSpeed);
+  EXPECT_GE(f.yaw_within_25.rate(), kGuardYaw);
+}
+
+TEST(RobustnessCi, IssueTargets) {
+  const BenchmarkFigures& f = figures();
+  EXPECT_GE(f.no_fall.rate(), 0.995);
+  EXPECT_GE(f.speed_within_10.rate(), 0.99);
+  EXPECT_GE(f.yaw_within_25.rate(), 0.99);
+  EXPECT_GE(f.slow_gait.rate(), 0.9);
+  EXPECT_GE(f.fast_tripod.rate(), 0.9);
+  EXPECT_GE(f.settled_within_5.rate(), 0.9);
+}
+
+}  // namespace
+}  // namespace walknet::robustness

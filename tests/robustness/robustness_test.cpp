@@ -1,0 +1,150 @@
+// The robustness benchmark's parts in one process: episodes are reproducible and inside
+// the envelope they claim, their scenario text is what runs, and the closed loop and the
+// parallel runner give results that do not depend on the run or the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "walknet/robustness/benchmark.hpp"
+#include "walknet/robustness/report.hpp"
+#include "walknet/sim_kinematic/world_config.hpp"
+
+namespace walknet::robustness {
+namespace {
+
+const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
+
+const BenchmarkSetup& setup() {
+  static const BenchmarkSetup s =
+      loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
+  return s;
+}
+
+Episode draw(const std::string& set, int i, EpisodeRanges ranges = {}) {
+  return drawEpisode(set, i, ranges, setup().parameters, setup().nominal_robot, setup().nominal_robot_yaml);
+}
+
+TEST(RobustnessEpisode, IsTheSameForTheSameSeedAndDiffersBetweenSeeds) {
+  EXPECT_EQ(draw("A", 7).scenario_yaml, draw("A", 7).scenario_yaml);
+  EXPECT_EQ(draw("A", 7).robot_yaml, draw("A", 7).robot_yaml);
+  EXPECT_NE(draw("A", 7).scenario_yaml, draw("A", 8).scenario_yaml);
+  EXPECT_NE(draw("A", 7).scenario_yaml, draw("B", 7).scenario_yaml);
+}
+
+TEST(RobustnessEpisode, DrawsEveryReferenceInsideTheEnvelope) {
+  const EpisodeRanges r;
+  std::set<StartKind> kinds;
+  int ramps = 0, stops = 0, pulls = 0, blocks = 0, changed = 0, compliant = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Episode e = draw("envelope", i);
+    kinds.insert(e.start_kind);
+    const EpisodeSetup parsed = parseEpisode(e);
+    ASSERT_EQ(parsed.profile.setpoints().size(), e.profile.size()) << e.id;
+    for (std::size_t k = 0; k < e.profile.size(); ++k) {
+      const Setpoint& s = parsed.profile.setpoints()[k];
+      // Read back from the text exactly as drawn.
+      EXPECT_EQ(s.v_ref, e.profile[k].v_ref) << e.id;
+      EXPECT_EQ(s.time, e.profile[k].time) << e.id;
+      EXPECT_GE(s.v_ref, r.v_ref_min - 1e-12) << e.id;
+      EXPECT_LE(s.v_ref, r.v_ref_max + 1e-12) << e.id;
+      EXPECT_LE(std::abs(s.yaw_rate_ref), r.yaw_rate_max + 1e-12) << e.id;
+      EXPECT_LE(std::abs(s.yaw_rate_ref) * r.min_turn_radius, s.v_ref + 1e-9) << e.id << " at t=" << s.time;
+      if (k > 0 && s.time - e.profile[k - 1].time < 0.26 && s.walking_on) ++ramps;
+      if (!s.walking_on) ++stops;
+    }
+    pulls += e.disturbances.pull.has_value();
+    blocks += e.disturbances.block_stance.has_value();
+    compliant += e.ground == GroundKind::Compliant;
+    if (e.disturbances.changed_leg) {
+      ++changed;
+      const LegGeometry& world = parsed.world_robot.leg(*e.disturbances.changed_leg);
+      const LegGeometry& nominal = setup().nominal_robot.leg(*e.disturbances.changed_leg);
+      for (double ratio : {world.coxa / nominal.coxa, world.femur / nominal.femur, world.tibia / nominal.tibia}) {
+        EXPECT_GE(ratio, 0.8 - 1e-3) << e.id;
+        EXPECT_LE(ratio, 1.2 + 1e-3) << e.id;
+      }
+    }
+    if (e.disturbances.pull) {
+      EXPECT_EQ(parsed.world.pull.size(), 1u);
+      EXPECT_TRUE(parsed.profile.at(e.disturbances.pull->window.from).walking_on) << e.id << ": a pull while walking";
+    }
+  }
+  EXPECT_EQ(kinds.size(), 4u);
+  // Each kind of variation occurs, near its probability (300 draws; loose bounds).
+  EXPECT_GT(ramps, 50);
+  EXPECT_GT(stops, 30);
+  EXPECT_NEAR(pulls / 300.0, 0.3, 0.1);
+  EXPECT_NEAR(blocks / 300.0, 0.3, 0.1);
+  EXPECT_NEAR(changed / 300.0, 0.3, 0.1);
+  EXPECT_NEAR(compliant / 300.0, 0.5, 0.1);
+}
+
+TEST(RobustnessEpisode, StartPostureIsTheDrawnStepPosition) {
+  const StepParameters& step = setup().parameters.step;
+  for (int i = 0; i < 40; ++i) {
+    const Episode e = draw("start", i);
+    const WorldConfig world = parseEpisode(e).world;
+    for (LegId leg : kAllLegs) {
+      const double expected = step.aep_x[std::size_t(segment(leg))] - (1 - e.start_step_position[index(leg)]) * step.step_length;
+      EXPECT_NEAR(world.start.foot_x[index(leg)], expected, 1e-4) << e.id << " " << name(leg);
+    }
+    if (e.start_kind == StartKind::SameStep) {
+      for (LegId leg : kAllLegs) EXPECT_EQ(e.start_step_position[index(leg)], e.start_step_position[0]);
+    }
+  }
+}
+
+TEST(RobustnessEpisode, WrittenScenarioLoadsAsTheProgramsLoadIt) {
+  EpisodeRanges ranges;
+  ranges.geometry_change_probability = 1.0;
+  const Episode e = draw("file", 3, ranges);
+  const std::filesystem::path dir = std::filesystem::path(WALKNET_BINARY_DIR) / "robustness_test_files";
+  const std::string file = writeEpisode(e, dir.string());
+  const WorldConfig from_file = loadScenario(file);
+  EXPECT_EQ(from_file.start.foot_x, parseEpisode(e).world.start.foot_x);
+  const RobotGeometry robot = loadRobotGeometry(from_file.robot_file);
+  EXPECT_EQ(robot.leg(*e.disturbances.changed_leg).tibia, parseEpisode(e).world_robot.leg(*e.disturbances.changed_leg).tibia);
+  EXPECT_NE(robot.leg(*e.disturbances.changed_leg).tibia, setup().nominal_robot.leg(*e.disturbances.changed_leg).tibia);
+}
+
+TEST(RobustnessClosedLoop, IsDeterministicAndWalks) {
+  ClosedLoopSetup loop = closedLoopSetup(setup(), draw("loop", 0));
+  loop.profile = SetpointProfile::constant(true, 0.2, 0.0);
+  loop.world = WorldConfig{};
+  loop.duration_s = 8.0;
+  const analysis::RunRecord a = runClosedLoop(loop), b = runClosedLoop(loop);
+  ASSERT_EQ(a.body.size(), 801u);
+  ASSERT_EQ(a.body.size(), b.body.size());
+  EXPECT_EQ(a.body.back().position, b.body.back().position);
+  // It walks: the default start at 0.2 m/s covers about 1.6 m in 8 s.
+  EXPECT_GT(a.body.back().position.x(), 1.0);
+  EXPECT_LT(a.body.back().position.x(), 1.8);
+}
+
+TEST(RobustnessBenchmark, ResultsDoNotDependOnTheThreadCount) {
+  BenchmarkSetup s = setup();
+  s.seed_set = "threads";
+  s.ranges.duration_s = 6.0;
+  const auto one = runBenchmark(s, 0, 4, 1), two = runBenchmark(s, 0, 4, 2);
+  ASSERT_EQ(one.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(one[i].episode.id, "threads-" + std::to_string(i));
+    EXPECT_EQ(one[i].result.path_length_m, two[i].result.path_length_m);
+    EXPECT_EQ(one[i].result.fell, two[i].result.fell);
+  }
+}
+
+TEST(RobustnessFigures, WilsonIntervalBracketsTheRate) {
+  Proportion p{995, 1000};
+  EXPECT_NEAR(p.rate(), 0.995, 1e-12);
+  EXPECT_NEAR(p.low(), 0.98837, 2e-4);
+  EXPECT_NEAR(p.high(), 0.99786, 2e-4);
+  Proportion all{50, 50};
+  EXPECT_NEAR(all.high(), 1.0, 1e-12);
+  EXPECT_NEAR(all.low(), 0.9287, 2e-4);
+}
+
+}  // namespace
+}  // namespace walknet::robustness
