@@ -217,17 +217,28 @@ MotionSummary summariseMotion(const RunRecord& record, const TimeWindow& window)
   MotionSummary m;
   const auto& body = record.body;
   m.distance_m = xyDistance(body.front(), body.back());
-  double window_path = 0.0;
   double yaw_change = 0.0;
   for (std::size_t i = 1; i < body.size(); ++i) {
-    const double step = xyDistance(body[i - 1], body[i]);
-    m.path_length_m += step;
-    if (window.contains(record.secondsSinceStart(body[i - 1].utime)) &&
-        window.contains(record.secondsSinceStart(body[i].utime)))
-      window_path += step;
+    m.path_length_m += xyDistance(body[i - 1], body[i]);
     yaw_change += wrapToPi(body[i].roll_pitch_yaw.z() - body[i - 1].roll_pitch_yaw.z());
   }
   m.heading_change_deg = yaw_change * 180.0 / kPi;
+  // The speed is the path between positions kSpeedSampleSeconds apart, not from tick to
+  // tick: a body that jitters from tick to tick (soft ground moves the stance feet every
+  // tick) would otherwise add the jitter to its speed. On a curve the chords lose
+  // (1 - cos) of the arc: 4e-4 of it at 0.1 rad per sample.
+  double window_path = 0.0;
+  std::optional<std::size_t> sampled, last;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const double t = record.secondsSinceStart(body[i].utime);
+    if (!window.contains(t)) continue;
+    last = i;
+    if (sampled && t - record.secondsSinceStart(body[*sampled].utime) < MotionSummary::kSpeedSampleSeconds - 1e-9)
+      continue;
+    if (sampled) window_path += xyDistance(body[*sampled], body[i]);
+    sampled = i;
+  }
+  if (sampled && last && *last != *sampled) window_path += xyDistance(body[*sampled], body[*last]);
   if (window.duration() > 0.0) m.mean_speed_mps = window_path / window.duration();
 
   const std::vector<const SupervisorSample*> commands = commandsInForce(record);

@@ -210,6 +210,23 @@ TEST(RunSummary, SpeedUsesOnlyTheWindowAfterSkip) {
   EXPECT_NEAR(*summarise(makeRecord(run), options).motion.mean_speed_mps, 0.9 / 12.0, 1e-9);
 }
 
+TEST(RunSummary, SpeedIsNotInflatedByTickToTickJitter) {
+  // 0.2 m/s along x with 2 mm of independent jitter per axis at every tick, about what the
+  // body fit to drifting feet on compliant ground does (behaviour/compliant.yaml). Summed
+  // from tick to tick the jitter alone would read as ~0.25 m/s of path.
+  SyntheticRun run = testing::tripodRun();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> jitter(0.0, 0.002);
+  std::vector<Eigen::Vector3d> positions;
+  for (int k = 0; k <= int(std::lround(run.duration_s / kTickSeconds)); ++k)
+    positions.emplace_back(0.2 * k * kTickSeconds + jitter(rng), jitter(rng), 0.2);
+  run.position = [&](double t) { return positions[std::size_t(std::lround(t / kTickSeconds))]; };
+  const RunSummary s = summarise(makeRecord(run), AnalysisOptions{});
+  EXPECT_GT(s.motion.path_length_m, 1.5 * 0.2 * run.duration_s) << "the jitter must be large enough to matter";
+  ASSERT_TRUE(s.motion.mean_speed_mps);
+  EXPECT_NEAR(*s.motion.mean_speed_mps, 0.2, 0.004);
+}
+
 TEST(RunSummary, VRefIsTheMeanOverWalkingTicksOfTheWindow) {
   RunRecord record = makeRecord(testing::tripodRun());
   const std::int64_t first = record.body.front().tick;

@@ -39,7 +39,10 @@ struct TimeWindow {
 struct MotionSummary {
   double distance_m = 0.0;          // net xy displacement, first to last tick
   double path_length_m = 0.0;       // summed xy path, first to last tick
-  std::optional<double> mean_speed_mps;   // xy path inside the window / window duration
+  // xy path inside the window, between body positions kSpeedSampleSeconds apart (the
+  // first and last tick of the window included) / window duration
+  std::optional<double> mean_speed_mps;
+  static constexpr double kSpeedSampleSeconds = 0.5;
   std::optional<double> v_ref_mps;        // mean v_ref over the window's ticks with walking_on
   double heading_change_deg = 0.0;  // final yaw - initial yaw, unwrapped
   double walking_on_fraction = 0.0; // of the window's ticks
