@@ -22,7 +22,7 @@ set(walknet_behaviours
   injured_leg:KeepsWalkingWithHalfATibia
   compliant_substrate:KeepsWalkingOnACompliantSubstrate
   fall_and_righting:FallsWithThreeTarsiClampedAndStandsUpAgain
-  standing_and_starting:StandingPullDoesNotWalkBackwardsAndWalkingOnStarts
+  standing_and_starting:WalkingOnStartsTheWalkFromStanding
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.

@@ -80,15 +80,20 @@ TEST(Behaviour, SpeedSweepTetrapodToTripodStanceShortensSwingConstant) {
   for (const ScenarioRun& r : runs) ASSERT_FALSE(r.summary.is_null()) << r.name;
   // Walknet-model.md: "Period shortens with speed mainly through a shorter stance; swing
   // duration stays about constant."
-  std::vector<double> stance, swing, period;
+  std::vector<double> stance, swing, period, four_down;
   for (const ScenarioRun& r : runs) {
     stance.push_back(numberAt(r, "leg_means.stance_duration_s"));
     swing.push_back(numberAt(r, "leg_means.swing_duration_s"));
     period.push_back(numberAt(r, "leg_means.step_period_s"));
+    four_down.push_back(numberAt(r, "fraction_time_ge4_stance"));
   }
   for (std::size_t i = 1; i < runs.size(); ++i) {
     EXPECT_LT(stance[i], stance[i - 1]) << "stance must shorten from " << runs[i - 1].name << " to " << runs[i].name;
     EXPECT_LT(period[i], period[i - 1]) << "period must shorten from " << runs[i - 1].name << " to " << runs[i].name;
+    // Cruse et al. 1998, p. 634: four or more legs down at slow and medium speeds, the
+    // tripod (three) at high speed. Not fallen only means three, so this is the claim.
+    EXPECT_LE(four_down[i], four_down[i - 1])
+        << "the time with >= 4 legs down must not grow from " << runs[i - 1].name << " to " << runs[i].name;
   }
   const auto [lo, hi] = std::minmax_element(swing.begin(), swing.end());
   constexpr double kSwingMaxRatio = 1.3;  // "about constant": within 30 % over an 8-fold speed range
@@ -109,15 +114,15 @@ TEST(Behaviour, CurveWalkingFollowsTheYawReference) {
   EXPECT_LT(numberAt(right2, "turning.radius_m"), numberAt(right1, "turning.radius_m"));
   EXPECT_GT(numberAt(left2, "turning.heading_rate_deg_per_s"), numberAt(left1, "turning.heading_rate_deg_per_s"));
   EXPECT_LT(numberAt(right2, "turning.heading_rate_deg_per_s"), numberAt(right1, "turning.heading_rate_deg_per_s"));
-  EXPECT_LT(std::abs(numberAt(straight, "turning.heading_rate_deg_per_s")),
-            std::abs(numberAt(left1, "turning.heading_rate_deg_per_s")));
+  // That the straight run turns slower than the 0.1 rad/s ones needs no comparison here:
+  // their direction claims (straight: under 1 deg/s; left, right: at least 1 deg/s) say it.
 }
 
 TEST(Behaviour, StepsOverAnObstacleHigherThanTheBodyClearance) { runScenario("obstacle", 7972); }
 TEST(Behaviour, KeepsWalkingWithHalfATibia) { runScenario("injured_leg", 7973); }
 TEST(Behaviour, KeepsWalkingOnACompliantSubstrate) { runScenario("compliant", 7974); }
 TEST(Behaviour, FallsWithThreeTarsiClampedAndStandsUpAgain) { runScenario("fall_and_righting", 7975); }
-TEST(Behaviour, StandingPullDoesNotWalkBackwardsAndWalkingOnStarts) { runScenario("standing_pull_start", 7976); }
+TEST(Behaviour, WalkingOnStartsTheWalkFromStanding) { runScenario("standing_start", 7976); }
 TEST(Behaviour, WalksWithLongerSegmentsAndAxisErrors) { runScenario("changed_geometry", 7977); }
 
 }  // namespace

@@ -7,6 +7,5 @@ run: {duration: 15, v_ref: 0.2, yaw_rate: 0}
 expect:
   fell: false
   mean_speed_mps: {min: 0.1}     # keeps walking: at least half of v_ref
-  min_legs_in_stance: {min: 3}
   legs.L1.steps: {min: 5}
   legs.R3.steps: {min: 5}

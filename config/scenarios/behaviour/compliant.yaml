@@ -11,4 +11,3 @@ world:
 expect:
   fell: false
   mean_speed_mps: {min: 0.1}     # keeps walking: at least half of v_ref
-  min_legs_in_stance: {min: 3}

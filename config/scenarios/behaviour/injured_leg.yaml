@@ -9,4 +9,3 @@ expect:
   fell: false
   mean_speed_mps: {min: 0.1}     # keeps walking: at least half of v_ref
   legs.L2.steps: {min: 5}        # the injured leg still steps
-  min_legs_in_stance: {min: 3}

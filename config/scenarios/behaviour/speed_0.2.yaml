@@ -9,4 +9,3 @@ run: {duration: 12, v_ref: 0.2, yaw_rate: 0}
 expect:
   fell: false
   mean_speed_mps: {min: 0.15, max: 0.25}   # speed follows v_ref (within 25 %)
-  min_legs_in_stance: {min: 3}

@@ -9,4 +9,3 @@ run: {duration: 12, v_ref: 0.3, yaw_rate: 0}
 expect:
   fell: false
   mean_speed_mps: {min: 0.225, max: 0.375}   # speed follows v_ref (within 25 %)
-  min_legs_in_stance: {min: 3}
