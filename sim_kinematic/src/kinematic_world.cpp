@@ -88,7 +88,7 @@ KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
 
 bool KinematicWorld::active(const std::vector<LegWindow>& windows, int leg) const {
   return std::any_of(windows.begin(), windows.end(),
-                     [&](const LegWindow& w) { return index(w.leg) == leg && w.window.contains(time_); });
+                     [&](const LegWindow& w) { return index(w.leg) == leg && w.window.contains(time()); });
 }
 
 // Step 1: q_cmd = clamp(q + w dt) with |w| capped at max_joint_speed.
@@ -298,7 +298,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       unloaded[i] = may_lift[i] && pose_.toWorld(commanded_feet[i]).z() > ground_point_[i].z() + kUnloadTolerance;
   }
   for (const BodyPull& pull : config_.pull)
-    if (pull.window.contains(time_)) pose.translation += pull.velocity * dt;
+    if (pull.window.contains(time())) pose.translation += pull.velocity * dt;
   // Unloaded feet lift off above lift_off_height; below it they hover, still touching.
   std::array<bool, kLegCount> hovering{};
   for (int i = 0; i < kLegCount; ++i) {
@@ -412,7 +412,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
     }
   }
   pose_ = pose;
-  time_ += dt;
+  time_ns_ += std::llround(dt * 1e9);
   ++tick_;
   ++counters_.steps;
   updateOutputs(previous, previous_pose, dt);

@@ -495,6 +495,24 @@ TEST(KinematicWorld, APullDisplacesTheBodyAndTheStanceLegsFollowPassively) {
   EXPECT_LT(world.body().slip, 1e-9);
 }
 
+TEST(KinematicWorld, AWindowLateInTheRunActsOnExactlyItsTicks) {
+  // [4.0, 4.3) s at dt 0.01: the steps that start at 4.00 ... 4.29 s, 30 of them. The
+  // analyser puts the window at the body states of those times; a clock summed from dt
+  // read 3.99999... at step 400 and started and ended the window one tick late.
+  WorldConfig config;
+  config.pull.push_back({{4.0, 4.3}, Eigen::Vector3d(-0.05, 0, 0)});
+  KinematicWorld world = makeWorld(config);
+  for (int k = 0; k < 400; ++k) world.step(still());
+  EXPECT_EQ(world.time(), 4.0);
+  EXPECT_NEAR(world.body().pose.translation.x(), 0.0, 1e-12) << "not pulled before 4.0 s";
+  world.step(still());
+  EXPECT_NEAR(world.body().forward_speed, -0.05, 1e-9) << "the step from 4.00 s is pulled";
+  for (int k = 0; k < 29; ++k) world.step(still());
+  EXPECT_NEAR(world.body().pose.translation.x(), -0.05 * 0.3, 1e-9) << "30 steps pulled";
+  world.step(still());
+  EXPECT_NEAR(world.body().forward_speed, 0.0, 1e-9) << "the step from 4.30 s is not";
+}
+
 TEST(KinematicWorld, AnUnreachableStartPostureIsReportedWithTheLeg) {
   WorldConfig config;
   config.start.foot_x[index(LegId::R3)] = 2.0;

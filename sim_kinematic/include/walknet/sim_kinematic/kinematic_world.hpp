@@ -90,7 +90,7 @@ class KinematicWorld {
   void step(const LegCommands& commands, double dt);
   void step(const LegCommands& commands) { step(commands, config_.dt); }
 
-  double time() const { return time_; }          // simulated time [s]
+  double time() const { return double(time_ns_) / 1e9; }  // simulated time [s]
   std::int64_t tick() const { return tick_; }    // steps taken
   const BodyOutput& body() const { return body_; }
   const LegOutput& leg(LegId id) const { return legs_[index(id)]; }
@@ -122,7 +122,9 @@ class KinematicWorld {
   std::vector<LegKinematics> kinematics_;         // one per leg, by index
   std::vector<LegKinematics> femur_kinematics_;   // the same legs without tibia: knee positions
 
-  double time_ = 0.0;
+  // Whole nanoseconds: summing dt = 0.01 in a double falls behind (3.9999999999999587 s
+  // after 400 steps), and a scenario window from 4.0 s then began and ended a tick late.
+  std::int64_t time_ns_ = 0;
   std::int64_t tick_ = 0;
   Pose pose_;
   bool fallen_ = false;
