@@ -23,6 +23,7 @@ set(walknet_behaviours
   compliant_substrate:KeepsWalkingOnACompliantSubstrate
   fall_and_righting:FallsWithThreeTarsiClampedAndStandsUpAgain
   standing_and_starting:WalkingOnStartsTheWalkFromStanding
+  pull:NoWalkingBackwardsAfterAPullWithThePositiveFeedbackOn
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.

@@ -123,6 +123,7 @@ TEST(Behaviour, KeepsWalkingWithHalfATibia) { runScenario("injured_leg", 7973); 
 TEST(Behaviour, KeepsWalkingOnACompliantSubstrate) { runScenario("compliant", 7974); }
 TEST(Behaviour, FallsWithThreeTarsiClampedAndStandsUpAgain) { runScenario("fall_and_righting", 7975); }
 TEST(Behaviour, WalkingOnStartsTheWalkFromStanding) { runScenario("standing_start", 7976); }
+TEST(Behaviour, NoWalkingBackwardsAfterAPullWithThePositiveFeedbackOn) { runScenario("pull_while_walking", 7978); }
 TEST(Behaviour, WalksWithLongerSegmentsAndAxisErrors) { runScenario("changed_geometry", 7977); }
 
 }  // namespace
