@@ -6,6 +6,6 @@ robot: ../../robots/stick_insect_long_axis_error.yaml
 run: {duration: 15, v_ref: 0.2, yaw_rate: 0}
 expect:
   fell: false
-  mean_speed_mps: {min: 0.1}     # keeps walking: at least half of v_ref
+  mean_speed_mps: {min: 0.15, max: 0.25}   # keeps walking, at v_ref (within 25 %)
   legs.L1.steps: {min: 5}
   legs.R3.steps: {min: 5}

@@ -10,4 +10,4 @@ world:
     - {x: [-1.0, 5.0], y: [-2.0, 2.0], sink_rate: 0.03, max_sink: 0.03, drift: 0.03}
 expect:
   fell: false
-  mean_speed_mps: {min: 0.1}     # keeps walking: at least half of v_ref
+  mean_speed_mps: {min: 0.15, max: 0.25}   # keeps walking, at v_ref (within 25 %)

@@ -7,5 +7,5 @@ robot: ../../robots/stick_insect_short_tibia.yaml
 run: {duration: 15, v_ref: 0.2, yaw_rate: 0}
 expect:
   fell: false
-  mean_speed_mps: {min: 0.1}     # keeps walking: at least half of v_ref
+  mean_speed_mps: {min: 0.15, max: 0.25}   # keeps walking, at v_ref (within 25 %)
   legs.L2.steps: {min: 5}        # the injured leg still steps

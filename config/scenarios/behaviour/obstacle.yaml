@@ -18,4 +18,4 @@ expect:
   swing_foot_height.max_by_leg_m.L2: {min: 0.2}
   swing_foot_height.max_by_leg_m.L3: {min: 0.2}
   distance_m: {min: 2.0}                         # well past it (the hind legs at x > 1.0 m)
-  mean_speed_mps: {min: 0.1}
+  mean_speed_mps: {min: 0.15, max: 0.25}        # at v_ref (within 25 %)

@@ -10,4 +10,4 @@ expect:
   fell: false
   mean_speed_mps: {min: 0.3, max: 0.5}   # speed follows v_ref (within 25 %)
   gait: tripod                             # L1 R2 L3 / R1 L2 R3, phases about 0.5
-  leg_means.duty_factor: {max: 0.6}
+  leg_means.duty_factor: {min: 0.4, max: 0.6}   # tripod: about 0.5

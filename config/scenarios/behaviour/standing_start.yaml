@@ -15,4 +15,5 @@ expect:
   fell: false
   start.walking_on_s: {min: 3.99, max: 4.01}  # precondition: time_to_walk_s counts from here
   start.time_to_walk_s: {max: 2.0}          # moves 2 cm forward within 2 s of walking_on
-  mean_speed_mps: {min: 0.08}               # and walks (window 2-12 s, 8 s of walking)
+  # and walks at v_ref: the window (2-12 s) has 8 s of walking, so 0.8 v_ref within 25 %
+  mean_speed_mps: {min: 0.12, max: 0.2}
