@@ -75,7 +75,7 @@ TEST(ObstacleSweep, TheLeftLegsStepOverABarAsHighAsTheLegInsertionsAtMostPlaceme
     for (LegId leg : {LegId::L1, LegId::L2, LegId::L3})
       EXPECT_GE(r.max_swing_z[index(leg)], 0.20) << name(leg);
   }
-  // Measured 22 of 29 (docs/behaviour.md: of the 7 falls, 5 follow a foot that came down
+  // Measured 21 of 29 (docs/behaviour.md: of the 8 falls, 6 follow a foot that came down
   // on the bar's top and stood there, 2 a hind leg that did not get over); a regression
   // guard, with room for the chaos of a walk that meets the bar at another phase.
   EXPECT_GE(report(runs, 0.20), 20);
