@@ -37,8 +37,9 @@ TEST(WorldConfig, FlatScenarioIsTheBuiltInDefaults) {
 }
 
 TEST(WorldConfig, EveryShippedScenarioLoadsAndStartsStanding) {
+  // behaviour/ too: some disturbances (the pulls) have their only scenario there.
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarioDir)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarioDir)) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     const WorldConfig config = loadScenario(entry.path().string());
@@ -47,7 +48,7 @@ TEST(WorldConfig, EveryShippedScenarioLoadsAndStartsStanding) {
     EXPECT_TRUE(world.body().supported);
     ++count;
   }
-  EXPECT_GE(count, 6);
+  EXPECT_GE(count, 5 + 18);  // the examples and the behaviour scenarios
 }
 
 TEST(WorldConfig, ReadsEveryDisturbanceKind) {
