@@ -17,7 +17,6 @@ SupervisorNode::SupervisorNode(MessageBus& bus, const Clock& clock, const Channe
       channels_(channels),
       profile_(std::move(profile)),
       period_(fromSeconds(1.0 / free_running_rate_hz)),
-      started_(clock.now()),
       health_(health_policy) {
   body_subscription_ = bus_.subscribe<body_state_t>(channels_.bodyState(), [this](const body_state_t& m) { onBody(m); });
   health_subscriptions_.push_back(
@@ -96,7 +95,8 @@ void SupervisorNode::poll() {
   const bool world_alive = world_heard_ && now - last_world_ < kWorldTimeout;
   if (!world_alive) health_.onWorldSilent();
   checkHealth();
-  if (!world_alive && now - last_sent_ >= period_) publish(seconds(now - started_), -1, wallClockUtime());
+  if (!world_alive && now - last_sent_ >= period_)
+    publish(world_heard_ ? last_world_time_ + seconds(now - last_world_) : 0.0, -1, wallClockUtime());
   if (now - last_status_ >= std::chrono::seconds(1)) {
     process_status_t st{};
     st.utime = wallClockUtime();
@@ -105,7 +105,7 @@ void SupervisorNode::poll() {
     st.tick = -1;
     st.messages_dropped = static_cast<int64_t>(bus_.drops().total());
     st.controller_state = -1;
-    const Setpoint& s = profile_.at(world_alive ? last_world_time_ : seconds(now - started_));
+    const Setpoint& s = profile_.at(world_heard_ ? last_world_time_ + (world_alive ? 0.0 : seconds(now - last_world_)) : 0.0);
     // Health first: it is what an operator looks for, and what the launcher's view shows.
     st.detail = health_.summary() + "; walking_on " +
                 (s.walking_on && !health_.report().policy_tripped ? "true" : "false") + ", v_ref " +

@@ -97,7 +97,7 @@ std::vector<Setpoint> drawProfile(const EpisodeRanges& r, Draw& draw) {
   double t = 0;
   if (draw.chance(r.standing_start_probability)) {
     push(0, false, v, yaw);
-    t = draw.uniform(1.5, 2.5);  // longer than the programs take to start (tick 0 sees a free-running command)
+    t = draw.uniform(1.0, 2.5);
   }
   push(t, true, v, yaw);
   t += draw.uniform(r.segment_min_s, r.segment_max_s);

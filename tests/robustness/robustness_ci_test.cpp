@@ -19,8 +19,8 @@ constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
 constexpr double kGuardNoFall = 0.55;  // measured 0.598 (239 of 400)
-constexpr double kGuardSpeed = 0.27;   // measured 0.314 (197 of 628)
-constexpr double kGuardYaw = 0.34;     // measured 0.379 (238 of 628)
+constexpr double kGuardSpeed = 0.27;   // measured 0.305 (194 of 636)
+constexpr double kGuardYaw = 0.34;     // measured 0.376 (239 of 636)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {

@@ -2,7 +2,10 @@
 // Publishes the supervisor's setpoints. While a world publishes BODY_STATE, the supervisor
 // follows its clock: one command per world tick, tagged with that tick and computed for the
 // tick's simulated time, so the profile lands on the same tick in every run. Without a world
-// it publishes at a fixed rate on its own clock, tagged tick -1.
+// it publishes at a fixed rate, tagged tick -1, for the profile's time 0 until a world is
+// first heard (so the command the agents see at a lockstep run's first tick does not depend
+// on how long the programs took to start), and after a world went silent for the world's
+// last time plus the wall time since.
 // It also watches the leg agents (HealthMonitor, fed from STATUS_leg_agent_* and
 // LEG_COORD_*): while fewer than policy.min_legs answer, walking_on is false, and every
 // fault raised or cleared is published on FAULT.
@@ -39,7 +42,6 @@ class SupervisorNode {
   Channels channels_;
   SetpointProfile profile_;
   Duration period_;
-  TimePoint started_;
   TimePoint last_sent_{};
   TimePoint last_world_{};
   bool world_heard_ = false;

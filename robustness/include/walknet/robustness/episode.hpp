@@ -41,7 +41,7 @@ struct EpisodeRanges {
   double segment_min_s = 3.0, segment_max_s = 8.0;  // a reference is held, or ramped to, this long
   double ramp_probability = 0.4;     // the next reference is reached by a ramp, else a step
   double stop_probability = 0.12;    // a segment is a stand (walking_on false), 1-3 s
-  double standing_start_probability = 0.2;  // walking_on false for the first 1.5-2.5 s
+  double standing_start_probability = 0.2;  // walking_on false for the first 1-2.5 s
   double pull_probability = 0.3;     // one pull while walking, 0.2-1 s at up to pull_speed_max
   double pull_speed_max = 0.1;       // [m/s]
   double block_stance_probability = 0.3;  // one leg's joints frozen in stance for 0.5-2 s
