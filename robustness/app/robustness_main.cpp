@@ -153,6 +153,11 @@ int main(int argc, char** argv) {
       const fs::path report = fs::absolute(report_file);
       const fs::path assets = report.parent_path() / report.stem();
       fs::create_directories(assets);
+      // The pictures and episodes of an earlier report, which may have had other worst episodes.
+      fs::remove_all(assets / "episodes");
+      for (const auto& entry : fs::directory_iterator(assets))
+        if (entry.path().filename().string().rfind("gait_", 0) == 0 && entry.path().extension() == ".svg")
+          fs::remove(entry.path());
       const std::string prefix = report.stem().string() + "/";
       ReportContext linked = context;
       fs::copy_file(out / context.heat_map_file, assets / context.heat_map_file, fs::copy_options::overwrite_existing);
