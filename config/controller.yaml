@@ -8,7 +8,7 @@ step:
   stance_width: 0.243        # foot distance from the insertion, sideways, at the AEP [m]
   aep_x: {front: 0.12, middle: 0.08, hind: 0.00}   # AEP along the body, from the insertion [m]
   step_length: 0.16          # PEP = AEP - step_length [m]
-  posterior_limit: 0.06      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m]
+  posterior_limit: 0.03      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m] tuned (robustness benchmark, docs/controller.md)
   min_stance_travel: 0.10    # rules 2/3 never move the PEP closer than this to the AEP [m] tuned
   max_height_calibration: 0.2  # a leg's height reading at its first ground contact (standing start) is its zero, up to this offset; 0 = off [m] (added here: injured leg, docs/controller.md)
 
@@ -16,7 +16,7 @@ selector:
   swing_starter: 0.2         # ground contact is ignored this long after lift-off [s]
 
 swing:
-  k_alpha: 9.0               # [1/s] tuned
+  k_alpha: 12.5              # [1/s] tuned (robustness benchmark)
   k_beta: 6.0                # [1/s] tuned
   k_gamma: 6.0               # [1/s] tuned
   lift_beta: 4.0             # beta up per rad of alpha still to go [1/s] tuned
@@ -38,8 +38,8 @@ stance:
   walking_on_velocity: 0.05  # alpha always retracts at least this fast when walking [rad/s]
   speed_gain: 10.0            # speed factor = clamp(1 + speed_gain * (v_ref - v)) [s/m] tuned
   speed_factor_min: 0.8      # [-] tuned
-  speed_factor_max: 1.5      # [-] tuned
-  yaw_gain: 1.0              # front/hind alpha velocity per rad/s yaw error [-] tuned
+  speed_factor_max: 2.2      # [-] tuned (robustness benchmark)
+  yaw_gain: 0.6              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
   ground_search_velocity: 0.5  # a stance foot without ground contact is lowered this fast [rad/s] tuned
   max_joint_speed: 6.2       # [rad/s]
