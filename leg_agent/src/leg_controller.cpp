@@ -79,7 +79,10 @@ LegOutputs LegController::step(const LegInputs& in) {
   // holding its leg, until the inhibition ends — lifting it regardless could take away
   // the last support of a tripod.
   const double shifted_pep = std::min(pep_x_ + last_shift_.total(), aep_x_ - p_.step.min_stance_travel);
-  const bool behind_pep = walking && s.ground_contact && foot_x <= shifted_pep;
+  // A body lying or crouched low (just stood up after a fall) is raised before any leg
+  // lifts: stepping from 5 cm up took away support the body needed and it fell again.
+  const bool high_enough = height >= p_.step.min_height_to_step;
+  const bool behind_pep = walking && s.ground_contact && foot_x <= shifted_pep && high_enough;
   const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit;
 
   if (!started_) {

@@ -20,7 +20,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
 
   const ConfigNode step = root["step"];
   step.allowOnly({"body_height", "stance_width", "aep_x", "step_length", "posterior_limit", "min_stance_travel",
-                  "max_height_calibration"});
+                  "max_height_calibration", "min_height_to_step"});
   p.step.body_height = step["body_height"].positive();
   p.step.stance_width = step["stance_width"].positive();
   p.step.aep_x = perSegment(step["aep_x"]);
@@ -28,6 +28,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.step.posterior_limit = step["posterior_limit"].numberIn(0, 1);
   p.step.min_stance_travel = step["min_stance_travel"].numberIn(0, p.step.step_length);
   p.step.max_height_calibration = step["max_height_calibration"].numberIn(0, p.step.body_height);
+  p.step.min_height_to_step = step["min_height_to_step"].numberIn(0, p.step.body_height);
 
   const ConfigNode selector = root["selector"];
   selector.allowOnly({"swing_starter"});

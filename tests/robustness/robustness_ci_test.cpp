@@ -19,8 +19,9 @@ constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
 constexpr double kGuardNoFall = 0.77;  // measured 0.812 (325 of 400)
-constexpr double kGuardSpeed = 0.75;   // measured 0.781 (587 of 752)
-constexpr double kGuardYaw = 0.27;     // measured 0.302 (227 of 752)
+constexpr double kGuardSpeed = 0.75;   // measured 0.779 (593 of 761)
+constexpr double kGuardYaw = 0.27;     // measured 0.302 (230 of 761)
+constexpr double kGuardStoodUp = 0.63; // measured 0.733 (55 of 75)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {
@@ -45,10 +46,12 @@ TEST(RobustnessCi, RegressionGuard) {
   report("slow gait pattern (v_ref <= 0.1)", f.slow_gait);
   report("tripod (v_ref >= 0.4)", f.fast_tripod);
   report("settled within 5 steps", f.settled_within_5);
+  report("fallen episodes upright at the end", f.stood_up);
   ASSERT_EQ(f.no_fall.trials, kEpisodes);
   EXPECT_GE(f.no_fall.rate(), kGuardNoFall);
   EXPECT_GE(f.speed_within_10.rate(), kGuardSpeed);
   EXPECT_GE(f.yaw_within_25.rate(), kGuardYaw);
+  EXPECT_GE(f.stood_up.rate(), kGuardStoodUp);
 }
 
 TEST(RobustnessCi, IssueTargets) {
@@ -59,6 +62,7 @@ TEST(RobustnessCi, IssueTargets) {
   EXPECT_GE(f.slow_gait.rate(), 0.9);
   EXPECT_GE(f.fast_tripod.rate(), 0.9);
   EXPECT_GE(f.settled_within_5.rate(), 0.9);
+  EXPECT_GE(f.stood_up.rate(), 0.99);  // after any fall it stands up and walks on
 }
 
 }  // namespace
