@@ -90,13 +90,18 @@ void SupervisorNode::publish(double profile_time, int64_t tick, int64_t utime) {
   last_sent_ = clock_.now();
 }
 
+double SupervisorNode::profileTime(TimePoint now, bool world_alive) const {
+  if (!world_heard_) return 0.0;
+  return world_alive ? last_world_time_ : last_world_time_ + seconds(now - last_world_);
+}
+
 void SupervisorNode::poll() {
   const TimePoint now = clock_.now();
   const bool world_alive = world_heard_ && now - last_world_ < kWorldTimeout;
   if (!world_alive) health_.onWorldSilent();
   checkHealth();
   if (!world_alive && now - last_sent_ >= period_)
-    publish(world_heard_ ? last_world_time_ + seconds(now - last_world_) : 0.0, -1, wallClockUtime());
+    publish(profileTime(now, world_alive), -1, wallClockUtime());
   if (now - last_status_ >= std::chrono::seconds(1)) {
     process_status_t st{};
     st.utime = wallClockUtime();
@@ -105,7 +110,7 @@ void SupervisorNode::poll() {
     st.tick = -1;
     st.messages_dropped = static_cast<int64_t>(bus_.drops().total());
     st.controller_state = -1;
-    const Setpoint& s = profile_.at(world_heard_ ? last_world_time_ + (world_alive ? 0.0 : seconds(now - last_world_)) : 0.0);
+    const Setpoint& s = profile_.at(profileTime(now, world_alive));
     // Health first: it is what an operator looks for, and what the launcher's view shows.
     st.detail = health_.summary() + "; walking_on " +
                 (s.walking_on && !health_.report().policy_tripped ? "true" : "false") + ", v_ref " +

@@ -29,8 +29,6 @@ void writeFile(const fs::path& file, const std::string& text) {
 }
 
 std::string machine() {
-  char host[256] = "?";
-  gethostname(host, sizeof host - 1);
   std::string cpu = "?";
   std::ifstream info("/proc/cpuinfo");
   for (std::string line; std::getline(info, line);)

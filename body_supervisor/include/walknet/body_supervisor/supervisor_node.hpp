@@ -32,6 +32,9 @@ class SupervisorNode {
  private:
   void onBody(const body_state_t& msg);
   void publish(double profile_time, int64_t tick, int64_t utime);
+  // The profile's time: the world's while it runs; 0 before any world; after one went
+  // silent, its last time plus the wall time since (see the header comment).
+  double profileTime(TimePoint now, bool world_alive) const;
   void onStatus(const process_status_t& msg);
   void onCoordination(LegId leg, const leg_coordination_t& msg);
   // Re-evaluates the agents' health and publishes the faults it raised or cleared.
