@@ -51,7 +51,7 @@ coordination:
   rule1_contralateral: -0.13    # between the two legs of a segment [m]
   rule1_rostral: -0.2           # rostral -> caudal: no two neighbours swing at once [m] (added here)
   rule1_after_touch_down: 0.25  # sender activity just after its touch-down [-]
-  rule1_hold: 0.1               # ... for this long [s]
+  rule1_hold: 0.05              # ... for this long [s] tuned (robustness benchmark)
   rule2_ipsilateral: 0.09       # caudal -> rostral, shortly after the sender's touch-down [m] (reaCog 0.08) tuned
   rule2_contralateral: 0.02     # [m]
   rule2_start: 0.02             # window after the sender's touch-down [s]
@@ -60,6 +60,8 @@ coordination:
   rule3_contralateral: {front: 0.1, middle: 0.0, hind: 0.033}     # [m]
   rule3_window_start: 0.5       # sender's step position (1 = AEP, 0 = PEP) where rule 3 starts [-]
   rule3_window_end: 0.1         # ... and ends [-]
+  rule4_window_start: 0.5       # rule 4 (target net) follows the rostral foot only while it stands in the front half of its step; else the AEP [-] (added here, docs/controller.md) tuned (robustness benchmark)
+  hold_reach: 3                 # a stance leg at its posterior limit that may not lift yet stops the stance movement of the legs up to this many neighbours away (3: all); 0 = off [-] (added here, docs/controller.md)
 
 timing:
   supervisor_timeout: 1.0    # no supervisor command for this long: stand still [s]

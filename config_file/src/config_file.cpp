@@ -132,6 +132,14 @@ int ConfigNode::integer() const {
   return value;
 }
 
+int ConfigNode::integerIn(int lo, int hi) const {
+  const int value = integer();
+  if (value < lo || value > hi)
+    fail("expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+         std::to_string(value));
+  return value;
+}
+
 bool ConfigNode::boolean() const {
   bool value = false;
   if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value))

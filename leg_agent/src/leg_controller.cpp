@@ -37,10 +37,27 @@ bool LegController::yieldsToNeighbour(const Neighbours& n) const {
   return false;
 }
 
+// A stance leg at the posterior limit of its workspace that may not lift yet (a neighbour
+// swings) would be dragged on by the other legs' stance movement beyond its reach. It holds
+// the body instead: it and every leg within hold_reach neighbours of it stop retracting,
+// and the swinging neighbour finishes its step while the body waits. The hold travels one
+// neighbour per tick with its distance, so it ends within hold_reach ticks after the leg
+// lifts, and no pair of legs can keep it up for each other.
+int LegController::holdDistance(bool holding_here, const Neighbours& n) const {
+  const int reach = p_.coordination.hold_reach;
+  if (reach <= 0) return kNoHold;
+  if (holding_here) return 0;
+  int nearest = kNoHold;
+  for (const auto* other : {&n.rostral, &n.caudal, &n.contralateral})
+    if (*other) nearest = std::min(nearest, (*other)->hold_distance);
+  return nearest < reach ? nearest + 1 : kNoHold;
+}
+
 JointAngles LegController::swingTarget(const Neighbours& n) const {
   const LegGeometry& g = kinematics_.geometry();
   JointAngles target = aep_angles_;
-  if (target_net_ && n.rostral) target = g.clampToLimits(target_net_->target(n.rostral->angles));
+  if (target_net_ && n.rostral && rules_.rule4Active(*n.rostral))
+    target = g.clampToLimits(target_net_->target(n.rostral->angles));
   // Rule 4 places this foot next to the rostral one; what the rostral leg's angles say
   // about the ground's height is not this leg's ground (an injured rostral leg's angles,
   // read through the nominal geometry, put its foot far below it). The leg aims at the
@@ -112,6 +129,8 @@ LegOutputs LegController::step(const LegInputs& in) {
   for (int r = 0; r < 4; ++r) avoidance_[r] = swinging ? std::max(s.obstacle[r], avoidance_[r] * decay) : 0.0;
   was_swinging_ = swinging;
 
+  const int hold_distance = holdDistance(walking && !swinging && s.ground_contact && at_posterior_limit, in.neighbours);
+
   LegOutputs out;
   if (swinging) {
     const JointAngles target = swingTarget(in.neighbours);
@@ -121,6 +140,7 @@ LegOutputs LegController::step(const LegInputs& in) {
     const SupervisorReference stand{};
     out.velocity = stance_net_.velocity(s, height, in.body, walking ? *in.supervisor : stand, touch_down);
     if (at_posterior_limit) out.velocity[0] = std::max(out.velocity[0], 0.0);
+    if (hold_distance != kNoHold) out.velocity[0] = 0.0;
     out.state = walking ? LegState::Stance : LegState::Standing;
   }
   if (!out.velocity.allFinite()) out.velocity.setZero();  // NaN never reaches an actuator
@@ -134,6 +154,8 @@ LegOutputs LegController::step(const LegInputs& in) {
   c.pep_shift = last_shift_.total();
   c.touch_down = touch_down;
   c.lift_off = lift_off;
+  c.ground_contact = s.ground_contact;
+  c.hold_distance = hold_distance;
   c.angles = s.angles;
   return out;
 }

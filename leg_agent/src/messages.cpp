@@ -55,7 +55,7 @@ std::optional<CoordinationSignal> toCoordinationSignal(const leg_coordination_t&
     why = "leg id " + std::to_string(msg.leg) + " on the channel of " + std::string(name(expected_leg));
     return std::nullopt;
   }
-  if (!knownState(msg.state) || !finite(msg.angle) || !std::isfinite(msg.seconds_in_state) ||
+  if (!knownState(msg.state) || msg.hold_distance < 0 || !finite(msg.angle) || !std::isfinite(msg.seconds_in_state) ||
       !std::isfinite(msg.step_position) || !std::isfinite(msg.foot_x) || !std::isfinite(msg.pep_shift)) {
     why = "unknown state or non-finite value";
     return std::nullopt;
@@ -69,6 +69,8 @@ std::optional<CoordinationSignal> toCoordinationSignal(const leg_coordination_t&
   c.pep_shift = msg.pep_shift;
   c.touch_down = msg.touch_down;
   c.lift_off = msg.lift_off;
+  c.ground_contact = msg.ground_contact;
+  c.hold_distance = msg.hold_distance;
   c.angles = JointAngles(msg.angle[0], msg.angle[1], msg.angle[2]);
   return c;
 }
@@ -95,6 +97,8 @@ leg_coordination_t toCoordinationMessage(const CoordinationSignal& c, int64_t ti
   msg.pep_shift = c.pep_shift;
   msg.touch_down = c.touch_down;
   msg.lift_off = c.lift_off;
+  msg.ground_contact = c.ground_contact;
+  msg.hold_distance = static_cast<int8_t>(c.hold_distance);
   for (int j = 0; j < 3; ++j) msg.angle[j] = c.angles[j];
   msg.heartbeat = heartbeat;
   return msg;

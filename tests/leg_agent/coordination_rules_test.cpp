@@ -29,7 +29,7 @@ TEST(CoordinationRules, Rule1CaudalSwingDelaysTheRostralLeg) {
   Neighbours n;
   n.caudal = signal(LegId::L3, LegState::Swing, 0.1, 0.5);
   EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_ipsilateral, 1e-12);
-  n.caudal = signal(LegId::L3, LegState::Stance, 0.05, 1.0);  // just touched down: weak
+  n.caudal = signal(LegId::L3, LegState::Stance, 0.5 * params().rule1_hold, 1.0);  // just touched down: weak
   EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_ipsilateral * params().rule1_after_touch_down, 1e-12);
   n.caudal = signal(LegId::L3, LegState::Stance, 1.0, 0.5);
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
@@ -66,6 +66,32 @@ TEST(CoordinationRules, Rule3ComesFromTheRostralLegInItsWindow) {
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
   n.rostral = signal(LegId::L2, LegState::Swing, 0.1, inside);
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
+}
+
+// A stance leg whose foot has lost the ground carries no more than a swinging one: its
+// neighbours stay on the ground for it.
+TEST(CoordinationRules, Rule1ComesAlsoFromAStanceLegWithoutGroundContact) {
+  CoordinationRules rules(LegId::L2, params(), 0.16);
+  Neighbours n;
+  n.caudal = signal(LegId::L3, LegState::Stance, 1.0, 0.5);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
+  n.caudal->ground_contact = false;
+  EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_ipsilateral, 1e-12);
+  n.caudal->state = LegState::Standing;  // not walking: no rule acts
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
+}
+
+TEST(CoordinationRules, Rule4FollowsARostralFootOnTheGroundInTheFrontOfItsStep) {
+  CoordinationRules rules(LegId::L3, params(), 0.16);
+  const double window = params().rule4_window_start;
+  EXPECT_TRUE(rules.rule4Active(signal(LegId::L2, LegState::Stance, 0.1, window + 0.05)));
+  EXPECT_FALSE(rules.rule4Active(signal(LegId::L2, LegState::Stance, 0.1, window - 0.05)))
+      << "a rostral foot far back would draw the step short";
+  EXPECT_FALSE(rules.rule4Active(signal(LegId::L2, LegState::Swing, 0.1, window + 0.05)))
+      << "a rostral foot in the air is no place to step to";
+  CoordinationSignal lost = signal(LegId::L2, LegState::Stance, 0.1, window + 0.05);
+  lost.ground_contact = false;
+  EXPECT_FALSE(rules.rule4Active(lost));
 }
 
 TEST(CoordinationRules, WeightsScaleWithTheStepLength) {

@@ -127,6 +127,57 @@ TEST(LegController, OfTwoNeighboursLiftingAtOneTickTheLessUrgentGivesWay) {
   EXPECT_NE(r3.step(in_r).state, LegState::Swing);
 }
 
+// A stance leg at its posterior limit that may not lift (its contralateral neighbour
+// swings) holds the body: it stops retracting, and so does every leg its hold reaches, one
+// neighbour further per tick; the hold ends when no leg within reach holds any more.
+TEST(LegController, ALegHeldAtItsPosteriorLimitStopsTheStanceOfTheLegsWithinReach) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const ControllerParameters& p = params();
+  ASSERT_GE(p.coordination.hold_reach, 2);
+  auto standing = [&](LegId leg, double foot_x) {
+    LegKinematics k(robot.leg(leg));
+    LegInputs in;
+    in.sensors.angles =
+        k.inverse(robot.leg(leg).insertion + Eigen::Vector3d(foot_x, sideSign(leg) * 0.243, -0.2)).angles;
+    in.sensors.velocity = JointAngles(-0.5, 0, 0);  // retracting
+    in.sensors.ground_contact = true;
+    in.supervisor = SupervisorReference{true, 0.3, 0};
+    return in;
+  };
+  const double pep = p.step.aep_x[kMiddle] - p.step.step_length;
+  CoordinationSignal swinging;
+  swinging.leg = LegId::R2;
+  swinging.state = LegState::Swing;
+
+  // L2 behind its posterior limit, R2 swinging: L2 stays down and holds.
+  LegController l2(robot.leg(LegId::L2), p, std::nullopt);
+  LegInputs in = standing(LegId::L2, pep - p.step.posterior_limit - 0.01);
+  in.neighbours.contralateral = swinging;
+  LegOutputs held = l2.step(in);
+  EXPECT_EQ(held.state, LegState::Stance);
+  EXPECT_EQ(held.coordination.hold_distance, 0);
+  EXPECT_DOUBLE_EQ(held.velocity[0], 0.0);
+
+  // Mid-stance, the same leg retracts when nobody holds, and stops when a neighbour does.
+  LegController l2_free(robot.leg(LegId::L2), p, std::nullopt);
+  LegInputs mid = standing(LegId::L2, pep + 0.08);
+  EXPECT_LT(l2_free.step(mid).velocity[0], 0.0);
+  EXPECT_EQ(l2_free.step(mid).coordination.hold_distance, kNoHold);
+  mid.neighbours.rostral = held.coordination;
+  LegOutputs second = l2_free.step(mid);
+  EXPECT_EQ(second.coordination.hold_distance, 1);
+  EXPECT_DOUBLE_EQ(second.velocity[0], 0.0);
+
+  // A hold that has travelled hold_reach neighbours goes no further, so a derived hold
+  // cannot keep itself up once its origin has lifted.
+  CoordinationSignal far = held.coordination;
+  far.hold_distance = p.coordination.hold_reach;
+  mid.neighbours.rostral = far;
+  LegOutputs beyond = l2_free.step(mid);
+  EXPECT_EQ(beyond.coordination.hold_distance, kNoHold);
+  EXPECT_LT(beyond.velocity[0], 0.0);
+}
+
 // The avoidance reflex outlasts the contact that set it off: the foot leaves the face
 // within a tick, and a reflex that ended with it would chatter on and off at the face.
 TEST(LegController, AnObstacleInputDecaysAfterTheContactEnds) {
@@ -232,18 +283,24 @@ TEST(LegController, TheSwingTargetIsNeverBelowTheGroundTheLegExpects) {
   const LegGeometry& l3 = robot.nominal.leg(LegId::L3);
   const LegKinematics k3(l3);
   LegController c(l3, params(), nets.for_leg[index(LegId::L3)]);
+  // Rule 4 follows a rostral foot that stands in the front of its step.
+  auto rostralStanding = [](const JointAngles& angles) {
+    CoordinationSignal s;
+    s.state = LegState::Stance;
+    s.step_position = 1.0;
+    s.angles = angles;
+    return s;
+  };
   auto targetHeight = [&](const JointAngles& rostral_angles) {
     Neighbours n;
-    n.rostral = CoordinationSignal{};
-    n.rostral->angles = rostral_angles;
+    n.rostral = rostralStanding(rostral_angles);
     return l3.insertion.z() - k3.footPosition(c.swingTarget(n)).z();
   };
   // A healthy L2 on the ground: the target net's answer is on the ground already.
   const LegGeometry& l2 = robot.nominal.leg(LegId::L2);
   const JointAngles healthy = LegKinematics(l2).inverse(l2.insertion + Eigen::Vector3d(0.0, 0.243, -0.2)).angles;
   Neighbours n;
-  n.rostral = CoordinationSignal{};
-  n.rostral->angles = healthy;
+  n.rostral = rostralStanding(healthy);
   EXPECT_EQ(c.swingTarget(n), l3.clampToLimits(nets.for_leg[index(LegId::L3)]->target(healthy)))
       << "on flat ground the target net's answer is kept";
   // The injured L2's angles read through the nominal geometry put its foot 0.14 m below
@@ -262,6 +319,8 @@ TEST(LegController, ALegThatReadsItselfTooHighAimsItsSwingLower) {
   const LegGeometry& l1 = robot.nominal.leg(LegId::L1);
   Neighbours n;
   n.rostral = CoordinationSignal{};
+  n.rostral->state = LegState::Stance;  // in the front of its step: rule 4 follows it
+  n.rostral->step_position = 1.0;
   n.rostral->angles = LegKinematics(l1).inverse(l1.insertion + Eigen::Vector3d(0.0, 0.243, -0.2)).angles;
   // In the leg's own (nominal) reading the target is as far below the ground as the leg
   // read itself too high; with the real, short tibia those angles reach the ground.

@@ -96,6 +96,8 @@ TEST(LcmTypesRoundTrip, LegCoordination) {
   m.pep_shift = 0.013;
   m.touch_down = true;
   m.lift_off = false;
+  m.ground_contact = true;
+  m.hold_distance = 2;
   m.angle[0] = 0.3;
   m.angle[1] = 0.4;
   m.angle[2] = -0.5;
@@ -110,6 +112,8 @@ TEST(LcmTypesRoundTrip, LegCoordination) {
   EXPECT_EQ(r.pep_shift, m.pep_shift);
   EXPECT_EQ(r.touch_down, m.touch_down);
   EXPECT_EQ(r.lift_off, m.lift_off);
+  EXPECT_EQ(r.ground_contact, m.ground_contact);
+  EXPECT_EQ(r.hold_distance, m.hold_distance);
   for (int j = 0; j < 3; ++j) EXPECT_EQ(r.angle[j], m.angle[j]);
   EXPECT_EQ(r.heartbeat, m.heartbeat);
 }

@@ -48,6 +48,7 @@ class ConfigNode {
   double numberIn(double lo, double hi) const;
   double positive() const;
   int integer() const;
+  int integerIn(int lo, int hi) const;
   bool boolean() const;
   std::string text() const;
   // A sequence of exactly N numbers.

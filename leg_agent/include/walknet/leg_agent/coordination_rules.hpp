@@ -1,11 +1,14 @@
 #pragma once
 // CoordinationRules 1-3 (Cruse et al. 1998, Fig. 2b-d): the shift of this leg's PEP caused by
-// its neighbours. Rule 4 (targeting) is the TargetNet.
+// its neighbours. Rule 4 (targeting) is the TargetNet; rule4Active says when its input, the
+// rostral neighbour's foot, is a place to step to.
 //  1: the caudal neighbour's swing (and just after its touch-down, weakly) delays this leg's
 //     swing — PEP backwards; also between the two legs of a segment and, in this project,
 //     from the rostral leg, so that no two neighbours swing at once (docs/controller.md).
 //  2: the caudal (and contralateral) neighbour's touch-down, shortly after, advances it.
 //  3: the rostral (and contralateral) neighbour being in a window of its stance advances it.
+//  A stance leg without ground contact counts for rule 1 as a swinging one: it carries
+//  nothing either.
 // A neighbour that is absent exerts no influence.
 
 #include "walknet/leg_agent/parameters.hpp"
@@ -22,6 +25,11 @@ class CoordinationRules {
  public:
   CoordinationRules(LegId leg, const CoordinationParameters& p, double step_length);
   PepShift pepShift(const Neighbours& neighbours) const;
+  // Rule 4 steps next to the rostral foot only while that foot stands on the ground in the
+  // front part of its step (step position >= rule4_window_start): there it marks where a
+  // step should end. A rostral foot far back (a start posture, a leg held at its limit) or
+  // in the air would draw the swing short, or backwards; the leg steps to its AEP instead.
+  bool rule4Active(const CoordinationSignal& rostral) const;
 
  private:
   double rule1Activity(const CoordinationSignal& sender) const;

@@ -38,6 +38,9 @@ class LegController {
   // True if a neighbour announced a lift-off at the same tick as this leg and is nearer
   // the end of its stance.
   bool yieldsToNeighbour(const Neighbours& neighbours) const;
+  // This leg's CoordinationSignal::hold_distance: 0 if it holds the body itself, else one
+  // more than its nearest holding neighbour's, within coordination.hold_reach.
+  int holdDistance(bool holding_here, const Neighbours& neighbours) const;
   // seconds_in_state after an abandoned lift-off: long enough in stance for no rule to act.
   static constexpr double kLongInState = 1.0;
   // A target moved by less than this is left as the net gave it [m].

@@ -71,7 +71,9 @@ struct CoordinationParameters {
   std::array<double, 3> rule3_ipsilateral{};    // per receiving segment (front unused) [m]
   std::array<double, 3> rule3_contralateral{};  // per segment [m]
   double rule3_window_start = 0, rule3_window_end = 0;  // sender's step position window (1 = AEP) [-]
+  double rule4_window_start = 0;  // rule 4 follows the rostral foot only at or before this step position (1 = AEP) [-]
   double reference_step_length = 0;  // the step the weights were given for [m]
+  int hold_reach = 0;  // a leg held at its posterior limit stops the stance of legs up to this many neighbours away (0: off) [-]
 };
 
 struct TimingParameters {

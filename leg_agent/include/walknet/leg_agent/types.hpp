@@ -32,6 +32,9 @@ struct SupervisorReference {
 };
 
 // What a leg tells its neighbours each tick (leg_coordination_t).
+// CoordinationSignal::hold_distance when no leg within reach holds the body.
+inline constexpr int kNoHold = 127;
+
 struct CoordinationSignal {
   LegId leg = LegId::L1;
   LegState state = LegState::Standing;
@@ -41,6 +44,8 @@ struct CoordinationSignal {
   double pep_shift = 0.0;         // [m], + = PEP forward = swing earlier
   bool touch_down = false;
   bool lift_off = false;
+  bool ground_contact = true;  // a stance leg without it does not support the body
+  int hold_distance = kNoHold;  // 0: this leg holds the body (at its posterior limit, waiting to lift); n: a leg n neighbours away
   JointAngles angles = JointAngles::Zero();
 };
 
