@@ -12,28 +12,19 @@
 
 #include "walknet/config_file.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
+#include "walknet/sim_kinematic/portable_random.hpp"
 
 namespace walknet::robustness {
 namespace {
 
-// A generator whose numbers are the same on every platform (std::uniform_real_distribution
-// is not specified bit for bit).
-class Draw {
- public:
-  Draw(const std::string& seed_set, int index) {
-    std::uint32_t name_hash = 2166136261u;  // FNV-1a: the same on every platform
-    for (unsigned char c : seed_set) name_hash = (name_hash ^ c) * 16777619u;
-    std::seed_seq seq{name_hash, std::uint32_t(index), 0x5eedu};
-    rng_.seed(seq);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * double(rng_() >> 11) * 0x1.0p-53; }
-  bool chance(double p) { return uniform(0, 1) < p; }
-  int integer(int n) { return std::min(n - 1, int(uniform(0, n))); }
-  std::uint64_t bits() { return rng_(); }
-
- private:
-  std::mt19937_64 rng_;
-};
+// Episode `index` of `seed_set`'s generator: the set's name hashed with FNV-1a (the same
+// on every platform) and the index.
+PortableRandom drawFor(const std::string& seed_set, int index) {
+  std::uint32_t name_hash = 2166136261u;
+  for (unsigned char c : seed_set) name_hash = (name_hash ^ c) * 16777619u;
+  std::seed_seq seq{name_hash, std::uint32_t(index), 0x5eedu};
+  return PortableRandom(seq);
+}
 
 // Values are drawn on a grid of 1/per_unit so that the scenario text, read back, is exactly
 // what was drawn (k / per_unit is the double nearest to the decimal, as the reader's is).
@@ -45,7 +36,7 @@ std::string number(double x) {
   return text;
 }
 
-std::array<double, kLegCount> drawStepPositions(StartKind kind, Draw& draw) {
+std::array<double, kLegCount> drawStepPositions(StartKind kind, PortableRandom& draw) {
   std::array<double, kLegCount> s{};
   switch (kind) {
     case StartKind::Uniform:
@@ -80,7 +71,7 @@ std::vector<TimeWindow> walkingIntervals(const std::vector<Setpoint>& profile, d
   return out;
 }
 
-std::vector<Setpoint> drawProfile(const EpisodeRanges& r, Draw& draw) {
+std::vector<Setpoint> drawProfile(const EpisodeRanges& r, PortableRandom& draw) {
   std::vector<Setpoint> profile;
   auto push = [&](double t, bool on, double v, double yaw) {
     t = onGrid(t, 100);
@@ -130,7 +121,7 @@ std::vector<Setpoint> drawProfile(const EpisodeRanges& r, Draw& draw) {
   return profile;
 }
 
-Disturbances drawDisturbances(const EpisodeRanges& r, const std::vector<Setpoint>& profile, Draw& draw) {
+Disturbances drawDisturbances(const EpisodeRanges& r, const std::vector<Setpoint>& profile, PortableRandom& draw) {
   Disturbances d;
   if (draw.chance(r.pull_probability)) {
     std::vector<TimeWindow> walking;
@@ -220,7 +211,7 @@ std::string toString(GroundKind kind) { return kind == GroundKind::Flat ? "flat"
 Episode drawEpisode(const std::string& seed_set, int episode_index, const EpisodeRanges& ranges,
                     const ControllerParameters& controller, const RobotGeometry& nominal,
                     const std::string& nominal_robot_yaml) {
-  Draw draw(seed_set, episode_index);
+  PortableRandom draw = drawFor(seed_set, episode_index);
   Episode e;
   e.id = seed_set + "-" + std::to_string(episode_index);
   e.seed = draw.bits();

@@ -50,10 +50,14 @@ struct KinematicWorld::LiftOffFit {
   double strain = 0.0;
   std::array<bool, kLegCount> in_fit{};
   std::array<bool, kLegCount> unloaded{};  // commanded above the ground: not in the fit
+  std::array<bool, kLegCount> lifted{};    // ... by its own leg (the others: the body rose away from them)
 };
 
 KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
-    : robot_(std::move(robot)), config_(std::move(config)), terrain_(config_.blocks), rng_(config_.seed) {
+    : robot_(std::move(robot)),
+      config_(std::move(config)),
+      terrain_(config_.blocks, config_.steps, config_.tiles),
+      rng_(config_.seed) {
   if (!(config_.dt > 0) || !std::isfinite(config_.dt))
     throw std::invalid_argument("world dt must be a positive number of seconds");
   for (const LegGeometry& g : robot_.legs) {
@@ -63,7 +67,7 @@ KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
     femur_kinematics_.emplace_back(femur_only);
   }
   const StartPosture& start = config_.start;
-  pose_.translation = Eigen::Vector3d(0, 0, start.height);
+  pose_.translation = Eigen::Vector3d(0, 0, terrain_.surfaceHeight(0, 0) + start.height);
   for (LegId leg : kAllLegs) {
     const int i = index(leg);
     const LegGeometry& g = robot_.legs[i];
@@ -74,7 +78,7 @@ KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
     if (!ik.reachable || !ik.within_limits) {
       std::ostringstream msg;
       msg << "start posture: leg " << name(leg) << " of robot '" << robot_.name << "' cannot put its foot at ("
-          << offset.x() << ", " << offset.y() << ", " << foot.z() - start.height
+          << offset.x() << ", " << offset.y() << ", " << (pose_.toBody(foot) - g.insertion).z()
           << ") m from its insertion " << (ik.reachable ? "within its joint limits" : "at all")
           << "; change world.start (height, stance_width, foot_x." << name(leg) << ") in the scenario";
       throw std::invalid_argument(msg.str());
@@ -123,15 +127,19 @@ void KinematicWorld::moveCompliantGround(double dt) {
   }
 }
 
-// Step 3: Kabsch fit of the commanded body-frame feet to their world points. Contact is
-// unilateral: a foot cannot pull the body down. First the feet the legs lift (above their
-// ground points under the present pose) leave the fit; then, iteratively, the foot
-// commanded highest above its ground point under the pose the other feet give, if by
-// more than kUnloadTolerance, is unloaded and the rest are fitted again. A foot without
+// Step 3: Kabsch fit of the commanded body-frame feet (at their tarsus springs' present
+// deflection) to their world points. Contact is unilateral: a foot cannot pull the body
+// down. First the feet the legs lift (above their ground points under the present pose,
+// the springs as they are) leave the fit; then, iteratively, the foot highest above its
+// ground point under the pose the other feet give — with its spring fully extended
+// (`reach`): a spring lets a foot follow the ground the body rises away from by
+// leg_compliance — if by more than kUnloadTolerance, is unloaded and the rest are fitted
+// again. A foot without
 // which the others could not hold the body up (fewer than three, or the centre of mass
 // outside their polygon) is unloaded only when it is above by lift_off_height: then the
 // body falls.
 KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
+                                                          const std::array<Eigen::Vector3d, kLegCount>& reach,
                                                           std::array<bool, kLegCount> in_fit,
                                                           const std::array<bool, kLegCount>& may_lift,
                                                           const Pose& fallback) const {
@@ -155,6 +163,7 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
     if (highest < 0) break;
     in_fit[highest] = false;
     out.unloaded[highest] = true;
+    out.lifted[highest] = true;
   }
   for (;;) {
     out.in_fit = in_fit;
@@ -185,7 +194,7 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
       }
       const BodyFit without = fitBodyPose(body, world, fit.pose);
       if (!without.determined) continue;
-      const double lift = without.pose.toWorld(body_feet[i]).z() - ground_point_[i].z();
+      const double lift = without.pose.toWorld(reach[i]).z() - ground_point_[i].z();
       // Without a foot the others cannot hold up, the body would tip onto it: it stays
       // loaded unless it is pulled clear of the ground, and then the body falls. Feet
       // nearly on one line say nothing about the roll about that line (millimetres of
@@ -231,6 +240,7 @@ Pose KinematicWorld::fallenPose(const Pose& from) const {
 void KinematicWorld::settleFeetOnGround(const Pose& pose) {
   constexpr double kSearchStep = 0.005, kSearchRange = 0.3;  // [m]
   for (int i = 0; i < kLegCount; ++i) {
+    tarsus_[i] = 0.0;
     const Eigen::Vector3d foot = pose.toWorld(kinematics_[i].footPosition(angles_[i]));
     if (foot.z() > terrain_.surfaceHeight(foot.x(), foot.y()) + config_.lift_off_height) {
       contact_[i] = false;
@@ -263,26 +273,31 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
   // Step 1: commanded angles; a leg held in stance (block_stance) keeps its joints.
   std::array<bool, kLegCount> frozen{}, clamped{}, in_fit{}, may_lift{};
   std::array<JointAngles, kLegCount> commanded{};
-  std::array<Eigen::Vector3d, kLegCount> commanded_feet{};
+  std::array<Eigen::Vector3d, kLegCount> commanded_feet{}, sprung_feet{}, reach{};
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the tarsus springs' axis, body frame
+  const double travel = config_.leg_compliance;
   for (int i = 0; i < kLegCount; ++i) {
     commanded[i] = commandedAngles(i, commands[i], dt);
     frozen[i] = contact_[i] && active(config_.block_stance, i);
     clamped[i] = contact_[i] && active(config_.clamp_foot, i);
     if (frozen[i]) commanded[i] = angles_[i];
     commanded_feet[i] = kinematics_[i].footPosition(commanded[i]);
+    sprung_feet[i] = commanded_feet[i] + tarsus_[i] * up;
+    reach[i] = commanded_feet[i] - travel * up;
     in_fit[i] = contact_[i] && !frozen[i];
     may_lift[i] = in_fit[i] && !clamped[i];
   }
   moveCompliantGround(dt);
 
   // Step 3: the body pose from the loaded feet on the ground.
-  const LiftOffFit fit = fitWithLiftOff(commanded_feet, in_fit, may_lift, pose_);
+  const LiftOffFit fit = fitWithLiftOff(sprung_feet, reach, in_fit, may_lift, pose_);
   Pose pose = pose_;
-  std::array<bool, kLegCount> unloaded{};
+  std::array<bool, kLegCount> unloaded{}, lifted{};
   body_.strain = 0.0;
   if (!fallen_) {
     if (fit.determined) pose = fit.pose;
     unloaded = fit.unloaded;
+    lifted = fit.lifted;
     body_.strain = fit.strain;
   } else if (fit.determined && heightAboveSurface(fit.pose) > robot_.body.rest_height + kUnloadTolerance &&
              supportMargin(fit.pose, fit.in_fit) > 0) {
@@ -291,21 +306,28 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
     ++counters_.lifts;
     pose = fit.pose;
     unloaded = fit.unloaded;
+    lifted = fit.lifted;
     body_.strain = fit.strain;
   } else {
     // The body keeps lying; feet commanded upwards leave the ground.
     for (int i = 0; i < kLegCount; ++i)
-      unloaded[i] = may_lift[i] && pose_.toWorld(commanded_feet[i]).z() > ground_point_[i].z() + kUnloadTolerance;
+      unloaded[i] = lifted[i] =
+          may_lift[i] && pose_.toWorld(sprung_feet[i]).z() > ground_point_[i].z() + kUnloadTolerance;
   }
   for (const BodyPull& pull : config_.pull)
     if (pull.window.contains(time())) pose.translation += pull.velocity * dt;
   // Unloaded feet lift off above lift_off_height; below it they hover, still touching.
+  // Where an unloaded foot is: with its spring as it was if its leg lifted it, fully
+  // extended if the body rose away from it.
   std::array<bool, kLegCount> hovering{};
+  std::array<Eigen::Vector3d, kLegCount> unloaded_feet = reach;
   for (int i = 0; i < kLegCount; ++i) {
     if (!unloaded[i]) continue;
-    const double lift = pose.toWorld(commanded_feet[i]).z() - ground_point_[i].z();
+    if (lifted[i]) unloaded_feet[i] = sprung_feet[i];
+    const double lift = pose.toWorld(unloaded_feet[i]).z() - ground_point_[i].z();
     if (lift > config_.lift_off_height) {
       contact_[i] = false;
+      tarsus_[i] = 0.0;  // in the air the spring is back at its centre at once (massless)
       ++counters_.lift_offs;
     } else {
       hovering[i] = lift > 0;
@@ -323,10 +345,11 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
     if (contact_[i] && frozen[i]) {
       // Held joints: the foot is dragged along the ground by the body.
       angles_[i] = commanded[i];
-      const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]));
+      const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]) + tarsus_[i] * up);
       const double ground = terrain_.surfaceHeight(foot.x(), foot.y()) - sink_[i];
       if (foot.z() - ground > config_.lift_off_height) {
         contact_[i] = false;
+        tarsus_[i] = 0.0;
         ++counters_.lift_offs;
       } else {
         out.slip = (foot.head<2>() - ground_point_[i].head<2>()).norm();
@@ -335,23 +358,29 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
     } else if (contact_[i] && hovering[i]) {
       // Moves as commanded, just above its ground point, which follows it.
       angles_[i] = commanded[i];
-      const Eigen::Vector3d foot = pose.toWorld(commanded_feet[i]);
-      ground_point_[i].head<2>() = foot.head<2>();
+      tarsus_[i] = unloaded_feet[i].z() - commanded_feet[i].z();
+      ground_point_[i].head<2>() = pose.toWorld(unloaded_feet[i]).head<2>();
     } else if (contact_[i]) {
-      const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
+      // The foot stays put. Along the spring's axis the joints do what they were commanded
+      // and the spring takes the difference, as far as it travels; the joints take the
+      // rest, and the whole difference across it (the passive movement).
+      const Eigen::Vector3d target = pose.toBody(ground_point_[i]);
+      tarsus_[i] = std::clamp(target.z() - commanded_feet[i].z(), -travel, travel);
+      const IkSolution ik = kin.inverse(target - tarsus_[i] * up);
       if (ik.reachable && ik.within_limits) {
         angles_[i] = ik.angles;
       } else {
         // Out of reach: the nearest feasible angles; the foot slips to where they put it,
         // unless it is clamped, which leaves a strain instead.
         angles_[i] = robot_.legs[i].clampToLimits(ik.angles);
-        const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]));
+        const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]) + tarsus_[i] * up);
         if (clamped[i]) {
           body_.strain = std::max(body_.strain, (foot - ground_point_[i]).norm());
         } else {
           const double ground = terrain_.surfaceHeight(foot.x(), foot.y()) - sink_[i];
           if (foot.z() - ground > config_.lift_off_height) {
             contact_[i] = false;
+            tarsus_[i] = 0.0;
             ++counters_.lift_offs;
           } else {
             out.slip = (foot - ground_point_[i]).norm();
@@ -391,6 +420,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
         // Touch-down: the foot is fixed at the surface point, exactly (IK).
         contact_[i] = true;
         sink_[i] = 0.0;
+        tarsus_[i] = 0.0;
         ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), surface);
         const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
         if (ik.reachable && ik.within_limits) angles_[i] = ik.angles;
@@ -421,14 +451,22 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
 void KinematicWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previous, const Pose& previous_pose,
                                    double dt) {
   const int on_ground = static_cast<int>(std::count(contact_.begin(), contact_.end(), true));
-  const double load = on_ground > 0 ? robot_.body.mass * kGravity / on_ground : 0.0;
+  // The weight, shared in proportion to the springs' forces: an even share at the centre
+  // of the travel, none fully extended, twice that fully compressed.
+  std::array<double, kLegCount> share{};
+  double shares = 0.0;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (contact_[i]) share[i] = config_.leg_compliance > 0 ? 1.0 + tarsus_[i] / config_.leg_compliance : 1.0;
+    shares += share[i];
+  }
   for (int i = 0; i < kLegCount; ++i) {
     LegOutput& out = legs_[i];
     out.velocity = (angles_[i] - previous[i]) / dt;
     out.angles = angles_[i];
     out.ground_contact = contact_[i];
-    out.load = contact_[i] ? load : 0.0;
-    out.foot_world = pose_.toWorld(kinematics_[i].footPosition(angles_[i]));
+    out.load = shares > 0 ? robot_.body.mass * kGravity * share[i] / shares : 0.0;
+    out.tarsus = tarsus_[i];
+    out.foot_world = pose_.toWorld(kinematics_[i].footPosition(angles_[i]) + tarsus_[i] * Eigen::Vector3d::UnitZ());
   }
   body_.pose = pose_;
   body_.roll_pitch_yaw = pose_.rollPitchYaw();

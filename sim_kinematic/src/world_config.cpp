@@ -1,5 +1,6 @@
 #include "walknet/sim_kinematic/world_config.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "walknet/config_file.hpp"
@@ -11,6 +12,49 @@ std::array<double, 2> range(const ConfigNode& node) {
   const auto v = node.numbers<2>();
   if (!(v[0] < v[1])) node.fail("expected [low, high] with low < high");
   return v;
+}
+
+// A range in x or y inside the world.
+std::array<double, 2> extent(const ConfigNode& node) {
+  const auto v = range(node);
+  if (v[0] < -kWorldExtent || v[1] > kWorldExtent)
+    node.fail("expected a range within the world, [-" + std::to_string(int(kWorldExtent)) + ", " +
+              std::to_string(int(kWorldExtent)) + "] m");
+  return v;
+}
+
+std::uint64_t seedOf(const ConfigNode& node) {
+  const int seed = node.integer();
+  if (seed < 0) node.fail("expected a whole number >= 0");
+  return static_cast<std::uint64_t>(seed);
+}
+
+std::vector<GroundStep> groundSteps(const ConfigNode& list) {
+  std::vector<GroundStep> out;
+  for (const auto& item : list.elements()) {
+    item.allowOnly({"x", "z"});
+    const GroundStep step{item["x"].numberIn(-kWorldExtent, kWorldExtent), item["z"].numberIn(-1, 1)};
+    if (!out.empty() && !(step.x > out.back().x))
+      item["x"].fail("expected more than the previous step's x (" + std::to_string(out.back().x) + " m)");
+    out.push_back(step);
+  }
+  return out;
+}
+
+TileField tileField(const ConfigNode& item) {
+  item.allowOnly({"x", "y", "size", "height", "seed"});
+  const auto x = extent(item["x"]), y = extent(item["y"]);
+  TileField field{x[0], x[1], y[0], y[1], item["size"].numberIn(0.01, 100), 0.0, 0.0, 1};
+  const auto height = range(item["height"]);
+  if (height[0] < -1 || height[1] > 1) item["height"].fail("expected tops within [-1, 1] m");
+  field.height_lo = height[0];
+  field.height_hi = height[1];
+  const double tiles = std::ceil((x[1] - x[0]) / field.size) * std::ceil((y[1] - y[0]) / field.size);
+  if (tiles > kMaxTilesPerField)
+    item["size"].fail("makes " + std::to_string(tiles) + " tiles in this region, more than " +
+                      std::to_string(int(kMaxTilesPerField)));
+  if (item.has("seed")) field.seed = seedOf(item["seed"]);
+  return field;
 }
 
 TimeWindow timeWindow(const ConfigNode& item) {
@@ -48,24 +92,25 @@ StartPosture startPosture(const ConfigNode& node) {
 }
 
 void readWorld(const ConfigNode& world, WorldConfig& config) {
-  world.allowOnly({"dt", "seed", "max_joint_speed", "lift_off_height", "start", "blocks", "compliant",
-                   "clamp_foot", "block_stance", "pull"});
+  world.allowOnly({"dt", "seed", "max_joint_speed", "lift_off_height", "leg_compliance", "start", "blocks",
+                   "steps", "tiles", "compliant", "clamp_foot", "block_stance", "pull"});
   if (world.has("dt")) config.dt = world["dt"].numberIn(1e-4, 0.1);
-  if (world.has("seed")) {
-    const int seed = world["seed"].integer();
-    if (seed < 0) world["seed"].fail("expected a whole number >= 0");
-    config.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (world.has("seed")) config.seed = seedOf(world["seed"]);
   if (world.has("max_joint_speed")) config.max_joint_speed = world["max_joint_speed"].positive();
   if (world.has("lift_off_height")) config.lift_off_height = world["lift_off_height"].positive();
+  if (world.has("leg_compliance")) config.leg_compliance = world["leg_compliance"].numberIn(0, 0.1);
   if (const auto start = world.optional("start")) config.start = startPosture(*start);
   if (const auto blocks = world.optional("blocks")) {
     for (const auto& item : blocks->elements()) {
       item.allowOnly({"x", "y", "height"});
-      const auto x = range(item["x"]), y = range(item["y"]);
+      const auto x = range(item["x"]);
+      const auto y = item.has("y") ? range(item["y"]) : std::array<double, 2>{-kWorldExtent, kWorldExtent};
       config.blocks.push_back({x[0], x[1], y[0], y[1], item["height"].positive()});
     }
   }
+  if (const auto steps = world.optional("steps")) config.steps = groundSteps(*steps);
+  if (const auto tiles = world.optional("tiles"))
+    for (const auto& item : tiles->elements()) config.tiles.push_back(tileField(item));
   if (const auto patches = world.optional("compliant")) {
     for (const auto& item : patches->elements()) {
       item.allowOnly({"x", "y", "sink_rate", "max_sink", "drift"});

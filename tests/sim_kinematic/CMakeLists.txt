@@ -6,3 +6,4 @@ walknet_add_test(sim_node_test.cpp LIBS walknet::sim_kinematic_node walknet::scr
 # Starts the real programs over udpm://239.255.76.67:7791 (prefix SIMDET_).
 walknet_add_test(lockstep_determinism_test.cpp LIBS walknet::lcm_bus)
 add_dependencies(lockstep_determinism_test sim_kinematic scripted_legs)
+walknet_add_test(terrain_test.cpp LIBS walknet::sim_kinematic_core)

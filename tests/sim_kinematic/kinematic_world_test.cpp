@@ -23,10 +23,15 @@ void command(LegCommands& c, LegId leg, double alpha, double beta, double gamma)
   c[index(leg)] = {JointAngles(alpha, beta, gamma), true};
 }
 
+// The foot is the end of the tarsus spring: where the joints put the tibia's end, moved
+// along the body z axis by the spring's deflection, which stays within its travel.
 void expectFeetOnGroundPoints(const KinematicWorld& world, double tolerance) {
   for (LegId leg : kAllLegs) {
     if (!world.leg(leg).ground_contact) continue;
-    const Eigen::Vector3d foot = world.body().pose.toWorld(world.kinematics(leg).footPosition(world.leg(leg).angles));
+    const double tarsus = world.leg(leg).tarsus;
+    EXPECT_LE(std::abs(tarsus), world.config().leg_compliance + 1e-12) << name(leg);
+    const Eigen::Vector3d foot = world.body().pose.toWorld(
+        world.kinematics(leg).footPosition(world.leg(leg).angles) + tarsus * Eigen::Vector3d::UnitZ());
     EXPECT_LT((foot - world.groundPoint(leg)).norm(), tolerance) << name(leg);
   }
 }
@@ -456,8 +461,10 @@ TEST(KinematicWorld, AClampedFootCannotLeaveTheGround) {
   for (int k = 0; k < 5; ++k) {
     world.step(c);
     EXPECT_TRUE(world.leg(LegId::L2).ground_contact);
-    EXPECT_LT(world.leg(LegId::L2).velocity.y(), 3.0) << "the clamp holds the joint back";
   }
+  // The tarsus spring stretches as far as it goes, then the clamp holds the joint back.
+  EXPECT_NEAR(world.leg(LegId::L2).tarsus, -world.config().leg_compliance, 1e-12);
+  EXPECT_LT(world.leg(LegId::L2).velocity.y(), 3.0);
   expectFeetOnGroundPoints(world, 1e-9);
   for (int k = 0; k < 10; ++k) world.step(c);  // past the window
   EXPECT_FALSE(world.leg(LegId::L2).ground_contact);
@@ -523,6 +530,142 @@ TEST(KinematicWorld, AnUnreachableStartPostureIsReportedWithTheLeg) {
     EXPECT_NE(std::string(e.what()).find("R3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("world.start"), std::string::npos) << e.what();
   }
+}
+
+
+// Load sharing (docs/simulator.md, "Compliant legs"): L1 stands on a 4 cm tile and, as its
+// height controller would, extends its leg (beta at -1 rad/s: the foot down at about
+// 0.2 m/s) to push its corner of the body up.
+struct PushResult {
+  int fewest_in_stance = kLegCount;
+  double l1_load = 0.0, l1_tarsus = 0.0, other_load_min = 1e9, load_sum = 0.0, roll = 0.0;
+};
+PushResult pushL1DownFromATile(double leg_compliance, int steps) {
+  const Eigen::Vector3d foot = makeWorld().groundPoint(LegId::L1);
+  WorldConfig config;
+  config.leg_compliance = leg_compliance;
+  config.blocks.push_back({foot.x() - 0.03, foot.x() + 0.03, foot.y() - 0.03, foot.y() + 0.03, 0.04});
+  KinematicWorld world = makeWorld(config);
+  EXPECT_NEAR(world.groundPoint(LegId::L1).z(), 0.04, 1e-12);
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, -1.0, 0.0);
+  PushResult r;
+  for (int k = 0; k < steps; ++k) {
+    world.step(c);
+    r.fewest_in_stance = std::min(r.fewest_in_stance, world.body().legs_in_stance);
+    expectFeetOnGroundPoints(world, config.lift_off_height);  // a foot may hover just above
+  }
+  r.l1_load = world.leg(LegId::L1).load;
+  r.l1_tarsus = world.leg(LegId::L1).tarsus;
+  for (LegId leg : kAllLegs) {
+    r.load_sum += world.leg(leg).load;
+    if (leg != LegId::L1) r.other_load_min = std::min(r.other_load_min, world.leg(leg).load);
+  }
+  r.roll = world.body().roll_pitch_yaw.x();
+  EXPECT_FALSE(world.body().fallen);
+  return r;
+}
+
+TEST(KinematicWorld, RigidLegsLetALegPushingFromATileLiftTheOthersOffTheGround) {
+  const PushResult rigid = pushL1DownFromATile(0.0, 10);
+  EXPECT_LT(rigid.fewest_in_stance, kLegCount) << "the issue: the others lose the ground";
+}
+
+TEST(KinematicWorld, CompliantLegsKeepEveryFootOnTheGroundAndShareTheLoad) {
+  const double weight = 12.0 * 9.81;
+  const PushResult sprung = pushL1DownFromATile(0.02, 10);
+  EXPECT_EQ(sprung.fewest_in_stance, kLegCount);
+  EXPECT_NEAR(sprung.load_sum, weight, 1e-9);
+  // L1's compressed spring carries more than an even share, every other foot still some.
+  EXPECT_GT(sprung.l1_load, 1.3 * weight / 6);
+  EXPECT_LT(sprung.l1_load, 2.0 * weight / 6 + 1e-9);
+  EXPECT_GT(sprung.other_load_min, 0.3 * weight / 6);
+  // The body rolls a little, L1's (left) side up.
+  EXPECT_GT(sprung.roll, 0.0);
+  EXPECT_LT(sprung.roll, 0.05);
+}
+
+TEST(KinematicWorld, ASpringFullyCompressedIsARigidStop) {
+  // Pushed on, L1's spring reaches the end of its travel; beyond it the leg lifts its corner
+  // of the body as a rigid leg does, and feet the body rises away from leave the ground.
+  const PushResult pushed = pushL1DownFromATile(0.02, 40);
+  EXPECT_NEAR(pushed.l1_tarsus, 0.02, 1e-12);
+  EXPECT_LT(pushed.fewest_in_stance, kLegCount);
+}
+
+TEST(KinematicWorld, TheBodyStartsAboveTheGroundUnderIt) {
+  WorldConfig config;
+  config.steps = {{-1.0, 0.10}};  // the robot starts on a level 0.10 m up
+  const KinematicWorld world = makeWorld(config);
+  EXPECT_NEAR(world.body().pose.translation.z(), 0.30, 1e-12);
+  EXPECT_NEAR(world.body().height, 0.20, 1e-12);
+  for (LegId leg : kAllLegs) EXPECT_NEAR(world.groundPoint(leg).z(), 0.10, 1e-12) << name(leg);
+}
+
+// A foot is a point: on the edge of a column (its footprint's boundary) it stands on the
+// top, and a stance foot stays where it stands while the body walks on.
+TEST(KinematicWorld, AFootOnAnEdgeStandsOnTheTopAndStaysThere) {
+  const Eigen::Vector3d foot = makeWorld().groundPoint(LegId::L1);
+  WorldConfig config;
+  config.blocks.push_back({foot.x(), foot.x() + 0.1, -1, 1, 0.03});  // its back edge under L1's foot
+  KinematicWorld world = makeWorld(config);
+  EXPECT_NEAR(world.groundPoint(LegId::L1).z(), 0.03, 1e-12);
+  EXPECT_NEAR(world.groundPoint(LegId::L2).z(), 0.0, 1e-12);
+  LegCommands c = still();
+  for (LegId leg : kAllLegs) command(c, leg, -0.15, 0.0, 0.0);
+  for (int k = 0; k < 30; ++k) world.step(c);
+  EXPECT_GT(world.body().pose.translation.x(), 0.005) << "the body walked on";
+  EXPECT_TRUE(world.leg(LegId::L1).ground_contact);
+  EXPECT_LT((world.leg(LegId::L1).foot_world - Eigen::Vector3d(foot.x(), foot.y(), 0.03)).norm(), 1e-9);
+  EXPECT_LT(world.body().slip, 1e-9);
+}
+
+// No link collision in stance: a stance leg whose tibia passes through a column's edge
+// keeps its foot where it is and feels nothing (the obstacle inputs are the swing net's).
+TEST(KinematicWorld, AStanceTibiaThroughAnEdgeNeitherStopsNorRaisesAnInput) {
+  const KinematicWorld probe = makeWorld();
+  LegGeometry femur_only = probe.robot().leg(LegId::R2);
+  femur_only.tibia = 0.0;
+  const Eigen::Vector3d knee =
+      probe.body().pose.toWorld(LegKinematics(femur_only).footPosition(probe.leg(LegId::R2).angles));
+  const Eigen::Vector3d foot = probe.groundPoint(LegId::R2);
+  const Eigen::Vector3d on_tibia = knee + 0.3 * (foot - knee);
+  WorldConfig config;
+  // A thin tall column the tibia passes through, the foot beside it.
+  config.blocks.push_back({on_tibia.x() - 0.002, on_tibia.x() + 0.002, on_tibia.y() - 0.002, on_tibia.y() + 0.002, 0.3});
+  KinematicWorld world = makeWorld(config);
+  ASSERT_FALSE(world.terrain().insideBlock(foot, 0.0));
+  ASSERT_TRUE(world.terrain().segmentHitsBlock(knee, foot, 0.0));
+  LegCommands c = still();
+  for (LegId leg : kAllLegs) command(c, leg, -0.1, 0.0, 0.0);
+  for (int k = 0; k < 20; ++k) {
+    world.step(c);
+    ASSERT_TRUE(world.leg(LegId::R2).ground_contact);
+    EXPECT_EQ(world.leg(LegId::R2).obstacle, (std::array<double, 4>{}));
+  }
+  EXPECT_LT((world.groundPoint(LegId::R2) - foot).norm(), 1e-12);
+  EXPECT_EQ(world.body().legs_in_stance, 6);
+}
+
+// A gap narrower than a step between two platforms: a swing foot lowered into it stops
+// at the far platform's face if it moves towards it, and otherwise lands on the floor.
+TEST(KinematicWorld, AFootLoweredIntoAGapLandsOnItsFloor) {
+  const Eigen::Vector3d foot = makeWorld().groundPoint(LegId::L1);
+  WorldConfig config;
+  // Two platforms 0.05 m high with a 6 cm gap around L1's foot; the body stands on them.
+  config.blocks.push_back({-1.0, foot.x() - 0.03, -1, 1, 0.05});
+  config.blocks.push_back({foot.x() + 0.03, 1.0, -1, 1, 0.05});
+  KinematicWorld world = makeWorld(config);
+  EXPECT_NEAR(world.groundPoint(LegId::L1).z(), 0.0, 1e-12) << "L1 starts in the gap";
+  EXPECT_NEAR(world.groundPoint(LegId::L2).z(), 0.05, 1e-12);
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, 4.0, 0.0);
+  world.step(c);
+  ASSERT_FALSE(world.leg(LegId::L1).ground_contact);
+  command(c, LegId::L1, 0.0, -2.0, 0.0);
+  for (int k = 0; k < 30 && !world.leg(LegId::L1).ground_contact; ++k) world.step(c);
+  ASSERT_TRUE(world.leg(LegId::L1).ground_contact);
+  EXPECT_NEAR(world.groundPoint(LegId::L1).z(), 0.0, 1e-12) << "on the gap's floor";
 }
 
 }  // namespace

@@ -89,6 +89,55 @@ expect: {anything: 1}
   EXPECT_EQ(c.pull[0].velocity, Eigen::Vector3d(-0.05, 0, 0));
 }
 
+TEST(WorldConfig, ReadsTheTerrainAndTheLegCompliance) {
+  const WorldConfig c = parseScenario(R"(
+world:
+  leg_compliance: 0.03
+  blocks: [{x: [0.6, 1.6], height: 0.10}]
+  steps: [{x: 2.0, z: 0.15}, {x: 3.0, z: -0.05}]
+  tiles: [{x: [4, 6], y: [-1, 1], size: 0.1, height: [0, 0.05], seed: 9}]
+)", "t.yaml");
+  EXPECT_EQ(c.leg_compliance, 0.03);
+  ASSERT_EQ(c.blocks.size(), 1u);
+  EXPECT_EQ(c.blocks[0].y_lo, -kWorldExtent) << "a block without y is full width";
+  EXPECT_EQ(c.blocks[0].y_hi, kWorldExtent);
+  ASSERT_EQ(c.steps.size(), 2u);
+  EXPECT_EQ(c.steps[1].x, 3.0);
+  EXPECT_EQ(c.steps[1].z, -0.05);
+  ASSERT_EQ(c.tiles.size(), 1u);
+  EXPECT_EQ(c.tiles[0].x_hi, 6.0);
+  EXPECT_EQ(c.tiles[0].size, 0.1);
+  EXPECT_EQ(c.tiles[0].height_lo, 0.0);
+  EXPECT_EQ(c.tiles[0].height_hi, 0.05);
+  EXPECT_EQ(c.tiles[0].seed, 9u);
+  EXPECT_EQ(TileField{}.seed, parseScenario("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.5, height: [0, 0.1]}]}\n",
+                                            "t.yaml").tiles[0].seed);
+}
+
+TEST(WorldConfig, BadTerrainNamesTheFieldAndTheProblem) {
+  EXPECT_NE(errorOf("world: {steps: [{x: 1, z: 0.1}, {x: 1, z: 0}]}\n")
+                .find("world.steps[1].x: expected more than the previous step's x"),
+            std::string::npos);
+  EXPECT_NE(errorOf("world: {steps: [{x: 1, z: 3}]}\n").find("world.steps[0].z"), std::string::npos);
+  EXPECT_NE(errorOf("world: {steps: [{x: 1}]}\n").find("world.steps[0].z: missing"), std::string::npos);
+  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1000], y: [-1000, 1000], size: 0.01, height: [0, 0.1]}]}\n")
+                .find("world.tiles[0].size: makes"),
+            std::string::npos);
+  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0.1, 0]}]}\n")
+                .find("world.tiles[0].height: expected [low, high]"),
+            std::string::npos);
+  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0, 2]}]}\n")
+                .find("world.tiles[0].height: expected tops within"),
+            std::string::npos);
+  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 5000], y: [0, 1], size: 1, height: [0, 0.1]}]}\n")
+                .find("world.tiles[0].x: expected a range within the world"),
+            std::string::npos);
+  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0, 0.1], seed: -1}]}\n")
+                .find("world.tiles[0].seed"),
+            std::string::npos);
+  EXPECT_NE(errorOf("world: {leg_compliance: 0.5}\n").find("world.leg_compliance"), std::string::npos);
+}
+
 TEST(WorldConfig, ARelativeRobotPathIsRelativeToTheScenarioFile) {
   const WorldConfig c = parseScenario("robot: ../robots/x.yaml\n", "/a/scenarios/s.yaml");
   EXPECT_EQ(c.robot_file, "/a/robots/x.yaml");

@@ -43,10 +43,11 @@ enum ObstacleInput : int {
 struct LegOutput {
   JointAngles angles = JointAngles::Zero();    // [rad]
   JointAngles velocity = JointAngles::Zero();  // (angles - previous angles) / dt: commanded + passive [rad/s]
-  double load = 0.0;                           // mass * g / feet on the ground, for feet on the ground [N]
+  double load = 0.0;     // its share of mass * g, by its spring's force (docs/simulator.md) [N]
+  double tarsus = 0.0;   // deflection of its tarsus spring along the body z axis, + compressed [m]
   bool ground_contact = false;
   std::array<double, 4> obstacle{};            // r1..r4, 0 or 1
-  Eigen::Vector3d foot_world = Eigen::Vector3d::Zero();  // where the foot is [m]
+  Eigen::Vector3d foot_world = Eigen::Vector3d::Zero();  // where the foot (the spring's end) is [m]
   double slip = 0.0;                           // how far the foot slid on the ground this step [m]
 };
 
@@ -107,7 +108,7 @@ class KinematicWorld {
   JointAngles commandedAngles(int leg, const LegCommandInput& command, double dt);
   void moveCompliantGround(double dt);
   LiftOffFit fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
-                            std::array<bool, kLegCount> in_fit, const std::array<bool, kLegCount>& may_lift,
+                            const std::array<Eigen::Vector3d, kLegCount>& reach, std::array<bool, kLegCount> in_fit, const std::array<bool, kLegCount>& may_lift,
                             const Pose& fallback) const;
   double supportMargin(const Pose& pose, const std::array<bool, kLegCount>& feet) const;
   double heightAboveSurface(const Pose& pose) const;
@@ -132,6 +133,9 @@ class KinematicWorld {
   std::array<bool, kLegCount> contact_{};
   std::array<Eigen::Vector3d, kLegCount> ground_point_{};
   std::array<double, kLegCount> sink_{};  // how far a foot has sunk into compliant ground [m]
+  // Each stance leg's tarsus spring: its deflection along the body z axis from the centre
+  // of its travel (+ compressed: the foot nearer the body than the joints put it) [m].
+  std::array<double, kLegCount> tarsus_{};
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
 

@@ -1,5 +1,7 @@
 #pragma once
-// The ground: the plane z = 0 with boxes standing on it (world frame).
+// The ground (world frame): a floor and columns standing on it — blocks, the levels
+// between full-width steps, random tiles (world_config.hpp). The surface is the highest
+// column over a point, else the floor; nothing overhangs, nothing is inclined.
 
 #include <Eigen/Core>
 
@@ -12,23 +14,26 @@ namespace walknet {
 
 class Terrain {
  public:
-  explicit Terrain(std::vector<Block> blocks = {}) : blocks_(std::move(blocks)) {}
+  // The floor is the lowest level the steps give (0 without steps below it); the levels
+  // above it become full-width columns, and each tile field is kept as a grid.
+  explicit Terrain(std::vector<Block> blocks = {}, const std::vector<GroundStep>& steps = {},
+                   const std::vector<TileField>& tiles = {});
 
-  // Height of the surface under (x, y): the highest block covering it, else 0 [m].
+  // Height of the surface under (x, y): the highest column covering it (its edges
+  // included), else the floor [m].
   double surfaceHeight(double x, double y) const;
-  // True if `point` is inside a block, deeper than `margin` below its faces and top (a
-  // negative margin grows the block: a point on a face counts as inside).
+  double floor() const { return floor_; }
+  // True if `point` is inside a column, deeper than `margin` below its faces and top (a
+  // negative margin grows the column: a point on a face counts as inside).
   bool insideBlock(const Eigen::Vector3d& point, double margin) const;
-  // The block `point` is inside (as insideBlock), or nullptr.
-  const Block* blockContaining(const Eigen::Vector3d& point, double margin) const;
-  // True if the segment a-b passes through the interior of a block shrunk by `margin`.
+  // True if the segment a-b passes through the interior of a column shrunk by `margin`.
   bool segmentHitsBlock(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin) const;
 
-  // A point moving from `from` to `to` that would pass into a block (grown by `margin`)
+  // A point moving from `from` to `to` that would pass into a column (grown by `margin`)
   // stops on the face it enters by, and may slide along it: the stop is `to` with its
-  // coordinate across that face put on the face. Over all blocks, the first side face
-  // the segment enters — also a block crossed within one step. A point coming down onto
-  // a top is not stopped (it lands there). A `from` already inside a block (the body
+  // coordinate across that face put on the face. Over all columns, the first side face
+  // the segment enters — also a column crossed within one step. A point coming down onto
+  // a top is not stopped (it lands there). A `from` already inside a column (the body
   // carried the point in) leaves it by the nearest face, the top included.
   struct FaceStop {
     Eigen::Vector3d point;   // on the face [m]
@@ -36,10 +41,21 @@ class Terrain {
   };
   std::optional<FaceStop> stopAtFace(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double margin) const;
 
-  const std::vector<Block>& blocks() const { return blocks_; }
-
  private:
+  struct TileGrid {
+    TileField field;
+    int nx = 0, ny = 0;
+    std::vector<double> tops;  // row by row along x
+    Block cell(int i, int j) const;
+  };
+  // Calls visit(column) for every block, and every tile whose cell meets the xy box
+  // [lo, hi] or is next to it, until visit returns true; returns whether one did.
+  template <class Visit>
+  bool anyColumnNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, Visit visit) const;
+
+  double floor_ = 0.0;
   std::vector<Block> blocks_;
+  std::vector<TileGrid> grids_;
 };
 
 }  // namespace walknet

@@ -24,13 +24,39 @@ struct TimeWindow {
   bool contains(double t) const { return t >= from && t < to; }
 };
 
-// An axis-aligned box standing on the ground (z from 0 to height), world frame [m].
+// How far the world reaches from the origin in x and y: what "full width" means [m].
+constexpr double kWorldExtent = 1000.0;
+
+// An axis-aligned column from the bottom of the world up to its top, z = height (world
+// frame, where the ground the robot starts on is z = 0) [m]: a block, a platform, a
+// segment between two steps, a tile. Nothing overhangs.
 struct Block {
   double x_lo = 0.0, x_hi = 0.0;
   double y_lo = 0.0, y_hi = 0.0;
   double height = 0.0;
   bool coversXY(double x, double y) const { return x >= x_lo && x <= x_hi && y >= y_lo && y <= y_hi; }
 };
+
+// A full-width step: from x on (to the next step), the ground is at z (world frame; the
+// ground before the first step is at z = 0) [m]. Up or down; a platform is two steps.
+struct GroundStep {
+  double x = 0.0;
+  double z = 0.0;
+};
+
+// Random tiles: the region [x_lo, x_hi] x [y_lo, y_hi] cut into squares of side `size`
+// from its low corner (the last row and column cut at the region's edge), each a column
+// whose top z is drawn uniformly from [height_lo, height_hi] (world frame) by
+// PortableRandom(seed), row by row along x: the same tiles on every platform [m].
+struct TileField {
+  double x_lo = 0.0, x_hi = 0.0;
+  double y_lo = 0.0, y_hi = 0.0;
+  double size = 0.1;
+  double height_lo = 0.0, height_hi = 0.0;
+  std::uint64_t seed = 1;
+};
+// More tiles than this in one field are an error (a hostile file could ask for billions).
+constexpr double kMaxTilesPerField = 1e6;
 
 // Soft ground: a stance foot inside sinks at sink_rate down to max_sink below the surface
 // and wanders in x, y by a random walk of standard deviation drift * sqrt(dt) per step,
@@ -72,8 +98,11 @@ struct WorldConfig {
   std::uint64_t seed = 1;         // of the compliant-ground noise
   double max_joint_speed = 6.2;   // |commanded joint velocity| cap [rad/s]
   double lift_off_height = 0.005; // a stance foot commanded this far above its ground point lifts off [m]
+  double leg_compliance = 0.02;   // travel of each leg's tarsus spring, up and down (docs/simulator.md) [m]
   StartPosture start;
-  std::vector<Block> blocks;
+  std::vector<Block> blocks;      // as the scenario gives them; a block without y is full width
+  std::vector<GroundStep> steps;  // by increasing x
+  std::vector<TileField> tiles;
   std::vector<CompliantPatch> compliant;
   std::vector<LegWindow> clamp_foot;    // the tarsus cannot leave the ground
   std::vector<LegWindow> block_stance;  // the leg's joints are frozen while it stands
