@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 #include <thread>
 
 #include "walknet/analysis/gait_timeline.hpp"
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
   std::string robot_file = config_dir + "robots/stick_insect.yaml";
   std::string seed_set = "A", ground = "mixed", out_dir = "robustness", report_file;
   int episodes = 200, first = 0, jobs = 0, worst = 3;
-  double duration = 30.0;
+  double duration = 30.0, terrain_height = 0.05;
   bool quiet = false;
 
   CLI::App app{
@@ -89,8 +91,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed-set", seed_set, "name of the seed set the episodes are drawn from")->capture_default_str();
   app.add_option("-j,--jobs", jobs, "threads (0: one per core)")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--duration", duration, "simulated seconds per episode")->check(CLI::Range(5.0, 600.0))->capture_default_str();
-  app.add_option("--ground", ground, "flat, compliant, or mixed (each episode draws one)")
-      ->check(CLI::IsMember({"flat", "compliant", "mixed"}))->capture_default_str();
+  app.add_option("--ground", ground,
+                 "flat, compliant, or mixed (each episode draws one of them); tiles, steps, or uneven (each episode "
+                 "draws one of them: docs/robustness.md)")
+      ->check(CLI::IsMember({"flat", "compliant", "mixed", "tiles", "steps", "uneven"}))->capture_default_str();
+  app.add_option("--terrain-height", terrain_height, "the tiles' highest top, the steps' largest rise [m]")
+      ->check(CLI::Range(0.005, 0.3))->capture_default_str();
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--report", report_file, "also write the report here (docs/robustness.md), with its pictures and the worst episodes' scenario files in a folder of the report's name beside it");
   app.add_option("--worst", worst, "gait diagrams of this many worst episodes")->check(CLI::Range(0, 50))->capture_default_str();
@@ -104,7 +110,13 @@ int main(int argc, char** argv) {
     BenchmarkSetup setup = loadBenchmarkSetup(controller_file, target_net_file, robot_file);
     setup.seed_set = seed_set;
     setup.ranges.duration_s = duration;
-    if (ground != "mixed") setup.ranges.ground = ground == "flat" ? GroundKind::Flat : GroundKind::Compliant;
+    const std::map<std::string, GroundKind> kinds = {{"flat", GroundKind::Flat},
+                                                     {"compliant", GroundKind::Compliant},
+                                                     {"tiles", GroundKind::Tiles},
+                                                     {"steps", GroundKind::Steps}};
+    if (kinds.count(ground)) setup.ranges.ground = kinds.at(ground);
+    if (ground == "uneven") setup.ranges.ground_mix = GroundMix::TilesOrSteps;
+    setup.ranges.terrain_height = terrain_height;
     if (jobs == 0) jobs = int(std::max(1u, std::thread::hardware_concurrency()));
 
     ProgressBar bar(quiet);
@@ -118,8 +130,13 @@ int main(int argc, char** argv) {
     const fs::path out(out_dir);
     fs::create_directories(out);
     ReportContext context;
+    std::ostringstream height_text;
+    height_text << terrain_height;
     context.command = "walknet_robustness --episodes " + std::to_string(episodes) + " --seed-set " + seed_set +
-                      (first ? " --first " + std::to_string(first) : "") + " --ground " + ground;
+                      (first ? " --first " + std::to_string(first) : "") + " --ground " + ground +
+                      (ground == "tiles" || ground == "steps" || ground == "uneven"
+                           ? " --terrain-height " + height_text.str()
+                           : "");
     context.machine = machine();
     context.wall_seconds = wall;
     context.jobs = jobs;

@@ -163,6 +163,51 @@ std::string robotYaml(const std::string& nominal_yaml, const RobotGeometry& nomi
          "'s segments changed (the controller is not told).\n" + out.c_str() + "\n";
 }
 
+// The terrain of a tiles or steps episode, as scenario lines under world:. Drawn from its
+// own generator (seeded by the episode's seed), so that the rest of the episode is what
+// the same index draws on any other ground.
+std::string terrainYaml(GroundKind ground, double height, std::uint64_t seed) {
+  constexpr double kFar = 16.0;                 // 30 s at 0.5 m/s stays within it [m]
+  constexpr double kBehind = -0.5, kAhead = 0.7, kSide = 0.6;  // the flat start square [m]
+  PortableRandom draw(seed);
+  std::ostringstream y;
+  if (ground == GroundKind::Tiles) {
+    const double size = onGrid(draw.uniform(0.1, 0.3), 100);
+    const std::uint64_t tile_seed = draw.bits() & 0x7fffffffu;
+    const double regions[4][4] = {{-kFar, kFar, kSide, kFar},
+                                  {-kFar, kFar, -kFar, -kSide},
+                                  {kAhead, kFar, -kSide, kSide},
+                                  {-kFar, kBehind, -kSide, kSide}};
+    y << "  tiles:\n";
+    for (int k = 0; k < 4; ++k)
+      y << "    - {x: [" << number(regions[k][0]) << ", " << number(regions[k][1]) << "], y: [" << number(regions[k][2])
+        << ", " << number(regions[k][3]) << "], size: " << number(size) << ", height: [0, " << number(height)
+        << "], seed: " << tile_seed + std::uint64_t(k) << "}\n";
+  } else if (ground == GroundKind::Steps) {
+    // From the start square outwards each way: a step up or down every 0.8-1.5 m, the
+    // level kept within ±2 heights; behind the body the levels are those of the steps
+    // read backwards (a step at x sets the level from x on).
+    auto levels = [&](double from, double direction) {
+      std::vector<std::pair<double, double>> out;  // (x of the edge, level beyond it)
+      double level = 0.0;
+      for (double x = from; std::abs(x) < kFar; x += direction * onGrid(draw.uniform(0.8, 1.5), 100)) {
+        const double rise = onGrid(draw.uniform(0.5, 1.0) * height, 1000);
+        const bool may_rise = level + rise <= 2 * height + 1e-9, may_fall = level - rise >= -2 * height - 1e-9;
+        level = onGrid(may_rise && (!may_fall || draw.chance(0.5)) ? level + rise : level - rise, 1000);
+        out.push_back({onGrid(x, 100), level});
+      }
+      return out;
+    };
+    const auto ahead = levels(kAhead, +1), behind = levels(kBehind, -1);
+    y << "  steps:\n";
+    // Behind, by increasing x: the step at an edge sets the level on its start side.
+    for (std::size_t k = behind.size(); k-- > 0;)
+      y << "    - {x: " << number(behind[k].first) << ", z: " << number(k > 0 ? behind[k - 1].second : 0.0) << "}\n";
+    for (const auto& [x, level] : ahead) y << "    - {x: " << number(x) << ", z: " << number(level) << "}\n";
+  }
+  return y.str();
+}
+
 std::string scenarioYaml(const Episode& e, const StartPosture& start, std::uint64_t world_seed) {
   std::ostringstream y;
   y << "# A robustness episode (walknet_robustness, docs/robustness.md): replay it with\n"
@@ -180,6 +225,7 @@ std::string scenarioYaml(const Episode& e, const StartPosture& start, std::uint6
   y << "}\n";
   if (e.ground == GroundKind::Compliant)
     y << "  compliant:\n    - {x: [-40, 40], y: [-40, 40], sink_rate: 0.02, max_sink: 0.02, drift: 0.01}\n";
+  y << terrainYaml(e.ground, e.terrain_height, e.seed ^ 0x7e77a1ull);
   const Disturbances& d = e.disturbances;
   if (d.block_stance)
     y << "  block_stance:\n    - {leg: " << name(d.block_stance->leg) << ", from: " << number(d.block_stance->window.from)
@@ -206,7 +252,15 @@ std::string toString(StartKind kind) {
   return "?";
 }
 
-std::string toString(GroundKind kind) { return kind == GroundKind::Flat ? "flat" : "compliant"; }
+std::string toString(GroundKind kind) {
+  switch (kind) {
+    case GroundKind::Flat: return "flat";
+    case GroundKind::Compliant: return "compliant";
+    case GroundKind::Tiles: return "tiles";
+    case GroundKind::Steps: return "steps";
+  }
+  return "?";
+}
 
 Episode drawEpisode(const std::string& seed_set, int episode_index, const EpisodeRanges& ranges,
                     const ControllerParameters& controller, const RobotGeometry& nominal,
@@ -216,7 +270,13 @@ Episode drawEpisode(const std::string& seed_set, int episode_index, const Episod
   e.id = seed_set + "-" + std::to_string(episode_index);
   e.seed = draw.bits();
   e.duration_s = ranges.duration_s;
-  e.ground = ranges.ground ? *ranges.ground : (draw.chance(ranges.compliant_probability) ? GroundKind::Compliant : GroundKind::Flat);
+  if (ranges.ground)
+    e.ground = *ranges.ground;
+  else if (ranges.ground_mix == GroundMix::FlatOrCompliant)
+    e.ground = draw.chance(ranges.compliant_probability) ? GroundKind::Compliant : GroundKind::Flat;
+  else
+    e.ground = draw.chance(0.5) ? GroundKind::Tiles : GroundKind::Steps;
+  if (e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps) e.terrain_height = ranges.terrain_height;
   e.profile = drawProfile(ranges, draw);
   e.disturbances = drawDisturbances(ranges, e.profile, draw);
   e.robot_file_name = e.id + ".robot.yaml";

@@ -155,7 +155,13 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
      << "  (0.2–1 s, up to 0.1 m/s, any direction), one leg's joints frozen in stance (0.5–2 s),\n"
      << "  one leg's coxa, femur and tibia each scaled by 0.8–1.2 in the world (the controller\n"
      << "  keeps the nominal geometry);\n"
-     << "- the **ground**: flat, or compliant everywhere (feet sink 2 cm and drift), half each.\n\n"
+     << "- the **ground**: flat, or compliant everywhere (feet sink 2 cm and drift), half each"
+     << (f.no_fall_tiles.trials + f.no_fall_steps.trials > 0
+             ? "; with `--ground uneven` (or tiles, steps) instead random tiles 0.1–0.3 m square, tops\n"
+               "  uniform in [0, terrain height], or full-width steps up or down by 0.5–1 terrain height\n"
+               "  every 0.8–1.5 m (levels within ±2), around a flat start square, half each"
+             : "")
+     << ".\n\n"
      << "A held reference is judged from 2 s after it began to its end (if that leaves ≥ 2 s),\n"
      << "unless a fall or a disturbance falls in that time. Steps to settle: on the first held\n"
      << "reference, the most lift-offs any leg made before every phase to its neighbours stayed\n"
@@ -168,8 +174,10 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
      << "| | episodes without a fall |\n|---|---|\n"
      << "| all | " << proportion(f.no_fall) << " |\n"
      << "| flat ground | " << proportion(f.no_fall_flat) << " |\n"
-     << "| compliant ground | " << proportion(f.no_fall_compliant) << " |\n"
-     << "| of those that fell: upright at the end | " << proportion(f.stood_up) << " |\n\n";
+     << "| compliant ground | " << proportion(f.no_fall_compliant) << " |\n";
+  if (f.no_fall_tiles.trials > 0) md << "| tiles | " << proportion(f.no_fall_tiles) << " |\n";
+  if (f.no_fall_steps.trials > 0) md << "| steps | " << proportion(f.no_fall_steps) << " |\n";
+  md << "| of those that fell: upright at the end | " << proportion(f.stood_up) << " |\n\n";
   std::map<std::string, Proportion> by_kind;
   for (const EpisodeRun& run : runs) {
     const EpisodeResult& r = run.result;

@@ -9,6 +9,7 @@
 
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/report.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/world_config.hpp"
 
 namespace walknet::robustness {
@@ -107,6 +108,69 @@ TEST(RobustnessEpisode, WrittenScenarioLoadsAsTheProgramsLoadIt) {
   const RobotGeometry robot = loadRobotGeometry(from_file.robot_file);
   EXPECT_EQ(robot.leg(*e.disturbances.changed_leg).tibia, parseEpisode(e).world_robot.leg(*e.disturbances.changed_leg).tibia);
   EXPECT_NE(robot.leg(*e.disturbances.changed_leg).tibia, setup().nominal_robot.leg(*e.disturbances.changed_leg).tibia);
+}
+
+// Uneven ground (issue #13) is drawn only when asked, from its own generator: the rest of an
+// episode is what the same index draws on flat or compliant ground, so the default
+// "mixed" episodes are those of before.
+TEST(RobustnessEpisode, UnevenGroundIsDrawnOnlyWhenAskedAndChangesNothingElse) {
+  EpisodeRanges uneven;
+  uneven.ground_mix = GroundMix::TilesOrSteps;
+  uneven.terrain_height = 0.04;
+  int tiles = 0, steps = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Episode mixed = draw("uneven", i), e = draw("uneven", i, uneven);
+    EXPECT_TRUE(mixed.ground == GroundKind::Flat || mixed.ground == GroundKind::Compliant) << mixed.id;
+    ASSERT_TRUE(e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps) << e.id;
+    EXPECT_EQ(e.robot_yaml, mixed.robot_yaml) << e.id;
+    EXPECT_EQ(e.start_step_position, mixed.start_step_position) << e.id;
+    EXPECT_EQ(e.seed, mixed.seed) << e.id;
+    ASSERT_EQ(e.profile.size(), mixed.profile.size()) << e.id;
+    for (std::size_t k = 0; k < e.profile.size(); ++k) EXPECT_EQ(e.profile[k].v_ref, mixed.profile[k].v_ref) << e.id;
+    const EpisodeSetup parsed = parseEpisode(e);
+    EXPECT_TRUE(parsed.world.compliant.empty());
+    const KinematicWorld world(parsed.world_robot, parsed.world);
+    EXPECT_EQ(world.body().legs_in_stance, 6) << e.id;
+    // The start square is flat, at z = 0 (its edges belong to the terrain around it); the
+    // terrain around it within its heights.
+    for (double x = -0.49; x < 0.7; x += 0.1)
+      for (double y = -0.59; y < 0.6; y += 0.1) ASSERT_EQ(world.terrain().surfaceHeight(x, y), 0.0) << e.id;
+    double lowest = 0.0, highest = 0.0;
+    for (double x = -15; x <= 15; x += 0.37)
+      for (double y : {-5.0, 0.0, 3.0}) {
+        lowest = std::min(lowest, world.terrain().surfaceHeight(x, y));
+        highest = std::max(highest, world.terrain().surfaceHeight(x, y));
+      }
+    if (e.ground == GroundKind::Tiles) {
+      ++tiles;
+      ASSERT_EQ(parsed.world.tiles.size(), 4u) << e.id;
+      EXPECT_EQ(parsed.world.tiles[0].height_hi, 0.04);
+      EXPECT_GE(lowest, 0.0) << e.id;
+      EXPECT_LE(highest, 0.04) << e.id;
+      EXPECT_GT(highest, 0.03) << e.id;
+    } else {
+      ++steps;
+      EXPECT_GT(parsed.world.steps.size(), 15u) << e.id;
+      EXPECT_GE(lowest, -0.08 - 1e-9) << e.id;
+      EXPECT_LE(highest, 0.08 + 1e-9) << e.id;
+      EXPECT_GT(highest - lowest, 0.04) << e.id;
+    }
+  }
+  EXPECT_GT(tiles, 10);
+  EXPECT_GT(steps, 10);
+}
+
+TEST(RobustnessEpisode, ATerrainEpisodeWrittenOutLoadsAsTheProgramsLoadIt) {
+  EpisodeRanges ranges;
+  ranges.ground = GroundKind::Tiles;
+  const Episode e = draw("uneven", 3, ranges);
+  const std::string dir = ::testing::TempDir() + "robustness_terrain_episode";
+  const WorldConfig loaded = loadScenario(writeEpisode(e, dir));
+  const WorldConfig parsed = parseEpisode(e).world;
+  ASSERT_EQ(loaded.tiles.size(), parsed.tiles.size());
+  const Terrain a(loaded.blocks, loaded.steps, loaded.tiles), b(parsed.blocks, parsed.steps, parsed.tiles);
+  for (double x = -3; x < 3; x += 0.013) EXPECT_EQ(a.surfaceHeight(x, 0.9), b.surfaceHeight(x, 0.9));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RobustnessClosedLoop, IsDeterministicAndWalks) {

@@ -28,9 +28,20 @@ enum class StartKind {
 };
 std::string toString(StartKind kind);
 
-// The ground under the episode. Ready for more kinds (steps, tiles, ramps: issue #13).
-enum class GroundKind { Flat, Compliant };
+// The ground under the episode. Tiles and steps (issue #13) leave the start flat: a square
+// from 0.5 m behind the body to 0.7 m ahead and 0.6 m to each side.
+enum class GroundKind {
+  Flat,
+  Compliant,  // everywhere: feet sink 2 cm and drift
+  Tiles,      // random tiles of 0.1-0.3 m, tops in [0, terrain_height]
+  Steps,      // full-width steps up or down by 0.5-1 x terrain_height every 0.8-1.5 m, levels within ±2 x
+};
 std::string toString(GroundKind kind);
+// Which grounds the episodes draw from (walknet_robustness --ground).
+enum class GroundMix {
+  FlatOrCompliant,  // "mixed": flat or compliant (compliant_probability)
+  TilesOrSteps,     // "uneven": tiles or steps, half each
+};
 
 // The envelope episodes are drawn from (issue #12, "An episode draws").
 struct EpisodeRanges {
@@ -48,8 +59,10 @@ struct EpisodeRanges {
   double geometry_change_probability = 0.3;  // one leg's segments each scaled by 1 ± 0.2
   double geometry_change_max = 0.2;
   double compliant_probability = 0.5;
+  GroundMix ground_mix = GroundMix::FlatOrCompliant;
   // When set, every episode has this ground (e.g. the CI subset runs both grounds).
   std::optional<GroundKind> ground;
+  double terrain_height = 0.05;  // of tiles and steps [m]
 };
 
 struct Disturbances {
@@ -66,6 +79,7 @@ struct Episode {
   StartKind start_kind = StartKind::Uniform;
   std::array<double, kLegCount> start_step_position{};  // as drawn, L1..R3
   GroundKind ground = GroundKind::Flat;
+  double terrain_height = 0.0;  // of tiles or steps [m]
   std::vector<Setpoint> profile;
   Disturbances disturbances;
   std::string scenario_yaml;  // the scenario file; names `robot_file_name` as its robot
