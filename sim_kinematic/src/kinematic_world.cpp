@@ -134,10 +134,9 @@ void KinematicWorld::moveCompliantGround(double dt) {
 // ground point under the pose the other feet give — with its spring fully extended
 // (`reach`): a spring lets a foot follow the ground the body rises away from by
 // leg_compliance — if by more than kUnloadTolerance, is unloaded and the rest are fitted
-// again. A foot without
-// which the others could not hold the body up (fewer than three, or the centre of mass
-// outside their polygon) is unloaded only when it is above by lift_off_height: then the
-// body falls.
+// again. A foot without which the others could not hold the body up (fewer than three, or
+// the centre of mass outside their polygon) is unloaded only when it is above by
+// lift_off_height: then the body falls.
 KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
                                                           const std::array<Eigen::Vector3d, kLegCount>& reach,
                                                           std::array<bool, kLegCount> in_fit,
