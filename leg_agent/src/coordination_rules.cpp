@@ -6,10 +6,7 @@ CoordinationRules::CoordinationRules(LegId leg, const CoordinationParameters& p,
     : leg_(leg), p_(p), scale_(step_length / p.reference_step_length) {}
 
 double CoordinationRules::rule1Activity(const CoordinationSignal& s) const {
-  // Rule 1 keeps a neighbour on the ground while this leg does not carry the body: in swing,
-  // and also in stance without ground contact (a foot searching for ground that sank or
-  // fell away, a held leg the body rose off), which supports no more than a swinging one.
-  if (s.state == LegState::Swing || (s.state == LegState::Stance && !s.ground_contact)) return 1.0;
+  if (s.state == LegState::Swing) return 1.0;
   if (s.state == LegState::Stance && s.seconds_in_state < p_.rule1_hold) return p_.rule1_after_touch_down;
   return 0.0;
 }

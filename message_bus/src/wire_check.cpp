@@ -65,6 +65,8 @@ const Schema kLegCoordination{"leg_coordination_t",
                                {"pep_shift", T::Double, 1},
                                {"touch_down", T::Boolean, 1},
                                {"lift_off", T::Boolean, 1},
+                               {"ground_contact", T::Boolean, 1},
+                               {"hold_distance", T::Int8, 1},
                                {"angle", T::Double, 3},
                                {"heartbeat", T::Int64, 1}}};
 const Schema kLegSensor{"leg_sensor_t",

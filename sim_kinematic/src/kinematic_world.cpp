@@ -342,10 +342,17 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
     out.obstacle = {};
     out.slip = 0.0;
     if (contact_[i] && frozen[i]) {
-      // Held joints: the foot is dragged along the ground by the body.
+      // Held joints: the foot is dragged along the ground by the body. Only the joints are
+      // held: the spring follows the ground under the foot as far as it travels, as any
+      // stance foot's does (a held foot on sinking ground, with the other legs raising the
+      // body, would otherwise leave the ground it is still pressed into).
       angles_[i] = commanded[i];
-      const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(angles_[i]) + tarsus_[i] * up);
-      const double ground = terrain_.surfaceHeight(foot.x(), foot.y()) - sink_[i];
+      const Eigen::Vector3d joints_foot = kin.footPosition(angles_[i]);
+      const Eigen::Vector3d above = pose.toWorld(joints_foot);
+      const double ground = terrain_.surfaceHeight(above.x(), above.y()) - sink_[i];
+      tarsus_[i] = std::clamp(pose.toBody(Eigen::Vector3d(above.x(), above.y(), ground)).z() - joints_foot.z(),
+                              -travel, travel);
+      const Eigen::Vector3d foot = pose.toWorld(joints_foot + tarsus_[i] * up);
       if (foot.z() - ground > config_.lift_off_height) {
         contact_[i] = false;
         tarsus_[i] = 0.0;

@@ -68,19 +68,6 @@ TEST(CoordinationRules, Rule3ComesFromTheRostralLegInItsWindow) {
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
 }
 
-// A stance leg whose foot has lost the ground carries no more than a swinging one: its
-// neighbours stay on the ground for it.
-TEST(CoordinationRules, Rule1ComesAlsoFromAStanceLegWithoutGroundContact) {
-  CoordinationRules rules(LegId::L2, params(), 0.16);
-  Neighbours n;
-  n.caudal = signal(LegId::L3, LegState::Stance, 1.0, 0.5);
-  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
-  n.caudal->ground_contact = false;
-  EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_ipsilateral, 1e-12);
-  n.caudal->state = LegState::Standing;  // not walking: no rule acts
-  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
-}
-
 TEST(CoordinationRules, Rule4FollowsARostralFootOnTheGroundInTheFrontOfItsStep) {
   CoordinationRules rules(LegId::L3, params(), 0.16);
   const double window = params().rule4_window_start;

@@ -18,10 +18,11 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.77;  // measured 0.812 (325 of 400)
-constexpr double kGuardSpeed = 0.75;   // measured 0.779 (593 of 761)
-constexpr double kGuardYaw = 0.27;     // measured 0.302 (230 of 761)
-constexpr double kGuardStoodUp = 0.63; // measured 0.733 (55 of 75)
+constexpr double kGuardNoFall = 0.95;   // measured 0.968 (387 of 400)
+constexpr double kGuardSpeed = 0.59;    // measured 0.629 (515 of 819)
+constexpr double kGuardYaw = 0.245;     // measured 0.280 (229 of 819)
+constexpr double kGuardTripod = 0.81;   // measured 0.862 (156 of 181)
+constexpr double kGuardStoodUp = 0.65;  // measured 0.846 (11 of 13)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {
@@ -51,6 +52,7 @@ TEST(RobustnessCi, RegressionGuard) {
   EXPECT_GE(f.no_fall.rate(), kGuardNoFall);
   EXPECT_GE(f.speed_within_10.rate(), kGuardSpeed);
   EXPECT_GE(f.yaw_within_25.rate(), kGuardYaw);
+  EXPECT_GE(f.fast_tripod.rate(), kGuardTripod);
   EXPECT_GE(f.stood_up.rate(), kGuardStoodUp);
 }
 

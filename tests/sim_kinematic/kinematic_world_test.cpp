@@ -486,6 +486,41 @@ TEST(KinematicWorld, ABlockedStanceLegIsFrozenAndItsFootIsDragged) {
   EXPECT_NE(world.leg(LegId::R2).angles, frozen) << "after the window the leg moves again";
 }
 
+// A held leg's joints are frozen, not its spring. On soft ground, when the other legs raise
+// the body a little, a sprung held foot follows the ground it is pressed into; a rigid one
+// is lifted out of its footprint (and before the springs followed, the sprung one was too:
+// most falls of the robustness benchmark's blocked stances on compliant ground).
+struct HeldFootOnSoftGround {
+  bool contact = false;
+  double tarsus = 0.0, body_rise = 0.0;
+};
+HeldFootOnSoftGround raiseTheBodyBesideAHeldLeg(double leg_compliance) {
+  WorldConfig config;
+  config.leg_compliance = leg_compliance;
+  config.compliant.push_back({-2, 2, -2, 2, 0.02, 0.01, 0.0});
+  config.block_stance.push_back({LegId::R2, {0.0, 10.0}});
+  KinematicWorld world = makeWorld(config);
+  LegCommands c = still();
+  for (int k = 0; k < 60; ++k) world.step(c);  // every foot sinks 1 cm
+  const double sunk = world.body().pose.translation.z();
+  for (LegId leg : kAllLegs)
+    if (leg != LegId::R2) command(c, leg, 0.0, -0.3, 0.0);  // push the feet down: the body rises
+  for (int k = 0; k < 20; ++k) world.step(c);
+  return {world.leg(LegId::R2).ground_contact, world.leg(LegId::R2).tarsus,
+          world.body().pose.translation.z() - sunk};
+}
+
+TEST(KinematicWorld, AHeldLegsSpringFollowsTheGroundWhenTheBodyRises) {
+  const HeldFootOnSoftGround rigid = raiseTheBodyBesideAHeldLeg(0.0);
+  ASSERT_GT(rigid.body_rise, 0.006) << "the body must rise more than lift_off_height";
+  EXPECT_FALSE(rigid.contact);
+  const HeldFootOnSoftGround sprung = raiseTheBodyBesideAHeldLeg(0.02);
+  EXPECT_NEAR(sprung.body_rise, rigid.body_rise, 0.005);
+  EXPECT_TRUE(sprung.contact);
+  EXPECT_LT(sprung.tarsus, -0.004) << "the spring extended to follow the ground";
+  EXPECT_GE(sprung.tarsus, -0.02);
+}
+
 TEST(KinematicWorld, APullDisplacesTheBodyAndTheStanceLegsFollowPassively) {
   WorldConfig config;
   config.pull.push_back({{0.0, 0.5}, Eigen::Vector3d(-0.05, 0, 0)});

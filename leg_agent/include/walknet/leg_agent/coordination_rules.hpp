@@ -7,8 +7,6 @@
 //     from the rostral leg, so that no two neighbours swing at once (docs/controller.md).
 //  2: the caudal (and contralateral) neighbour's touch-down, shortly after, advances it.
 //  3: the rostral (and contralateral) neighbour being in a window of its stance advances it.
-//  A stance leg without ground contact counts for rule 1 as a swinging one: it carries
-//  nothing either.
 // A neighbour that is absent exerts no influence.
 
 #include "walknet/leg_agent/parameters.hpp"
