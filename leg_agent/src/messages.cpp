@@ -57,7 +57,7 @@ std::optional<CoordinationSignal> toCoordinationSignal(const leg_coordination_t&
   }
   if (!knownState(msg.state) || msg.hold_distance < 0 || !finite(msg.angle) || !std::isfinite(msg.seconds_in_state) ||
       !std::isfinite(msg.step_position) || !std::isfinite(msg.foot_x) || !std::isfinite(msg.pep_shift)) {
-    why = "unknown state or non-finite value";
+    why = "unknown state, negative hold distance or non-finite value";
     return std::nullopt;
   }
   CoordinationSignal c;

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "walknet/config_file.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
@@ -115,27 +116,22 @@ world:
 }
 
 TEST(WorldConfig, BadTerrainNamesTheFieldAndTheProblem) {
-  EXPECT_NE(errorOf("world: {steps: [{x: 1, z: 0.1}, {x: 1, z: 0}]}\n")
-                .find("world.steps[1].x: expected more than the previous step's x"),
-            std::string::npos);
-  EXPECT_NE(errorOf("world: {steps: [{x: 1, z: 3}]}\n").find("world.steps[0].z"), std::string::npos);
-  EXPECT_NE(errorOf("world: {steps: [{x: 1}]}\n").find("world.steps[0].z: missing"), std::string::npos);
-  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1000], y: [-1000, 1000], size: 0.01, height: [0, 0.1]}]}\n")
-                .find("world.tiles[0].size: makes"),
-            std::string::npos);
-  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0.1, 0]}]}\n")
-                .find("world.tiles[0].height: expected [low, high]"),
-            std::string::npos);
-  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0, 2]}]}\n")
-                .find("world.tiles[0].height: expected tops within"),
-            std::string::npos);
-  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 5000], y: [0, 1], size: 1, height: [0, 0.1]}]}\n")
-                .find("world.tiles[0].x: expected a range within the world"),
-            std::string::npos);
-  EXPECT_NE(errorOf("world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0, 0.1], seed: -1}]}\n")
-                .find("world.tiles[0].seed"),
-            std::string::npos);
-  EXPECT_NE(errorOf("world: {leg_compliance: 0.5}\n").find("world.leg_compliance"), std::string::npos);
+  const std::pair<const char*, const char*> cases[] = {
+      {"world: {steps: [{x: 1, z: 0.1}, {x: 1, z: 0}]}\n", "world.steps[1].x: expected more than the previous step's x"},
+      {"world: {steps: [{x: 1, z: 3}]}\n", "world.steps[0].z"},
+      {"world: {steps: [{x: 1}]}\n", "world.steps[0].z: missing"},
+      {"world: {tiles: [{x: [0, 1000], y: [-1000, 1000], size: 0.01, height: [0, 0.1]}]}\n",
+       "world.tiles[0].size: makes"},
+      {"world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0.1, 0]}]}\n",
+       "world.tiles[0].height: expected [low, high]"},
+      {"world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0, 2]}]}\n",
+       "world.tiles[0].height: expected tops within"},
+      {"world: {tiles: [{x: [0, 5000], y: [0, 1], size: 1, height: [0, 0.1]}]}\n",
+       "world.tiles[0].x: expected a range within the world"},
+      {"world: {tiles: [{x: [0, 1], y: [0, 1], size: 0.1, height: [0, 0.1], seed: -1}]}\n", "world.tiles[0].seed"},
+      {"world: {leg_compliance: 0.5}\n", "world.leg_compliance"},
+  };
+  for (const auto& [yaml, expected] : cases) EXPECT_NE(errorOf(yaml).find(expected), std::string::npos) << yaml;
 }
 
 TEST(WorldConfig, ARelativeRobotPathIsRelativeToTheScenarioFile) {

@@ -31,10 +31,10 @@ struct SupervisorReference {
   double yaw_rate_ref = 0.0;  // [rad/s]
 };
 
-// What a leg tells its neighbours each tick (leg_coordination_t).
 // CoordinationSignal::hold_distance when no leg within reach holds the body.
 inline constexpr int kNoHold = 127;
 
+// What a leg tells its neighbours each tick (leg_coordination_t).
 struct CoordinationSignal {
   LegId leg = LegId::L1;
   LegState state = LegState::Standing;
@@ -44,7 +44,7 @@ struct CoordinationSignal {
   double pep_shift = 0.0;         // [m], + = PEP forward = swing earlier
   bool touch_down = false;
   bool lift_off = false;
-  bool ground_contact = true;  // a stance leg without it does not support the body
+  bool ground_contact = true;  // its foot is on the ground (rule 4 follows only such a foot)
   int hold_distance = kNoHold;  // 0: this leg holds the body (at its posterior limit, waiting to lift); n: a leg n neighbours away
   JointAngles angles = JointAngles::Zero();
 };
