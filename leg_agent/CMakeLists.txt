@@ -8,6 +8,7 @@ add_library(walknet_leg_agent_core
   src/selector_net.cpp
   src/swing_net.cpp
   src/stance_net.cpp
+  src/speed_control.cpp
   src/coordination_rules.cpp
   src/target_net.cpp
   src/target_net_training.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace walknet {
 namespace {
@@ -76,6 +77,7 @@ IkSolution LegKinematics::inverseIdeal(const Eigen::Vector3d& target) const {
   // Two ways to point the leg plane at the foot: coxa towards it, or away from it with the
   // foot folded back under the alpha axis. Prefer the one inside the joint limits.
   IkSolution best;
+  std::tuple<bool, double, double> best_rank;
   bool have = false;
   for (int folded = 0; folded < 2; ++folded) {
     const double plane = folded ? psi + M_PI : psi;
@@ -90,8 +92,14 @@ IkSolution LegKinematics::inverseIdeal(const Eigen::Vector3d& target) const {
     c.reachable = std::abs(sin_gamma) <= 1.0;
     c.error = (footPosition(c.angles) - target).norm();
     c.within_limits = g.withinLimits(c.angles);
-    const auto rank = [](const IkSolution& x) { return std::make_pair(!(x.reachable && x.within_limits), x.error); };
-    if (!have || rank(c) < rank(best)) best = c;
+    // Of two answers outside the limits, the one nearer to them: clamped to the limits it
+    // is the leg's nearest feasible pose (the other, clamped, would put the foot elsewhere).
+    const auto rank = std::make_tuple(!(c.reachable && c.within_limits),
+                                      (c.angles - g.clampToLimits(c.angles)).cwiseAbs().sum(), c.error);
+    if (!have || rank < best_rank) {
+      best = c;
+      best_rank = rank;
+    }
     have = true;
   }
   return best;

@@ -12,6 +12,7 @@ LegController::LegController(const LegGeometry& g, const ControllerParameters& p
       selector_(p.selector.swing_starter),
       swing_net_(p.swing),
       stance_net_(g.leg, p.stance, p.step.body_height),
+      speed_control_(p.stance),
       rules_(g.leg, p.coordination, p.step.step_length),
       target_net_(std::move(target_net)) {
   aep_x_ = p.step.aep_x[segment(g.leg)];
@@ -91,6 +92,7 @@ LegOutputs LegController::step(const LegInputs& in) {
   const bool walking = in.supervisor && in.supervisor->walking_on;
 
   last_shift_ = walking ? rules_.pepShift(in.neighbours) : PepShift{};
+  if (!walking) speed_control_.reset();
   // Rules 2 and 3 may move the PEP forward only so far; rule 1 may move it back without
   // bound, but the foot stops at the posterior limit of the workspace and waits there,
   // holding its leg, until the inhibition ends — lifting it regardless could take away
@@ -99,8 +101,17 @@ LegOutputs LegController::step(const LegInputs& in) {
   // A body lying or crouched low (just stood up after a fall) is raised before any leg
   // lifts: stepping from 5 cm up took away support the body needed and it fell again.
   const bool high_enough = height >= p_.step.min_height_to_step;
-  const bool behind_pep = walking && s.ground_contact && foot_x <= shifted_pep && high_enough;
-  const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit;
+  // The posterior limit of the workspace: posterior_limit behind the PEP, or sooner the
+  // alpha joint's own limit (retraction is negative alpha), which a turn can bring a front
+  // leg to with its foot still ahead of it; a leg driven on there is dragged out of reach.
+  const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit ||
+                                  s.angles[0] <= g.limits[0].lo + kAlphaLimitMargin;
+  // A stance leg that has lost the ground at its posterior limit carries nothing, cannot
+  // retract, and its ground search may not reach the ground from there (a leg folded
+  // under a body that rises after a fall lifts its foot as beta lowers): it steps, and the
+  // swing finds the ground at its end.
+  const bool lost_at_limit = walking && !s.ground_contact && at_posterior_limit;
+  const bool behind_pep = walking && ((s.ground_contact && foot_x <= shifted_pep && high_enough) || lost_at_limit);
 
   if (!started_) {
     selector_.reset(s.ground_contact);
@@ -137,8 +148,11 @@ LegOutputs LegController::step(const LegInputs& in) {
     out.velocity = lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, avoidance_, seconds_in_state_);
     out.state = LegState::Swing;
   } else {
-    const SupervisorReference stand{};
-    out.velocity = stance_net_.velocity(s, height, in.body, walking ? *in.supervisor : stand, touch_down);
+    const SupervisorReference reference = walking ? *in.supervisor : SupervisorReference{};
+    const double speed_factor =
+        speed_control_.factor(forwardSpeedAt(reference.v_ref, reference.yaw_rate_ref, foot.y()),
+                              forwardSpeedAt(in.body.forward_speed, in.body.yaw_rate, foot.y()), in.dt);
+    out.velocity = stance_net_.velocity(s, height, in.body, reference, touch_down, speed_factor);
     if (at_posterior_limit) out.velocity[0] = std::max(out.velocity[0], 0.0);
     if (hold_distance != kNoHold) out.velocity[0] = 0.0;
     out.state = walking ? LegState::Stance : LegState::Standing;

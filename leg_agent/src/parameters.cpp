@@ -54,12 +54,15 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   for (int r = 0; r < 4; ++r) p.swing.avoidance[r] = joints(avoidance["r" + std::to_string(r + 1)]);
 
   const ConfigNode stance = root["stance"];
-  stance.allowOnly({"feedback_gain", "gamma_feedback_gain", "walking_on_velocity", "speed_gain", "speed_factor_min", "speed_factor_max",
+  stance.allowOnly({"feedback_gain", "gamma_feedback_gain", "walking_on_velocity", "speed_gain", "speed_integral_gain",
+                    "speed_reference_floor", "speed_factor_min", "speed_factor_max",
                     "yaw_gain", "height_gain", "ground_search_velocity", "max_joint_speed"});
   p.stance.feedback_gain = stance["feedback_gain"].numberIn(0, 5);
   p.stance.gamma_feedback_gain = stance["gamma_feedback_gain"].numberIn(0, 5);
   p.stance.walking_on_velocity = stance["walking_on_velocity"].numberIn(0, 2);
-  p.stance.speed_gain = stance["speed_gain"].number();
+  p.stance.speed_gain = stance["speed_gain"].numberIn(0, 2);
+  p.stance.speed_integral_gain = stance["speed_integral_gain"].numberIn(0, 100);
+  p.stance.speed_reference_floor = stance["speed_reference_floor"].numberIn(0.001, 1);
   p.stance.speed_factor_min = stance["speed_factor_min"].numberIn(0, 1);
   p.stance.speed_factor_max = stance["speed_factor_max"].numberIn(1, 5);
   p.stance.yaw_gain = stance["yaw_gain"].number();

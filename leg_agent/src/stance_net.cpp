@@ -4,12 +4,8 @@
 
 namespace walknet {
 
-double StanceNet::speedFactor(double v_ref, double v) const {
-  return std::clamp(1.0 + p_.speed_gain * (v_ref - v), p_.speed_factor_min, p_.speed_factor_max);
-}
-
 JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const BodyMotion& body,
-                                const SupervisorReference& reference, bool first_tick) const {
+                                const SupervisorReference& reference, bool first_tick, double speed_factor) const {
   JointAngles w = JointAngles::Zero();
   // beta: the body-height controller, active also when standing; a stance foot that has
   // lost the ground (the body rolled away from it, soft ground gave way) searches for it.
@@ -17,8 +13,7 @@ JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const 
   if (reference.walking_on) {
     // The swing's last velocity is not a movement the stance should continue.
     const JointAngles measured = first_tick ? JointAngles::Zero() : sensors.velocity;
-    const double speed = speedFactor(reference.v_ref, body.forward_speed);
-    w[0] = std::min(p_.feedback_gain * speed * measured[0], -p_.walking_on_velocity);
+    w[0] = std::min(p_.feedback_gain * speed_factor * measured[0], -p_.walking_on_velocity);
     w[2] = p_.gamma_feedback_gain * measured[2];
     if (segment(leg_) != kMiddle)  // front and hind legs steer (Cruse et al. 1998, p. 634)
       w[0] += sideSign(leg_) * p_.yaw_gain * (reference.yaw_rate_ref - body.yaw_rate);

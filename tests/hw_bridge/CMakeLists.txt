@@ -42,9 +42,5 @@ walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::
 
 # Walking through the bridge in one process (fake CAN, fake clock): the six agents on the
 # bridge's sensors, its leg odometry against the world's true body motion.
-# Pending: TheBridgeWalksAsFarAsTheWorldDirectly — at 10 Hz the bridge's one-cycle lag lets
-# stance legs reach their posterior limit, and the hold there (docs/controller.md) costs the
-# bridged walk 16 % of the direct one's distance (the test allows 10 %).
 walknet_add_test(bridge_walk_odometry_test.cpp
-  PENDING BridgeWalkOdometry.TheBridgeWalksAsFarAsTheWorldDirectly
   LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::hw_bridge_messages walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)

@@ -64,6 +64,23 @@ TEST(LegKinematics, RoundTripOverTheWorkspace) {
   }
 }
 
+// A foot just beyond the alpha limit has two exact answers outside the limits: the leg
+// turned a little past its limit, and the leg folded back over the other side. Clamped to
+// the limits, only the first puts the foot near the target; a world that clamped the
+// second teleported a dragged front leg to the far end of its range.
+TEST(LegKinematics, BeyondALimitTheAnswerIsTheOneNearestTheLimits) {
+  const RobotGeometry r = robot();
+  for (LegId id : kAllLegs) {
+    const LegGeometry& g = r.leg(id);
+    LegKinematics leg(g);
+    JointAngles q = leg.inverse(g.insertion + Eigen::Vector3d(0.0, sideSign(id) * 0.15, -0.2)).angles;
+    q[0] = g.limits[0].lo - 0.03;
+    const IkSolution ik = leg.inverse(leg.footPosition(q));
+    EXPECT_FALSE(ik.within_limits) << name(id);
+    EXPECT_NEAR(ik.angles[0], q[0], 1e-6) << name(id);
+  }
+}
+
 TEST(LegKinematics, UnreachableTargetIsReportedNotNaN) {
   LegKinematics leg(robot().leg(LegId::L1));
   const IkSolution far = leg.inverse(Eigen::Vector3d(0.3, 2.0, -0.2));

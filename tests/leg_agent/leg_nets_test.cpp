@@ -1,8 +1,9 @@
-// SelectorNet, SwingNet and StanceNet on their own, with the shipped parameters.
+// SelectorNet, SwingNet, StanceNet and SpeedControl on their own, with the shipped parameters.
 #include <gtest/gtest.h>
 
 #include "walknet/leg_agent/leg_controller.hpp"
 #include "walknet/leg_agent/selector_net.hpp"
+#include "walknet/leg_agent/speed_control.hpp"
 #include "walknet/leg_agent/stance_net.hpp"
 #include "walknet/leg_agent/swing_net.hpp"
 #include "walknet/leg_agent/target_net.hpp"
@@ -67,32 +68,76 @@ TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {
   const SupervisorReference walk{true, 0.2, 0.0};
   LegSensors s;
   s.velocity = JointAngles(0.4, 0.0, 0.0);  // the body was pulled back: the leg protracted passively
-  const JointAngles w = net.velocity(s, 0.2, BodyMotion{-0.05, 0}, walk, false);
+  const JointAngles w = net.velocity(s, 0.2, BodyMotion{-0.05, 0}, walk, false, 2.0);
   EXPECT_LE(w[0], -params().stance.walking_on_velocity);
-  s.velocity = JointAngles(-0.5, 0, 0);  // normal retraction is fed back
-  EXPECT_LT(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false)[0], -0.5) << "slower than v_ref: amplified";
-  EXPECT_GT(net.velocity(s, 0.2, BodyMotion{0.4, 0}, walk, false)[0], -0.5) << "faster than v_ref: damped";
+  s.velocity = JointAngles(-0.5, 0, 0);  // normal retraction is fed back, times the speed factor
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 1.5)[0], -0.75);
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, true, 1.5)[0], -params().stance.walking_on_velocity)
+      << "the swing's last velocity is not fed back";
   // Standing: alpha holds.
-  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{}, SupervisorReference{}, false)[0], 0.0);
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{}, SupervisorReference{}, false, 1.5)[0], 0.0);
+}
+
+TEST(SpeedControl, AmplifiesWhenTheGroundUnderTheFootIsSlowAndDampsWhenFast) {
+  SpeedControl slow(params().stance), fast(params().stance);
+  EXPECT_GT(slow.factor(0.2, 0.1, 0.01), 1.0);
+  EXPECT_LT(fast.factor(0.2, 0.3, 0.01), 1.0);
+  SpeedControl saturated(params().stance);
+  EXPECT_DOUBLE_EQ(saturated.factor(0.2, 0.0, 1000.0), params().stance.speed_factor_max);
+  EXPECT_DOUBLE_EQ(saturated.factor(0.2, 2.0, 1000.0), params().stance.speed_factor_min);
+  saturated.reset();
+  EXPECT_DOUBLE_EQ(saturated.integral(), 0.0);
+}
+
+// The loop the speed factor closes, reduced to one line: each tick the positive feedback
+// carries the speed on times the factor, and loses a fixed share of it (a leg touching down
+// from rest, the fit of legs that disagree). The integral part makes the loss good: the
+// speed settles at the reference, not below it, and it settles without the tick-to-tick
+// oscillation a high proportional gain gives at high speed.
+TEST(SpeedControl, TheIntegralRemovesASteadyLossAndTheLoopSettlesAtEverySpeed) {
+  for (double v_ref : {0.05, 0.2, 0.5}) {
+    SpeedControl control(params().stance);
+    const double loss = 0.03;  // per tick
+    double v = 0.5 * v_ref, low = 1e9, high = 0;
+    for (int tick = 0; tick < 2000; ++tick) {
+      v *= control.factor(v_ref, v, 0.01) * (1.0 - loss);
+      if (tick >= 1900) low = std::min(low, v), high = std::max(high, v);
+    }
+    EXPECT_NEAR(v, v_ref, 0.01 * v_ref) << "v_ref " << v_ref;
+    EXPECT_LT(high - low, 0.01 * v_ref) << "still oscillating at v_ref " << v_ref;
+  }
+}
+
+TEST(SpeedControl, InACurveTheOuterFootIsDrivenFasterThanTheInner) {
+  // Turning left (yaw_rate_ref > 0) while the body still goes straight at v_ref.
+  const double v_ref = 0.2, yaw_rate_ref = 0.3, y = 0.31;
+  SpeedControl left(params().stance), right(params().stance);
+  const double inner = left.factor(forwardSpeedAt(v_ref, yaw_rate_ref, y), forwardSpeedAt(v_ref, 0.0, y), 0.01);
+  const double outer = right.factor(forwardSpeedAt(v_ref, yaw_rate_ref, -y), forwardSpeedAt(v_ref, 0.0, -y), 0.01);
+  EXPECT_LT(inner, 1.0);
+  EXPECT_GT(outer, 1.0);
 }
 
 TEST(StanceNet, HeightIsNegativeFeedbackOnBeta) {
   StanceNet net(LegId::R1, params().stance, 0.2);
   LegSensors s;
   s.ground_contact = true;
-  EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false)[1], 0.0) << "too low: push the foot down";
-  EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false)[1], 0.0) << "too high: lift the foot";
+  EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false, 1.0)[1], 0.0) << "too low: push the foot down";
+  EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0)[1], 0.0) << "too high: lift the foot";
   s.ground_contact = false;
-  EXPECT_DOUBLE_EQ(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false)[1],
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0)[1],
                    -params().stance.ground_search_velocity)
       << "a stance foot that lost the ground searches for it";
 }
 
+// The paper's steering impulses (off in the shipped parameters, docs/controller.md).
 TEST(StanceNet, YawErrorActsOnFrontAndHindLegsWithOppositeSigns) {
   const SupervisorReference turn_left{true, 0.0, 0.2};
   LegSensors s;
+  StanceParameters steering = params().stance;
+  steering.yaw_gain = 0.6;
   auto alpha = [&](LegId leg) {
-    return StanceNet(leg, params().stance, 0.2).velocity(s, 0.2, BodyMotion{0, 0}, turn_left, false)[0];
+    return StanceNet(leg, steering, 0.2).velocity(s, 0.2, BodyMotion{0, 0}, turn_left, false, 1.0)[0];
   };
   EXPECT_GT(alpha(LegId::L1), alpha(LegId::R1)) << "left legs retract less, right legs more";
   EXPECT_GT(alpha(LegId::L3), alpha(LegId::R3));
@@ -176,6 +221,70 @@ TEST(LegController, ALegHeldAtItsPosteriorLimitStopsTheStanceOfTheLegsWithinReac
   LegOutputs beyond = l2_free.step(mid);
   EXPECT_EQ(beyond.coordination.hold_distance, kNoHold);
   EXPECT_LT(beyond.velocity[0], 0.0);
+}
+
+// A front leg in a curve reaches its alpha limit with the foot still ahead of the posterior
+// limit: it cannot retract further, so it holds there as at the posterior limit.
+TEST(LegController, ALegAtItsAlphaLimitHoldsAsAtThePosteriorLimit) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const ControllerParameters& p = params();
+  const LegGeometry& g = robot.leg(LegId::L1);
+  LegKinematics k(g);
+  LegInputs in;
+  in.sensors.angles = k.inverse(g.insertion + Eigen::Vector3d(0.0, 0.13, -0.2)).angles;
+  in.sensors.angles[0] = g.limits[0].lo;  // the foot swung inwards, alpha at its limit
+  const double foot_x = (k.footPosition(in.sensors.angles) - g.insertion).x();
+  ASSERT_GT(foot_x, p.step.aep_x[kFront] - p.step.step_length - p.step.posterior_limit)
+      << "the foot is ahead of the posterior limit";
+  in.sensors.velocity = JointAngles(-0.5, 0, 0);
+  in.sensors.ground_contact = true;
+  in.supervisor = SupervisorReference{true, 0.3, 0};
+  in.neighbours.contralateral = CoordinationSignal{};
+  in.neighbours.contralateral->leg = LegId::R1;
+  in.neighbours.contralateral->state = LegState::Swing;
+  in.neighbours.contralateral->lift_off = false;
+  LegController l1(g, p, std::nullopt);
+  const LegOutputs out = l1.step(in);
+  EXPECT_EQ(out.coordination.hold_distance, 0);
+  EXPECT_GE(out.velocity[0], 0.0) << "no retraction beyond the joint limit";
+  in.sensors.angles[0] = g.limits[0].lo + 0.1;
+  LegController free(g, p, std::nullopt);
+  EXPECT_EQ(free.step(in).coordination.hold_distance, kNoHold);
+}
+
+// A stance leg that lost the ground at its posterior limit steps (after a fall a front leg
+// folded under the rising body, at its alpha limit, lifted its foot as its ground search
+// lowered beta, and stayed in the air for the rest of the walk); one that lost it
+// mid-stance keeps searching.
+TEST(LegController, AStanceLegThatLostTheGroundAtItsPosteriorLimitSteps) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const ControllerParameters& p = params();
+  const LegGeometry& g = robot.leg(LegId::L2);
+  LegKinematics k(g);
+  auto stanceLeg = [&](double foot_x) {
+    LegInputs in;
+    in.sensors.angles = k.inverse(g.insertion + Eigen::Vector3d(foot_x, 0.243, -0.2)).angles;
+    in.sensors.ground_contact = true;
+    in.supervisor = SupervisorReference{true, 0.2, 0};
+    return in;
+  };
+  const double pep = p.step.aep_x[kMiddle] - p.step.step_length;
+  for (double foot_x : {pep - p.step.posterior_limit - 0.005, pep + 0.08}) {
+    LegController c(g, p, std::nullopt);
+    LegInputs in = stanceLeg(foot_x);
+    in.neighbours.contralateral = CoordinationSignal{};
+    in.neighbours.contralateral->leg = LegId::R2;
+    in.neighbours.contralateral->state = LegState::Swing;  // rule 1: stay down
+    ASSERT_EQ(c.step(in).state, LegState::Stance);
+    in.sensors.ground_contact = false;
+    const LegOutputs out = c.step(in);
+    if (foot_x < pep) {
+      EXPECT_EQ(out.state, LegState::Swing) << "lost the ground at the posterior limit";
+    } else {
+      EXPECT_EQ(out.state, LegState::Stance) << "lost the ground mid-stance";
+      EXPECT_DOUBLE_EQ(out.velocity[1], -p.stance.ground_search_velocity);
+    }
+  }
 }
 
 // The avoidance reflex outlasts the contact that set it off: the foot leaves the face

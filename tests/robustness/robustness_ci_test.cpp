@@ -18,11 +18,11 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.95;   // measured 0.968 (387 of 400)
-constexpr double kGuardSpeed = 0.59;    // measured 0.629 (515 of 819)
-constexpr double kGuardYaw = 0.245;     // measured 0.280 (229 of 819)
-constexpr double kGuardTripod = 0.81;   // measured 0.862 (156 of 181)
-constexpr double kGuardStoodUp = 0.65;  // measured 0.846 (11 of 13)
+constexpr double kGuardNoFall = 0.95;   // measured 0.970 (388 of 400)
+constexpr double kGuardSpeed = 0.70;    // measured 0.732 (603 of 824)
+constexpr double kGuardYaw = 0.735;     // measured 0.769 (634 of 824)
+constexpr double kGuardTripod = 0.82;   // measured 0.868 (158 of 182)
+constexpr double kGuardStoodUp = 0.75;  // measured 1.0 (12 of 12)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {

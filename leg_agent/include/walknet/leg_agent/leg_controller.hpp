@@ -10,6 +10,7 @@
 #include "walknet/leg_agent/coordination_rules.hpp"
 #include "walknet/leg_agent/parameters.hpp"
 #include "walknet/leg_agent/selector_net.hpp"
+#include "walknet/leg_agent/speed_control.hpp"
 #include "walknet/leg_agent/stance_net.hpp"
 #include "walknet/leg_agent/swing_net.hpp"
 #include "walknet/leg_agent/target_net.hpp"
@@ -43,6 +44,8 @@ class LegController {
   int holdDistance(bool holding_here, const Neighbours& neighbours) const;
   // seconds_in_state after an abandoned lift-off: long enough in stance for no rule to act.
   static constexpr double kLongInState = 1.0;
+  // An alpha this close to its retraction limit is at the posterior limit [rad].
+  static constexpr double kAlphaLimitMargin = 0.01;
   // A target moved by less than this is left as the net gave it [m].
   static constexpr double kTargetResolution = 1e-6;
 
@@ -51,6 +54,7 @@ class LegController {
   SelectorNet selector_;
   SwingNet swing_net_;
   StanceNet stance_net_;
+  SpeedControl speed_control_;
   CoordinationRules rules_;
   std::optional<TargetNet> target_net_;
 

@@ -50,7 +50,9 @@ struct StanceParameters {
   double feedback_gain = 0;      // g of the positive velocity feedback on alpha [-]
   double gamma_feedback_gain = 0;  // g of the positive velocity feedback on gamma [-]
   double walking_on_velocity = 0;  // retraction velocity of alpha that "walking on" guarantees [rad/s]
-  double speed_gain = 0;         // slope of the speed factor per m/s of speed error [s/m]
+  double speed_gain = 0;         // speed factor per unit of relative speed error (speed_control.hpp) [-]
+  double speed_integral_gain = 0;  // ... and its integral's growth per unit error [1/s]
+  double speed_reference_floor = 0;  // the relative error's denominator is at least this [m/s]
   double speed_factor_min = 0;   // saturation of the speed factor [-]
   double speed_factor_max = 0;
   double yaw_gain = 0;           // alpha velocity of front and hind legs per rad/s of yaw error [-]

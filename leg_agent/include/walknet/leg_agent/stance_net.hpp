@@ -1,8 +1,9 @@
 #pragma once
 // StanceNet (Cruse et al. 1998, Fig. 4, "Local positive feedback"):
 // - alpha and gamma feed back their own measured angular velocity (positive feedback,
-//   the "band-pass" of the paper), multiplied by a speed factor that grows when the body is
-//   slower than v_ref and shrinks when it is faster (saturating);
+//   the "band-pass" of the paper), multiplied by a speed factor (speed_control.hpp) that
+//   grows when the ground under the foot moves slower than the reference asks there and
+//   shrinks when it moves faster;
 // - "walking on": alpha retracts at least at a small constant velocity, which replaces the
 //   feedback when that is weaker, so a standing leg starts and a tug never makes it walk
 //   backwards (in this project's convention retraction is negative alpha velocity, so the
@@ -27,11 +28,9 @@ class StanceNet {
 
   // `height`: insertion above the foot, from the leg's own angles [m].
   // `first_tick`: the leg touched down this tick; its measured velocity is still the swing's.
+  // `speed_factor`: multiplies the positive feedback (SpeedControl).
   JointAngles velocity(const LegSensors& sensors, double height, const BodyMotion& body,
-                       const SupervisorReference& reference, bool first_tick) const;
-
-  // The saturating speed factor that multiplies the positive feedback.
-  double speedFactor(double v_ref, double v) const;
+                       const SupervisorReference& reference, bool first_tick, double speed_factor) const;
 
  private:
   LegId leg_;
