@@ -59,9 +59,11 @@ coordination:
   rule2_start: 0.02             # window after the sender's touch-down [s]
   rule2_end: 0.12               # [s]
   rule3_ipsilateral: {front: 0.0, middle: 0.045, hind: 0.06}      # rostral -> caudal [m]
-  rule3_contralateral: {front: 0.1, middle: 0.0, hind: 0.033}     # [m]
+  rule3_contralateral: {front: 0.1, middle: 0.05, hind: 0.066}    # [m] (reaCog: 0.1, 0, 0.033) tuned (robustness benchmark)
   rule3_window_start: 0.5       # sender's step position (1 = AEP, 0 = PEP) where rule 3 starts [-]
   rule3_window_end: 0.1         # ... and ends [-]
+  rule3_contralateral_window_start: 0.7  # the same from the contralateral leg [-] (added here: the legs of a segment alternate, docs/controller.md) tuned (robustness benchmark)
+  rule3_contralateral_window_end: 0.4    # [-] tuned (robustness benchmark)
   rule4_window_start: 0.5       # rule 4 (target net) follows the rostral foot only while it stands in the front half of its step; else the AEP [-] (added here, docs/controller.md) tuned (robustness benchmark)
   hold_reach: 3                 # a stance leg at its posterior limit that may not lift yet stops the stance movement of the legs up to this many neighbours away (3: all); 0 = off [-] (added here, docs/controller.md)
 

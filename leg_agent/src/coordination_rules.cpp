@@ -17,9 +17,8 @@ double CoordinationRules::rule2Activity(const CoordinationSignal& s) const {
   return in_window ? 1.0 : 0.0;
 }
 
-double CoordinationRules::rule3Activity(const CoordinationSignal& s) const {
-  const bool in_window = s.state == LegState::Stance && s.step_position <= p_.rule3_window_start &&
-                         s.step_position >= p_.rule3_window_end;
+double CoordinationRules::rule3Activity(const CoordinationSignal& s, double window_start, double window_end) const {
+  const bool in_window = s.state == LegState::Stance && s.step_position <= window_start && s.step_position >= window_end;
   return in_window ? 1.0 : 0.0;
 }
 
@@ -37,12 +36,13 @@ PepShift CoordinationRules::pepShift(const Neighbours& n) const {
   }
   if (n.rostral) {
     shift.rule1 += p_.rule1_rostral * rule1Activity(*n.rostral);
-    shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral);
+    shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral, p_.rule3_window_start, p_.rule3_window_end);
   }
   if (n.contralateral) {
     shift.rule1 += p_.rule1_contralateral * rule1Activity(*n.contralateral);
     shift.rule2 += p_.rule2_contralateral * rule2Activity(*n.contralateral);
-    shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral);
+    shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral, p_.rule3_contralateral_window_start,
+                                                                p_.rule3_contralateral_window_end);
   }
   shift.rule1 *= scale_;
   shift.rule2 *= scale_;

@@ -105,12 +105,13 @@ LegOutputs LegController::step(const LegInputs& in) {
   // alpha joint's own limit (retraction is negative alpha), which a turn can bring a front
   // leg to with its foot still ahead of it; a leg driven on there is dragged out of reach.
   const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit ||
-                                  s.angles[0] <= g.limits[0].lo + kAlphaLimitMargin;
-  // A stance leg that has lost the ground at its posterior limit carries nothing, cannot
-  // retract, and its ground search may not reach the ground from there (a leg folded
-  // under a body that rises after a fall lifts its foot as beta lowers): it steps, and the
-  // swing finds the ground at its end.
-  const bool lost_at_limit = walking && !s.ground_contact && at_posterior_limit;
+                                  s.angles[0] <= g.limits[0].lo + kJointLimitMargin;
+  // A stance leg that has lost the ground carries nothing. At its posterior limit it cannot
+  // retract, and with beta at its lower limit its ground search has nowhere to go (a leg
+  // folded under a body that rises after a fall even lifts its foot as beta lowers): it
+  // steps, and the swing finds the ground at its end.
+  const bool lost_at_limit = walking && !s.ground_contact &&
+                             (at_posterior_limit || s.angles[1] <= g.limits[1].lo + kJointLimitMargin);
   const bool behind_pep = walking && ((s.ground_contact && foot_x <= shifted_pep && high_enough) || lost_at_limit);
 
   if (!started_) {

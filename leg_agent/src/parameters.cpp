@@ -73,7 +73,8 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   const ConfigNode c = root["coordination"];
   c.allowOnly({"reference_step_length", "rule1_ipsilateral", "rule1_contralateral", "rule1_rostral", "rule1_after_touch_down",
                "rule1_hold", "rule2_ipsilateral", "rule2_contralateral", "rule2_start", "rule2_end",
-               "rule3_ipsilateral", "rule3_contralateral", "rule3_window_start", "rule3_window_end", "rule4_window_start", "hold_reach"});
+               "rule3_ipsilateral", "rule3_contralateral", "rule3_window_start", "rule3_window_end", "rule3_contralateral_window_start",
+               "rule3_contralateral_window_end", "rule4_window_start", "hold_reach"});
   p.coordination.reference_step_length = c["reference_step_length"].positive();
   p.coordination.rule1_ipsilateral = c["rule1_ipsilateral"].number();
   p.coordination.rule1_contralateral = c["rule1_contralateral"].number();
@@ -88,6 +89,9 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.coordination.rule3_contralateral = perSegment(c["rule3_contralateral"]);
   p.coordination.rule3_window_start = c["rule3_window_start"].numberIn(-1, 2);
   p.coordination.rule3_window_end = c["rule3_window_end"].numberIn(-1, p.coordination.rule3_window_start);
+  p.coordination.rule3_contralateral_window_start = c["rule3_contralateral_window_start"].numberIn(-1, 2);
+  p.coordination.rule3_contralateral_window_end =
+      c["rule3_contralateral_window_end"].numberIn(-1, p.coordination.rule3_contralateral_window_start);
   p.coordination.rule4_window_start = c["rule4_window_start"].numberIn(-1, 2);
   p.coordination.hold_reach = c["hold_reach"].integerIn(0, 5);
 

@@ -11,8 +11,12 @@ JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const 
   // lost the ground (the body rolled away from it, soft ground gave way) searches for it.
   w[1] = sensors.ground_contact ? p_.height_gain * (height - reference_height_) : -p_.ground_search_velocity;
   if (reference.walking_on) {
-    // The swing's last velocity is not a movement the stance should continue.
-    const JointAngles measured = first_tick ? JointAngles::Zero() : sensors.velocity;
+    // The swing's last velocity is not a movement the stance should continue. Nor is a
+    // foot off the ground moved by the body: what the joints measure then is their own
+    // command, and fed back times a speed factor above 1 it would grow every tick up to
+    // the joint-speed limit (on hardware a free leg swinging back at full speed).
+    const bool passive = sensors.ground_contact && !first_tick;
+    const JointAngles measured = passive ? sensors.velocity : JointAngles::Zero();
     w[0] = std::min(p_.feedback_gain * speed_factor * measured[0], -p_.walking_on_velocity);
     w[2] = p_.gamma_feedback_gain * measured[2];
     if (segment(leg_) != kMiddle)  // front and hind legs steer (Cruse et al. 1998, p. 634)

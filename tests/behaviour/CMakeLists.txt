@@ -27,9 +27,9 @@ set(walknet_behaviours
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.
-# speed_sweep, compliant_substrate: since the tuning on the robustness benchmark
-# (docs/behaviour.md, "Tuned on the robustness benchmark").
-set(walknet_behaviours_pending speed_sweep compliant_substrate)
+# compliant_substrate: since the tuning on the robustness benchmark (docs/behaviour.md,
+# "Tuned on the robustness benchmark").
+set(walknet_behaviours_pending compliant_substrate)
 
 foreach(entry ${walknet_behaviours})
   string(REPLACE ":" ";" parts ${entry})

@@ -1,6 +1,8 @@
 // Coordination rules 1-3 (Cruse et al. 1998, Fig. 2): sign, sender, window, absence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "walknet/leg_agent/coordination_rules.hpp"
 
 namespace walknet {
@@ -65,6 +67,24 @@ TEST(CoordinationRules, Rule3ComesFromTheRostralLegInItsWindow) {
   n.rostral = signal(LegId::L2, LegState::Stance, 0.5, params().rule3_window_start + 0.2);
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
   n.rostral = signal(LegId::L2, LegState::Swing, 0.1, inside);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
+}
+
+// From the contralateral leg rule 3 acts in its own window, earlier in the sender's stance:
+// a sender in the ipsilateral window but past the contralateral one does not advance the
+// receiver, and one at the start of the contralateral window does.
+TEST(CoordinationRules, Rule3FromTheContralateralLegHasItsOwnWindow) {
+  const CoordinationParameters& p = params();
+  ASSERT_GT(p.rule3_contralateral_window_start, p.rule3_window_start);
+  CoordinationRules rules(LegId::R2, p, 0.16);
+  Neighbours n;
+  const double contra_inside = 0.5 * (p.rule3_contralateral_window_start + p.rule3_contralateral_window_end);
+  ASSERT_GT(contra_inside, p.rule3_window_start) << "outside the ipsilateral window";
+  n.contralateral = signal(LegId::L2, LegState::Stance, 0.5, contra_inside);
+  EXPECT_NEAR(rules.pepShift(n).rule3, p.rule3_contralateral[kMiddle], 1e-12);
+  const double ipsi_only = 0.5 * (p.rule3_window_end + std::min(p.rule3_window_start, p.rule3_contralateral_window_end));
+  ASSERT_LT(ipsi_only, p.rule3_contralateral_window_end);
+  n.contralateral = signal(LegId::L2, LegState::Stance, 0.5, ipsi_only);
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule3, 0.0);
 }
 

@@ -67,6 +67,7 @@ TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {
   StanceNet net(LegId::L2, params().stance, 0.2);
   const SupervisorReference walk{true, 0.2, 0.0};
   LegSensors s;
+  s.ground_contact = true;
   s.velocity = JointAngles(0.4, 0.0, 0.0);  // the body was pulled back: the leg protracted passively
   const JointAngles w = net.velocity(s, 0.2, BodyMotion{-0.05, 0}, walk, false, 2.0);
   EXPECT_LE(w[0], -params().stance.walking_on_velocity);
@@ -76,6 +77,24 @@ TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {
       << "the swing's last velocity is not fed back";
   // Standing: alpha holds.
   EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{}, SupervisorReference{}, false, 1.5)[0], 0.0);
+}
+
+// Off the ground a joint measures its own command: fed back times a speed factor above 1,
+// a free leg would speed up every tick until the joint-speed limit.
+TEST(StanceNet, NoPositiveFeedbackWithoutGroundContact) {
+  StanceNet net(LegId::L2, params().stance, 0.2);
+  const SupervisorReference walk{true, 0.2, 0.0};
+  LegSensors s;
+  s.ground_contact = false;
+  s.velocity = JointAngles(-0.5, 0.0, 0.3);
+  JointAngles w = net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 2.0);
+  EXPECT_DOUBLE_EQ(w[0], -params().stance.walking_on_velocity);
+  EXPECT_DOUBLE_EQ(w[2], 0.0);
+  for (int tick = 0; tick < 50; ++tick) {  // the free joint moves as commanded
+    s.velocity = w;
+    w = net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 2.0);
+  }
+  EXPECT_DOUBLE_EQ(w[0], -params().stance.walking_on_velocity) << "no run-away";
 }
 
 TEST(SpeedControl, AmplifiesWhenTheGroundUnderTheFootIsSlowAndDampsWhenFast) {
@@ -255,7 +274,7 @@ TEST(LegController, ALegAtItsAlphaLimitHoldsAsAtThePosteriorLimit) {
 // A stance leg that lost the ground at its posterior limit steps (after a fall a front leg
 // folded under the rising body, at its alpha limit, lifted its foot as its ground search
 // lowered beta, and stayed in the air for the rest of the walk); one that lost it
-// mid-stance keeps searching.
+// mid-stance keeps searching, until beta reaches its limit.
 TEST(LegController, AStanceLegThatLostTheGroundAtItsPosteriorLimitSteps) {
   const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
   const ControllerParameters& p = params();
@@ -283,6 +302,8 @@ TEST(LegController, AStanceLegThatLostTheGroundAtItsPosteriorLimitSteps) {
     } else {
       EXPECT_EQ(out.state, LegState::Stance) << "lost the ground mid-stance";
       EXPECT_DOUBLE_EQ(out.velocity[1], -p.stance.ground_search_velocity);
+      in.sensors.angles[1] = g.limits[1].lo;  // the search has gone as far as beta goes
+      EXPECT_EQ(c.step(in).state, LegState::Swing) << "a ground search at its end steps";
     }
   }
 }

@@ -8,11 +8,8 @@ add_dependencies(launcher_test walknet_launch)
 
 # Real processes through walknet_launch: kill -9 of an agent, of the supervisor, a
 # restarted simulator. Each runs about 20 s of wall time; alone, so two cores suffice.
-# Pending: since a leg held at its posterior limit holds the body (docs/controller.md), the
-# five legs walking on for the 0.5 s before the dead agent is noticed fell the robot.
 walknet_add_test(process_faults_test.cpp LIBS walknet::lcm_bus nlohmann_json::nlohmann_json
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
-  PENDING ProcessFaults.KilledLegAgentIsReportedRestartedAndTheWalkResumes)
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 add_dependencies(process_faults_test walknet_launch sim_kinematic leg_agent body_supervisor)
 
 # Hosts from network namespaces (root): the robot walking across four of them, clean and

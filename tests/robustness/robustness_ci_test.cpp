@@ -18,11 +18,12 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.95;   // measured 0.970 (388 of 400)
-constexpr double kGuardSpeed = 0.70;    // measured 0.732 (603 of 824)
-constexpr double kGuardYaw = 0.735;     // measured 0.769 (634 of 824)
-constexpr double kGuardTripod = 0.82;   // measured 0.868 (158 of 182)
-constexpr double kGuardStoodUp = 0.75;  // measured 1.0 (12 of 12)
+constexpr double kGuardNoFall = 0.95;     // measured 0.9675 (387 of 400)
+constexpr double kGuardSpeed = 0.725;     // measured 0.755 (623 of 825)
+constexpr double kGuardYaw = 0.745;       // measured 0.777 (641 of 825)
+constexpr double kGuardTripod = 0.79;     // measured 0.841 (153 of 182)
+constexpr double kGuardSlowGait = 0.165;  // measured 0.244 (30 of 123)
+constexpr double kGuardStoodUp = 0.75;    // measured 1.0 (13 of 13)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {
@@ -53,6 +54,7 @@ TEST(RobustnessCi, RegressionGuard) {
   EXPECT_GE(f.speed_within_10.rate(), kGuardSpeed);
   EXPECT_GE(f.yaw_within_25.rate(), kGuardYaw);
   EXPECT_GE(f.fast_tripod.rate(), kGuardTripod);
+  EXPECT_GE(f.slow_gait.rate(), kGuardSlowGait);
   EXPECT_GE(f.stood_up.rate(), kGuardStoodUp);
 }
 

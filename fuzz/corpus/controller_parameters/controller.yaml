@@ -42,7 +42,7 @@ stance:
   speed_reference_floor: 0.05  # e = (v_ref_foot - v_foot) / max(v_ref_foot, this) [m/s]
   speed_factor_min: 0.8      # [-] tuned
   speed_factor_max: 2.2      # [-] tuned (robustness benchmark)
-  yaw_gain: 0.6              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
+  yaw_gain: 0.0              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
   ground_search_velocity: 0.5  # a stance foot without ground contact is lowered this fast [rad/s] tuned
   max_joint_speed: 6.2       # [rad/s]
@@ -59,9 +59,11 @@ coordination:
   rule2_start: 0.02             # window after the sender's touch-down [s]
   rule2_end: 0.12               # [s]
   rule3_ipsilateral: {front: 0.0, middle: 0.045, hind: 0.06}      # rostral -> caudal [m]
-  rule3_contralateral: {front: 0.1, middle: 0.0, hind: 0.033}     # [m]
+  rule3_contralateral: {front: 0.1, middle: 0.05, hind: 0.066}    # [m] (reaCog: 0.1, 0, 0.033) tuned (robustness benchmark)
   rule3_window_start: 0.5       # sender's step position (1 = AEP, 0 = PEP) where rule 3 starts [-]
   rule3_window_end: 0.1         # ... and ends [-]
+  rule3_contralateral_window_start: 0.7  # the same from the contralateral leg [-] (added here: the legs of a segment alternate, docs/controller.md) tuned (robustness benchmark)
+  rule3_contralateral_window_end: 0.4    # [-] tuned (robustness benchmark)
   rule4_window_start: 0.5       # rule 4 (target net) follows the rostral foot only while it stands in the front half of its step; else the AEP [-] (added here, docs/controller.md) tuned (robustness benchmark)
   hold_reach: 3                 # a stance leg at its posterior limit that may not lift yet stops the stance movement of the legs up to this many neighbours away (3: all); 0 = off [-] (added here, docs/controller.md)
 

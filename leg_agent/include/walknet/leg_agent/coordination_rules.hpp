@@ -6,7 +6,9 @@
 //     swing — PEP backwards; also between the two legs of a segment and, in this project,
 //     from the rostral leg, so that no two neighbours swing at once (docs/controller.md).
 //  2: the caudal (and contralateral) neighbour's touch-down, shortly after, advances it.
-//  3: the rostral (and contralateral) neighbour being in a window of its stance advances it.
+//  3: the rostral (and contralateral) neighbour being in a window of its stance advances it;
+//     the contralateral window lies earlier in the sender's stance, where the receiver's
+//     swing puts the two legs of a segment half a cycle apart.
 // A neighbour that is absent exerts no influence.
 
 #include "walknet/leg_agent/parameters.hpp"
@@ -32,7 +34,8 @@ class CoordinationRules {
  private:
   double rule1Activity(const CoordinationSignal& sender) const;
   double rule2Activity(const CoordinationSignal& sender) const;
-  double rule3Activity(const CoordinationSignal& sender) const;
+  // 1 while the sender stands with its step position in [window_end, window_start].
+  double rule3Activity(const CoordinationSignal& sender, double window_start, double window_end) const;
 
   LegId leg_;
   CoordinationParameters p_;

@@ -44,8 +44,9 @@ class LegController {
   int holdDistance(bool holding_here, const Neighbours& neighbours) const;
   // seconds_in_state after an abandoned lift-off: long enough in stance for no rule to act.
   static constexpr double kLongInState = 1.0;
-  // An alpha this close to its retraction limit is at the posterior limit [rad].
-  static constexpr double kAlphaLimitMargin = 0.01;
+  // A joint this close to its limit is at it (alpha's retraction limit: the posterior
+  // limit; beta's lower limit: the end of a ground search) [rad].
+  static constexpr double kJointLimitMargin = 0.01;
   // A target moved by less than this is left as the net gave it [m].
   static constexpr double kTargetResolution = 1e-6;
 

@@ -73,6 +73,9 @@ struct CoordinationParameters {
   std::array<double, 3> rule3_ipsilateral{};    // per receiving segment (front unused) [m]
   std::array<double, 3> rule3_contralateral{};  // per segment [m]
   double rule3_window_start = 0, rule3_window_end = 0;  // sender's step position window (1 = AEP) [-]
+  // ... from the contralateral leg: earlier in the sender's stance, so that the two legs of
+  // a segment alternate (docs/controller.md, "Fourth tuning") [-]
+  double rule3_contralateral_window_start = 0, rule3_contralateral_window_end = 0;
   double rule4_window_start = 0;  // rule 4 follows the rostral foot only at or before this step position (1 = AEP) [-]
   double reference_step_length = 0;  // the step the weights were given for [m]
   int hold_reach = 0;  // a leg held at its posterior limit stops the stance of legs up to this many neighbours away (0: off) [-]

@@ -1,7 +1,8 @@
 #pragma once
 // StanceNet (Cruse et al. 1998, Fig. 4, "Local positive feedback"):
-// - alpha and gamma feed back their own measured angular velocity (positive feedback,
-//   the "band-pass" of the paper), multiplied by a speed factor (speed_control.hpp) that
+// - alpha and gamma feed back their own measured angular velocity (positive feedback, the
+//   "band-pass" of the paper) while the foot is on the ground, so that what they feed back
+//   is the movement the body gives them, multiplied by a speed factor (speed_control.hpp) that
 //   grows when the ground under the foot moves slower than the reference asks there and
 //   shrinks when it moves faster;
 // - "walking on": alpha retracts at least at a small constant velocity, which replaces the
