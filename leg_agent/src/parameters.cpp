@@ -36,7 +36,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
 
   const ConfigNode swing = root["swing"];
   swing.allowOnly({"k_alpha", "k_beta", "k_gamma", "lift_beta", "lift_gamma", "beta_target_offset",
-                   "lift_velocity", "lift_time", "protraction_ramp", "max_joint_speed", "avoidance",
+                   "lift_velocity", "lift_time", "protraction_ramp", "search_velocity", "max_joint_speed", "avoidance",
                    "avoidance_time"});
   p.swing.k_alpha = swing["k_alpha"].positive();
   p.swing.k_beta = swing["k_beta"].positive();
@@ -47,6 +47,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.swing.lift_velocity = swing["lift_velocity"].numberIn(0, 50);
   p.swing.lift_time = swing["lift_time"].positive();
   p.swing.protraction_ramp = swing["protraction_ramp"].numberIn(0, 2);
+  p.swing.search_velocity = swing["search_velocity"].numberIn(0, 10);
   p.swing.max_joint_speed = swing["max_joint_speed"].positive();
   p.swing.avoidance_time = swing["avoidance_time"].numberIn(0, 5);
   const ConfigNode avoidance = swing["avoidance"];

@@ -52,8 +52,11 @@ TEST(SwingNet, MovesTowardsTheTargetLiftingFirst) {
 }
 
 TEST(SwingNet, DisturbedSwingsReturnToTheTarget) {
-  // The vector-field attractor of Fig. 5: integrate from several disturbed starts.
-  SwingNet net(params().swing);
+  // The vector-field attractor of Fig. 5: integrate from several disturbed starts (the
+  // field alone, without the search at its end).
+  SwingParameters field = params().swing;
+  field.search_velocity = 0.0;
+  SwingNet net(field);
   const JointAngles target(0.3, 0.35, -0.45);
   for (const JointAngles& start : {JointAngles(-0.3, 0.3, -0.5), JointAngles(0.0, 0.8, -0.2), JointAngles(0.1, 0.0, -0.9)}) {
     JointAngles q = start;
@@ -61,6 +64,22 @@ TEST(SwingNet, DisturbedSwingsReturnToTheTarget) {
     EXPECT_NEAR(q[0], target[0], 0.01);
     EXPECT_NEAR(q[1], target[1] + params().swing.beta_target_offset, 0.02) << "ends below the target: seeks the ground";
   }
+}
+
+// A swing that has arrived without touching the ground (it is lower than the leg expected)
+// goes on lowering the foot; one still on its way is the field's.
+TEST(SwingNet, ASwingThatArrivesWithoutGroundContactSearchesDown) {
+  ASSERT_GT(params().swing.search_velocity, 0.0);
+  SwingNet net(params().swing);
+  const JointAngles target(0.3, 0.35, -0.45);
+  JointAngles q = target;
+  q[1] = target[1] + params().swing.beta_target_offset;  // where the field alone would stop
+  EXPECT_DOUBLE_EQ(net.velocity(q, target, {}, 1.0)[1], -params().swing.search_velocity);
+  for (int i = 0; i < 50; ++i) q += 0.01 * net.velocity(q, target, {}, 1.0 + 0.01 * i);
+  EXPECT_LT(q[1], target[1] + params().swing.beta_target_offset - 0.4) << "half a second of search";
+  JointAngles far = target;
+  far[0] -= 0.5;
+  EXPECT_GT(net.velocity(far, target, {}, 1.0)[1], 0.0) << "far from the target the field still lifts";
 }
 
 TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {

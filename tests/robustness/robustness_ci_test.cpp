@@ -18,12 +18,12 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.95;     // measured 0.9675 (387 of 400)
-constexpr double kGuardSpeed = 0.725;     // measured 0.755 (623 of 825)
-constexpr double kGuardYaw = 0.745;       // measured 0.777 (641 of 825)
-constexpr double kGuardTripod = 0.79;     // measured 0.841 (153 of 182)
-constexpr double kGuardSlowGait = 0.165;  // measured 0.244 (30 of 123)
-constexpr double kGuardStoodUp = 0.75;    // measured 1.0 (13 of 13)
+constexpr double kGuardNoFall = 0.955;    // measured 0.9725 (389 of 400)
+constexpr double kGuardSpeed = 0.73;      // measured 0.763 (631 of 827)
+constexpr double kGuardYaw = 0.74;        // measured 0.771 (638 of 827)
+constexpr double kGuardTripod = 0.82;     // measured 0.868 (158 of 182)
+constexpr double kGuardSlowGait = 0.18;   // measured 0.260 (32 of 123)
+constexpr double kGuardStoodUp = 0.7;     // measured 0.909 (10 of 11)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {

@@ -26,6 +26,7 @@ swing:
   lift_velocity: 3.0         # extra beta velocity at lift-off, decaying [rad/s] tuned
   lift_time: 0.08            # ... with this time constant [s] tuned
   protraction_ramp: 0.08     # alpha speeds up from 0 over this time after lift-off [s] tuned
+  search_velocity: 1.0       # once alpha has arrived (within 0.05 rad) without ground contact, beta lowers the foot at least this fast [rad/s] (added here: uneven ground, docs/controller.md) tuned (robustness benchmark)
   max_joint_speed: 6.2       # [rad/s]
   avoidance:                 # added per unit obstacle input: [alpha, beta, gamma] [rad/s]
     r1: [0.0, 4.0, 10.0]     # foot blocked in front: lift the femur, extend the tibia tuned

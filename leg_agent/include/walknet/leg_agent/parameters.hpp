@@ -36,6 +36,7 @@ struct SwingParameters {
   double lift_velocity = 0;   // extra beta velocity at the start of the swing, decaying [rad/s]
   double lift_time = 0;       // time constant of that decay [s]
   double protraction_ramp = 0;  // alpha velocity grows from 0 to full over this time [s]
+  double search_velocity = 0;   // once alpha has arrived, beta lowers the foot at least this fast [rad/s]
   double max_joint_speed = 0;     // [rad/s]
   // Avoidance reflex (Cruse et al. 1998, Fig. 4, r1..r4): joint velocities added per unit
   // of each obstacle input [rad/s], rows r1..r4, columns alpha, beta, gamma.

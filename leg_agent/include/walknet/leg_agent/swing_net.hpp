@@ -6,7 +6,8 @@
 //   w_beta  = k_b (beta_t + offset - beta) + l_b (alpha_t - alpha)
 //   w_gamma = k_g (gamma_t - gamma)        + l_g (alpha_t - alpha)
 // The l terms lift the foot while it is far from the target; the offset aims the foot below
-// the target so it searches for the ground at the end of the swing. Obstacle inputs r1..r4
+// the target so it searches for the ground at the end of the swing, and once alpha has
+// arrived beta keeps lowering the foot at search_velocity until it touches. Obstacle inputs r1..r4
 // add fixed joint velocities (the avoidance reflex: femur up, tibia extended, which raises
 // the foot even with the femur at its upper limit; the face the foot presses against
 // retracts the leg), after which the same field resumes the swing from wherever the leg
@@ -27,6 +28,8 @@ class SwingNet {
                        double time_in_swing) const;
 
  private:
+  // alpha within this of its target has arrived [rad].
+  static constexpr double kArrived = 0.05;
   SwingParameters p_;
 };
 
