@@ -1,6 +1,8 @@
 // SelectorNet, SwingNet, StanceNet and SpeedControl on their own, with the shipped parameters.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "walknet/leg_agent/leg_controller.hpp"
 #include "walknet/leg_agent/selector_net.hpp"
 #include "walknet/leg_agent/speed_control.hpp"
@@ -125,6 +127,11 @@ TEST(SpeedControl, AmplifiesWhenTheGroundUnderTheFootIsSlowAndDampsWhenFast) {
   EXPECT_DOUBLE_EQ(saturated.factor(0.2, 2.0, 1000.0), params().stance.speed_factor_min);
   saturated.reset();
   EXPECT_DOUBLE_EQ(saturated.integral(), 0.0);
+  SpeedControl learnt(params().stance);
+  learnt.factor(0.2, 0.1, 0.01);
+  const double before = learnt.integral();
+  EXPECT_DOUBLE_EQ(learnt.factor(0.2, std::nan(""), 0.01), 1.0);
+  EXPECT_DOUBLE_EQ(learnt.integral(), before) << "a non-finite speed is not learnt";
 }
 
 // The loop the speed factor closes, reduced to one line: each tick the positive feedback
