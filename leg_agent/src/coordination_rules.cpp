@@ -29,17 +29,19 @@ bool CoordinationRules::rule4Active(const CoordinationSignal& s) const {
 PepShift CoordinationRules::pepShift(const Neighbours& n) const {
   PepShift shift;
   const int seg = segment(leg_);
-  // Rules 1 and 2 come from the caudal leg; rule 3 from the rostral leg.
-  if (n.caudal) {
-    shift.rule1 += p_.rule1_ipsilateral * rule1Activity(*n.caudal);
-    shift.rule2 += p_.rule2_ipsilateral * rule2Activity(*n.caudal);
-  }
-  if (n.rostral) {
-    shift.rule1 += p_.rule1_rostral * rule1Activity(*n.rostral);
+  // A silent neighbour inhibits as a swinging one (Neighbours): its foot may be in the air.
+  auto rule1 = [&](const std::optional<CoordinationSignal>& s, bool silent) {
+    return s ? rule1Activity(*s) : silent ? 1.0 : 0.0;
+  };
+  shift.rule1 = p_.rule1_ipsilateral * rule1(n.caudal, n.caudal_silent) +
+                p_.rule1_rostral * rule1(n.rostral, n.rostral_silent) +
+                p_.rule1_contralateral * rule1(n.contralateral, n.contralateral_silent);
+  // Rule 2 comes from the caudal leg; rule 3 from the rostral leg; both from the other leg
+  // of the segment.
+  if (n.caudal) shift.rule2 += p_.rule2_ipsilateral * rule2Activity(*n.caudal);
+  if (n.rostral)
     shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral, p_.rule3_window_start, p_.rule3_window_end);
-  }
   if (n.contralateral) {
-    shift.rule1 += p_.rule1_contralateral * rule1Activity(*n.contralateral);
     shift.rule2 += p_.rule2_contralateral * rule2Activity(*n.contralateral);
     shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral, p_.rule3_contralateral_window_start,
                                                                 p_.rule3_contralateral_window_end);

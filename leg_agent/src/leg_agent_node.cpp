@@ -142,9 +142,15 @@ bool LegAgentNode::tryCompute(bool give_up_waiting) {
     if (const SupervisorReference* s = supervisor_.atOrBefore(std::max<int64_t>(k - 1, -1))) in.supervisor = *s;
   std::optional<CoordinationSignal>* slots[3] = {&in.neighbours.rostral, &in.neighbours.caudal,
                                                  &in.neighbours.contralateral};
-  for (int slot = 0; slot < 3; ++slot)
-    if (neighbours_[slot].live(now, neighbour_timeout))
+  bool* silent[3] = {&in.neighbours.rostral_silent, &in.neighbours.caudal_silent,
+                     &in.neighbours.contralateral_silent};
+  for (int slot = 0; slot < 3; ++slot) {
+    if (neighbours_[slot].live(now, neighbour_timeout)) {
       if (const CoordinationSignal* c = neighbours_[slot].atOrBefore(k - 1)) *slots[slot] = *c;
+    } else {
+      *silent[slot] = neighbours_[slot].everHeard();
+    }
+  }
   in.dt = (previous_utime_ && pending_->utime > *previous_utime_) ? (pending_->utime - *previous_utime_) * 1e-6 : 0.01;
 
   const LegOutputs out = controller_.step(in);

@@ -26,6 +26,18 @@ TEST(CoordinationRules, AbsentNeighboursExertNoInfluence) {
   EXPECT_DOUBLE_EQ(rules.pepShift(Neighbours{}).total(), 0.0);
 }
 
+TEST(CoordinationRules, ASilentNeighbourInhibitsAsASwingingOneAndDoesNothingElse) {
+  const CoordinationParameters p = params();
+  Neighbours n;
+  n.caudal_silent = true;
+  n.rostral_silent = true;
+  n.contralateral_silent = true;
+  const PepShift shift = CoordinationRules(LegId::L2, p, 0.16).pepShift(n);
+  EXPECT_NEAR(shift.rule1, p.rule1_ipsilateral + p.rule1_rostral + p.rule1_contralateral, 1e-12);
+  EXPECT_DOUBLE_EQ(shift.rule2, 0.0);
+  EXPECT_DOUBLE_EQ(shift.rule3, 0.0);
+}
+
 TEST(CoordinationRules, Rule1CaudalSwingDelaysTheRostralLeg) {
   CoordinationRules rules(LegId::L2, params(), 0.16);
   Neighbours n;

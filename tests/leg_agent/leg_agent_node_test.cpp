@@ -146,6 +146,30 @@ TEST_F(LegAgentNodeTest, ASilentNeighbourIsNotWaitedFor) {
   EXPECT_EQ(commands_[1].tick, 1);
 }
 
+// alpha -0.4 puts L2's foot about 1.7 cm behind its PEP, short of its posterior limit: a leg
+// free to lift does.
+constexpr double kBehindThePep = -0.4;
+
+TEST_F(LegAgentNodeTest, ALegBehindItsPepLiftsBesideNeighboursThatNeverSpoke) {
+  sendSupervisor(-1);
+  sendWorld(0, kBehindThePep);
+  deliver();
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(commands_[0].state, static_cast<int8_t>(LegState::Swing)) << "no neighbour: nothing inhibits it";
+}
+
+TEST_F(LegAgentNodeTest, ANeighbourThatFellSilentKeepsTheLegOnTheGroundAsASwingingOneWould) {
+  neighboursAndSupervisorAt(-1);  // the neighbours spoke ...
+  deliver();
+  clock_.advance(std::chrono::seconds(1));  // ... and fell silent (longer than neighbour_timeout)
+  sendSupervisor(-1);
+  sendWorld(0, kBehindThePep);
+  deliver();
+  ASSERT_EQ(commands_.size(), 1u);
+  EXPECT_EQ(commands_[0].state, static_cast<int8_t>(LegState::Stance))
+      << "a silent neighbour's foot may be in the air: lifting beside it took away the support";
+}
+
 TEST_F(LegAgentNodeTest, AReSentTickGetsTheSameAnswer) {
   neighboursAndSupervisorAt(-1);
   sendWorld(0, 0.05);

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -159,11 +160,21 @@ class Observer {
     subs_.push_back(bus_.subscribe<process_status_t>(channels_.anyStatus(), [this](const process_status_t& m) {
       last_status[m.source] = m;
     }));
+    for (LegId leg : kAllLegs)
+      subs_.push_back(bus_.subscribe<leg_sensor_t>(channels_.legSensor(leg), [this, leg](const leg_sensor_t& m) {
+        ticks_off_ground_[index(leg)] = m.ground_contact ? 0 : ticks_off_ground_[index(leg)] + 1;
+      }));
   }
   double now() const { return std::chrono::duration<double>(WallClock::now() - start_).count(); }
   // Handles messages until wall time `until` (seconds since start).
   void runUntil(double until) {
     while (now() < until) bus_.handle(std::chrono::milliseconds(20));
+  }
+  // Handles messages until `leg`'s foot has been off the ground for `ticks` world ticks (it
+  // swings), or until wall time `deadline`; true if it swings.
+  bool runUntilInTheAir(LegId leg, int ticks, double deadline) {
+    while (now() < deadline && ticks_off_ground_[index(leg)] < ticks) bus_.handle(std::chrono::milliseconds(5));
+    return ticks_off_ground_[index(leg)] >= ticks;
   }
   // Body displacement along x between two wall times (nearest samples), NaN if none.
   double advance(double from, double to) const {
@@ -198,6 +209,7 @@ class Observer {
   Channels channels_;
   WallClock::time_point start_;
   std::vector<Subscription> subs_;
+  std::array<int, kLegCount> ticks_off_ground_{};
 };
 
 // The system on one machine: supervisor, six agents, the simulator in realtime mode.

@@ -1,6 +1,6 @@
 // Faults of real processes, started by walknet_launch on one machine over udpm:// (ttl=0,
 // a private port and prefix per test) and watched live as an operator would:
-//  - kill -9 of one leg agent mid-walk: nothing else dies, the supervisor reports it
+//  - kill -9 of one leg agent in mid-swing: the robot does not fall, nothing else dies, the supervisor reports it
 //    (faults 701 and 702) and stops the walk; restarted by the launcher, the agent rejoins
 //    and the walk resumes within about two step cycles;
 //  - the supervisor killed: the agents stand still after their supervisor timeout;
@@ -41,6 +41,9 @@ TEST(ProcessFaults, KilledLegAgentIsReportedRestartedAndTheWalkResumes) {
 
   const int victim = launch.pidOf("leg_agent_L2");
   ASSERT_GT(victim, 0);
+  // Killed in mid-swing, the hard case: its foot stays in the air, frozen, and its
+  // neighbours must not lift beside it (a silent neighbour inhibits as a swinging one).
+  ASSERT_TRUE(obs.runUntilInTheAir(LegId::L2, 5, obs.now() + 5.0)) << "L2 never swung";
   const double killed_at = obs.now();
   ASSERT_EQ(kill(victim, SIGKILL), 0);
   obs.runUntil(killed_at + 2.9);  // the launcher restarts it after 3 s
@@ -72,6 +75,34 @@ TEST(ProcessFaults, KilledLegAgentIsReportedRestartedAndTheWalkResumes) {
               "speed %.3f m/s before, %.3f m/s from 2.5 to 5 s after that\n",
               leg_fault->t - killed_at, rejoined_after, speed_before, resumed / 2.5);
   EXPECT_EQ(launch.stop(), 0) << launch.transcript();
+}
+
+// The same kill with the supervisor's health policy off (--min-legs 0): nothing stops the
+// walk, so what keeps the robot up is the agents alone. L2's foot is frozen in the air; its
+// three neighbours take its silence as a swing (rule 1) and stay on the ground, and the
+// other legs may step but not take the support away.
+TEST(ProcessFaults, ALegAgentKilledInMidSwingDoesNotBringTheRobotDownWithoutTheSupervisorsStop) {
+  const std::string url = "udpm://239.255.76.67:7735?ttl=0", prefix = "OPSSWING_";
+  std::string deployment = oneMachineDeployment(url, prefix, "never", "never");
+  const std::string supervisor_args = "[--v-ref, \"0.2\"]";
+  ASSERT_NE(deployment.find(supervisor_args), std::string::npos);
+  deployment.replace(deployment.find(supervisor_args), supervisor_args.size(), "[--v-ref, \"0.2\", --min-legs, \"0\"]");
+  Observer obs(url, prefix);
+  Launch launch(fs::temp_directory_path() / ("walknet_ops_swing_" + std::to_string(getpid())), deployment);
+  obs.runUntil(6.0);
+  EXPECT_GT(obs.advance(3.0, 6.0), 0.15) << "walking before the fault";
+  ASSERT_TRUE(obs.runUntilInTheAir(LegId::L2, 5, obs.now() + 5.0)) << "L2 never swung";
+  const int victim = launch.pidOf("leg_agent_L2");
+  ASSERT_GT(victim, 0);
+  const double killed_at = obs.now();
+  ASSERT_EQ(kill(victim, SIGKILL), 0);
+  obs.runUntil(killed_at + 5.0);
+  EXPECT_TRUE(obs.commands.back().walking_on) << "the policy is off: the supervisor still asks to walk";
+  EXPECT_FALSE(obs.fell()) << "the neighbours of the frozen leg lifted and the robot fell";
+  EXPECT_LT(std::abs(obs.advance(killed_at + 3.0, killed_at + 5.0)), 0.03)
+      << "the legs beside the frozen one hold the body: it stands";
+  EXPECT_EQ(launch.stop(), 1) << "the launcher's exit code reports the agent that died and was not restarted\n"
+                              << launch.transcript();
 }
 
 TEST(ProcessFaults, AgentsStandStillWhenTheSupervisorIsKilled) {
