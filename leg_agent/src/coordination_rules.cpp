@@ -6,7 +6,7 @@ CoordinationRules::CoordinationRules(LegId leg, const CoordinationParameters& p,
     : leg_(leg), p_(p), scale_(step_length / p.reference_step_length) {}
 
 double CoordinationRules::rule1Activity(const CoordinationSignal& s) const {
-  if (s.state == LegState::Swing) return 1.0;
+  if (s.state == LegState::Swing || (s.state == LegState::Stance && !s.ground_contact)) return 1.0;
   if (s.state == LegState::Stance && s.seconds_in_state < p_.rule1_hold) return p_.rule1_after_touch_down;
   return 0.0;
 }

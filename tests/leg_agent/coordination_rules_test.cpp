@@ -49,6 +49,15 @@ TEST(CoordinationRules, Rule1CaudalSwingDelaysTheRostralLeg) {
   EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0);
 }
 
+TEST(CoordinationRules, Rule1ComesAlsoFromAStanceNeighbourThatHasLostTheGround) {
+  CoordinationRules rules(LegId::L2, params(), 0.16);
+  Neighbours n;
+  n.contralateral = signal(LegId::R2, LegState::Stance, 1.0, 0.5);
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule1, 0.0) << "a supporting stance leg does not inhibit";
+  n.contralateral->ground_contact = false;  // searching down for a lower step: it carries nothing
+  EXPECT_NEAR(rules.pepShift(n).rule1, params().rule1_contralateral, 1e-12);
+}
+
 TEST(CoordinationRules, Rule1ActsBetweenTheLegsOfASegmentAndFromTheRostralLeg) {
   Neighbours n;
   n.contralateral = signal(LegId::R1, LegState::Swing, 0.1, 0.5);

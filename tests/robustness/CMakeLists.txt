@@ -13,6 +13,8 @@ target_link_libraries(robustness_ci_test PRIVATE walknet::robustness_core GTest:
 target_compile_definitions(robustness_ci_test PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(robustness_ci_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_test(NAME robustness.ci_regression_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.RegressionGuard)
+add_test(NAME robustness.ci_terrain_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.TerrainRegressionGuard)
+set_tests_properties(robustness.ci_terrain_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.IssueTargets)
 set_tests_properties(robustness.ci_regression_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 set_tests_properties(robustness.ci_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)

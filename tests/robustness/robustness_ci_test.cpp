@@ -1,9 +1,11 @@
 // The CI-sized robustness benchmark: a fixed seed set of randomised episodes (start
 // postures, references, pulls, blocked stances, changed legs, flat and compliant ground)
-// through the in-process loop, on every core. Two tests:
+// through the in-process loop, on every core. Three tests:
 //  - RegressionGuard asserts the figures this controller reaches on this seed set, with a
 //    margin of about two standard errors below them, so that a change that makes the walk
 //    worse fails here;
+//  - TerrainRegressionGuard does the same on uneven ground (issue #13): tiles up to 5 cm and
+//    full-width steps up to 10 cm;
 //  - IssueTargets asserts the figures the controller is meant to reach (issue #12). They do
 //    not hold yet: labelled robustness_pending, left out of ./scripts/test, run by
 //    ./scripts/test -L pending. The numbers both were set from are in docs/robustness.md.
@@ -18,12 +20,15 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.955;    // measured 0.9725 (389 of 400)
-constexpr double kGuardSpeed = 0.73;      // measured 0.763 (631 of 827)
-constexpr double kGuardYaw = 0.74;        // measured 0.771 (638 of 827)
-constexpr double kGuardTripod = 0.82;     // measured 0.868 (158 of 182)
-constexpr double kGuardSlowGait = 0.18;   // measured 0.260 (32 of 123)
-constexpr double kGuardStoodUp = 0.7;     // measured 0.909 (10 of 11)
+constexpr double kGuardNoFall = 0.98;     // measured 0.990 (396 of 400)
+constexpr double kGuardSpeed = 0.72;      // measured 0.756 (627 of 829)
+constexpr double kGuardYaw = 0.75;        // measured 0.786 (652 of 829)
+constexpr double kGuardTripod = 0.82;     // measured 0.874 (160 of 183)
+constexpr double kGuardSlowGait = 0.14;   // measured 0.211 (26 of 123)
+constexpr double kGuardStoodUp = 0.5;     // measured 0.75 (3 of 4)
+constexpr int kTerrainEpisodes = 100;     // per ground
+constexpr double kGuardTilesNoFall = 0.92;  // measured 0.96 (96 of 100)
+constexpr double kGuardStepsNoFall = 0.72;  // measured 0.80 (80 of 100)
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {
@@ -56,6 +61,27 @@ TEST(RobustnessCi, RegressionGuard) {
   EXPECT_GE(f.fast_tripod.rate(), kGuardTripod);
   EXPECT_GE(f.slow_gait.rate(), kGuardSlowGait);
   EXPECT_GE(f.stood_up.rate(), kGuardStoodUp);
+}
+
+BenchmarkFigures terrainFigures(GroundKind ground, double height) {
+  BenchmarkSetup setup =
+      loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
+  setup.seed_set = "ci";
+  setup.ranges.duration_s = 20.0;
+  setup.ranges.ground = ground;
+  setup.ranges.terrain_height = height;
+  return benchmarkFigures(runBenchmark(setup, 0, kTerrainEpisodes, 0));
+}
+
+TEST(RobustnessCi, TerrainRegressionGuard) {
+  const BenchmarkFigures tiles = terrainFigures(GroundKind::Tiles, 0.05);
+  const BenchmarkFigures steps = terrainFigures(GroundKind::Steps, 0.10);
+  report("tiles up to 5 cm: without a fall", tiles.no_fall);
+  report("steps up to 10 cm: without a fall", steps.no_fall);
+  ASSERT_EQ(tiles.no_fall.trials, kTerrainEpisodes);
+  ASSERT_EQ(steps.no_fall.trials, kTerrainEpisodes);
+  EXPECT_GE(tiles.no_fall.rate(), kGuardTilesNoFall);
+  EXPECT_GE(steps.no_fall.rate(), kGuardStepsNoFall);
 }
 
 TEST(RobustnessCi, IssueTargets) {

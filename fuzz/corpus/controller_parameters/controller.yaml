@@ -51,7 +51,7 @@ stance:
 coordination:
   reference_step_length: 0.16   # the weights below are for this step; scaled to step.length
   rule1_ipsilateral: -0.2       # caudal -> rostral, while the sender swings [m]
-  rule1_contralateral: -0.13    # between the two legs of a segment [m]
+  rule1_contralateral: -0.15    # between the two legs of a segment [m] tuned (robustness benchmark, docs/controller.md "Fifth tuning")
   rule1_rostral: -0.2           # rostral -> caudal: no two neighbours swing at once [m] (added here)
   rule1_after_touch_down: 0.25  # sender activity just after its touch-down [-]
   rule1_hold: 0.05              # ... for this long [s] tuned (robustness benchmark)

@@ -5,11 +5,15 @@
 //  1: the caudal neighbour's swing (and just after its touch-down, weakly) delays this leg's
 //     swing — PEP backwards; also between the two legs of a segment and, in this project,
 //     from the rostral leg, so that no two neighbours swing at once (docs/controller.md).
+//     A stance leg whose foot has lost the ground carries nothing and counts as swinging:
+//     on uneven ground a foot searching down for a lower step must not be left alone with
+//     its neighbours' loads.
 //  2: the caudal (and contralateral) neighbour's touch-down, shortly after, advances it.
 //  3: the rostral (and contralateral) neighbour being in a window of its stance advances it;
 //     the contralateral window lies earlier in the sender's stance, where the receiver's
 //     swing puts the two legs of a segment half a cycle apart.
-// A neighbour that is absent exerts no influence.
+// A neighbour that is absent exerts no influence; one that fell silent counts for rule 1 as
+// swinging (types.hpp, Neighbours).
 
 #include "walknet/leg_agent/parameters.hpp"
 #include "walknet/leg_agent/types.hpp"
