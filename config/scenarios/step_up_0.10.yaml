@@ -1,6 +1,7 @@
 # Uneven ground (issue #13): a full-width step up of 0.10 m — two thirds of the body's
 # clearance (0.15 m) — 0.45 m ahead of the front feet. The issue's claim is the expect:
-# section (walknet_behaviour check); the controller does not reach it yet.
+# section (walknet_behaviour check); tests/robustness/
+# terrain_scenarios_test.cpp walks it at 0.1, 0.2 and 0.3 m/s (docs/controller.md says what holds).
 name: step_up_0.10
 description: A full-width step up of 0.10 m at x = 0.7 m.
 robot: ../robots/stick_insect.yaml

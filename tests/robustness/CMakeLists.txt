@@ -18,3 +18,22 @@ set_tests_properties(robustness.ci_terrain_guard PROPERTIES LABELS robustness RU
 add_test(NAME robustness.ci_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.IssueTargets)
 set_tests_properties(robustness.ci_regression_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 set_tests_properties(robustness.ci_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
+# The terrain scenarios of config/scenarios/ in the closed loop (issue #13), one test per
+# scenario and way of walking it; those whose claim does not hold yet are pending.
+add_executable(terrain_scenarios_test terrain_scenarios_test.cpp)
+target_link_libraries(terrain_scenarios_test PRIVATE walknet::robustness_core GTest::gtest_main walknet::warnings)
+target_compile_definitions(terrain_scenarios_test PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(terrain_scenarios_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+set(walknet_terrain_scenarios StepUpOf10cmStraight StepDownOf10cmStraight StepUpOf15cmStraight StepDownOf15cmStraight
+  PlatformOf10cmStraight GapOf10cmStraight TilesOf5cmStraight StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning
+  PlatformOf10cmTurning)
+set(walknet_terrain_scenarios_pending StepDownOf15cmStraight PlatformOf10cmStraight TilesOf5cmStraight
+  StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning)
+foreach(name ${walknet_terrain_scenarios})
+  add_test(NAME terrain.${name} COMMAND terrain_scenarios_test --gtest_filter=TerrainScenarios.${name})
+  set(labels robustness)
+  if(name IN_LIST walknet_terrain_scenarios_pending)
+    list(APPEND labels robustness_pending)
+  endif()
+  set_tests_properties(terrain.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
+endforeach()

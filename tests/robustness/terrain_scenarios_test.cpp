@@ -1,0 +1,94 @@
+// Uneven ground (issue #13): the terrain scenarios of config/scenarios/ walked in the closed
+// loop (the leg controllers, the world and the supervisor's profile in one process, with
+// the tick rule of the lockstep programs) for 30 s at v_ref 0.1, 0.2 and 0.3 m/s, from the
+// scenarios' own start posture. Straight, the robot must get past the terrain (body origin
+// at x >= 2 m: the hind legs are beyond the step's edge at 0.7 m, or the platform's far
+// edge at 1.7 m, by then; 1.3 m into the tiles). On a circle of 1 m radius, left and right, it crosses the edge up
+// and down again on every lap. Each test walks one scenario at all three speeds; the
+// controller was tuned on the randomised terrain benchmark, not on these
+// (docs/controller.md). Those that do not hold yet carry the label robustness_pending
+// (tests/robustness/CMakeLists.txt) and are named in docs/controller.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "walknet/robustness/benchmark.hpp"
+#include "walknet/sim_kinematic/world_config.hpp"
+
+namespace walknet::robustness {
+namespace {
+
+const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
+constexpr double kDuration = 30.0;
+constexpr double kSpeeds[] = {0.1, 0.2, 0.3};
+constexpr double kTurnRadius = 1.0;  // [m], the issue's "also turning (radius >= 1 m)"
+
+struct Walk {
+  int falls = 0;
+  double end_x = 0.0;
+  double path = 0.0;  // [m] body origin, summed every 0.5 s
+};
+
+Walk walkScenario(const std::string& scenario, double v_ref, double yaw_rate_ref) {
+  BenchmarkSetup setup =
+      loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
+  ClosedLoopSetup loop;
+  loop.world_robot = setup.nominal_robot;
+  loop.controller_robot = setup.nominal_robot;
+  loop.parameters = setup.parameters;
+  loop.target_nets = setup.target_nets;
+  loop.world = loadScenario(kConfig + "scenarios/" + scenario + ".yaml");
+  loop.profile = SetpointProfile::constant(true, v_ref, yaw_rate_ref);
+  loop.duration_s = kDuration;
+  Walk walk;
+  bool fallen = false;
+  double next_sample = 0.0;
+  Eigen::Vector3d last = Eigen::Vector3d::Zero();
+  runClosedLoop(loop, [&](const KinematicWorld& w) {
+    const BodyOutput& b = w.body();
+    if (b.fallen && !fallen) ++walk.falls;
+    fallen = b.fallen;
+    if (w.time() >= next_sample) {
+      if (next_sample > 0) walk.path += (b.pose.translation - last).head<2>().norm();
+      last = b.pose.translation;
+      next_sample += 0.5;
+    }
+    walk.end_x = b.pose.translation.x();
+  });
+  return walk;
+}
+
+void walksStraightOver(const std::string& scenario) {
+  for (double v : kSpeeds) {
+    const Walk w = walkScenario(scenario, v, 0.0);
+    EXPECT_EQ(w.falls, 0) << scenario << " at " << v << " m/s";
+    EXPECT_GE(w.end_x, 2.0) << scenario << " at " << v << " m/s: not past the terrain";
+  }
+}
+
+void walksInCirclesOver(const std::string& scenario) {
+  for (double v : kSpeeds)
+    for (double side : {1.0, -1.0}) {
+      const Walk w = walkScenario(scenario, v, side * v / kTurnRadius);
+      EXPECT_EQ(w.falls, 0) << scenario << " at " << v << " m/s turning " << (side > 0 ? "left" : "right");
+      // Walking, not standing at the edge: at least half the reference's path.
+      EXPECT_GE(w.path, 0.5 * v * kDuration) << scenario << " at " << v << " m/s turning " << w.path << " m "
+                                             << (side > 0 ? "left" : "right");
+    }
+}
+
+TEST(TerrainScenarios, StepUpOf10cmStraight) { walksStraightOver("step_up_0.10"); }
+TEST(TerrainScenarios, StepDownOf10cmStraight) { walksStraightOver("step_down_0.10"); }
+TEST(TerrainScenarios, StepUpOf15cmStraight) { walksStraightOver("step_up_0.15"); }
+TEST(TerrainScenarios, StepDownOf15cmStraight) { walksStraightOver("step_down_0.15"); }
+TEST(TerrainScenarios, PlatformOf10cmStraight) { walksStraightOver("platform_0.10"); }
+TEST(TerrainScenarios, GapOf10cmStraight) { walksStraightOver("gap_0.10"); }
+TEST(TerrainScenarios, TilesOf5cmStraight) { walksStraightOver("tiles_0.05"); }
+TEST(TerrainScenarios, StepUpOf10cmTurning) { walksInCirclesOver("step_up_0.10"); }
+TEST(TerrainScenarios, StepDownOf10cmTurning) { walksInCirclesOver("step_down_0.10"); }
+TEST(TerrainScenarios, StepUpOf15cmTurning) { walksInCirclesOver("step_up_0.15"); }
+TEST(TerrainScenarios, PlatformOf10cmTurning) { walksInCirclesOver("platform_0.10"); }
+
+}  // namespace
+}  // namespace walknet::robustness
