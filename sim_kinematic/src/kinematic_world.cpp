@@ -56,7 +56,7 @@ struct KinematicWorld::LiftOffFit {
 KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
     : robot_(std::move(robot)),
       config_(std::move(config)),
-      terrain_(config_.blocks, config_.steps, config_.tiles),
+      terrain_(config_.blocks, config_.steps, config_.tiles, config_.ramps),
       rng_(config_.seed) {
   if (!(config_.dt > 0) || !std::isfinite(config_.dt))
     throw std::invalid_argument("world dt must be a positive number of seconds");

@@ -17,8 +17,9 @@ Eigen::Vector2d xyMax(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { retu
 
 }  // namespace
 
-Terrain::Terrain(std::vector<Block> blocks, const std::vector<GroundStep>& steps, const std::vector<TileField>& tiles)
-    : blocks_(std::move(blocks)) {
+Terrain::Terrain(std::vector<Block> blocks, const std::vector<GroundStep>& steps, const std::vector<TileField>& tiles,
+                 std::vector<Ramp> ramps)
+    : blocks_(std::move(blocks)), ramps_(std::move(ramps)) {
   // Steps: the level before the first is 0; each level runs to the next step's x.
   for (const GroundStep& step : steps) floor_ = std::min(floor_, step.z);
   double from = -kWorldExtent, level = 0.0;
@@ -67,6 +68,7 @@ bool Terrain::anyColumnNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi
 
 double Terrain::surfaceHeight(double x, double y) const {
   double z = floor_;
+  for (const Ramp& r : ramps_) z += r.heightAt(x, y);
   const Eigen::Vector2d p(x, y);
   anyColumnNear(p, p, [&](const Block& b) {
     if (b.coversXY(x, y)) z = std::max(z, b.height);

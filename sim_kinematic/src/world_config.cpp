@@ -41,6 +41,20 @@ std::vector<GroundStep> groundSteps(const ConfigNode& list) {
   return out;
 }
 
+Ramp ramp(const ConfigNode& item) {
+  item.allowOnly({"x", "y", "rise"});
+  if (item.has("x") == item.has("y")) item.fail("expected either x: [from, to] or y: [from, to], not both");
+  Ramp r;
+  r.along_y = item.has("y");
+  const auto span = extent(item[r.along_y ? "y" : "x"]);
+  r.from = span[0];
+  r.to = span[1];
+  r.rise = item["rise"].numberIn(-1, 1);
+  if (std::abs(r.rise) > kMaxRampSlope * (r.to - r.from))
+    item["rise"].fail("steeper than 45 degrees over its " + std::to_string(r.to - r.from) + " m: the world has no slipping");
+  return r;
+}
+
 TileField tileField(const ConfigNode& item) {
   item.allowOnly({"x", "y", "size", "height", "seed"});
   const auto x = extent(item["x"]), y = extent(item["y"]);
@@ -93,7 +107,7 @@ StartPosture startPosture(const ConfigNode& node) {
 
 void readWorld(const ConfigNode& world, WorldConfig& config) {
   world.allowOnly({"dt", "seed", "max_joint_speed", "lift_off_height", "leg_compliance", "start", "blocks",
-                   "steps", "tiles", "compliant", "clamp_foot", "block_stance", "pull"});
+                   "steps", "ramps", "tiles", "compliant", "clamp_foot", "block_stance", "pull"});
   if (world.has("dt")) config.dt = world["dt"].numberIn(1e-4, 0.1);
   if (world.has("seed")) config.seed = seedOf(world["seed"]);
   if (world.has("max_joint_speed")) config.max_joint_speed = world["max_joint_speed"].positive();
@@ -109,6 +123,8 @@ void readWorld(const ConfigNode& world, WorldConfig& config) {
     }
   }
   if (const auto steps = world.optional("steps")) config.steps = groundSteps(*steps);
+  if (const auto ramps = world.optional("ramps"))
+    for (const auto& item : ramps->elements()) config.ramps.push_back(ramp(item));
   if (const auto tiles = world.optional("tiles"))
     for (const auto& item : tiles->elements()) config.tiles.push_back(tileField(item));
   if (const auto patches = world.optional("compliant")) {

@@ -3,7 +3,8 @@
 // the tick rule of the lockstep programs) for 30 s at v_ref 0.1, 0.2 and 0.3 m/s, from the
 // scenarios' own start posture. Straight, the robot must get past the terrain (body origin
 // at x >= 2 m: the hind legs are beyond the step's edge at 0.7 m, or the platform's far
-// edge at 1.7 m, by then; 1.3 m into the tiles). On a circle of 1 m radius, left and right, it crosses the edge up
+// edge at 1.7 m, or the ramp's top or foot at 1.7 m, by then; 1.3 m into the tiles; 2 m
+// along the slope walked across). On a circle of 1 m radius, left and right, it crosses the edge up
 // and down again on every lap. Each test walks one scenario at all three speeds; the
 // controller was tuned on the randomised terrain benchmark, not on these
 // (docs/controller.md). Those that do not hold yet carry the label robustness_pending
@@ -85,10 +86,14 @@ TEST(TerrainScenarios, StepDownOf15cmStraight) { walksStraightOver("step_down_0.
 TEST(TerrainScenarios, PlatformOf10cmStraight) { walksStraightOver("platform_0.10"); }
 TEST(TerrainScenarios, GapOf10cmStraight) { walksStraightOver("gap_0.10"); }
 TEST(TerrainScenarios, TilesOf5cmStraight) { walksStraightOver("tiles_0.05"); }
+TEST(TerrainScenarios, RampUpOf15DegreesStraight) { walksStraightOver("ramp_up_15"); }
+TEST(TerrainScenarios, RampDownOf15DegreesStraight) { walksStraightOver("ramp_down_15"); }
+TEST(TerrainScenarios, AcrossASlopeOf15DegreesStraight) { walksStraightOver("ramp_across_15"); }
 TEST(TerrainScenarios, StepUpOf10cmTurning) { walksInCirclesOver("step_up_0.10"); }
 TEST(TerrainScenarios, StepDownOf10cmTurning) { walksInCirclesOver("step_down_0.10"); }
 TEST(TerrainScenarios, StepUpOf15cmTurning) { walksInCirclesOver("step_up_0.15"); }
 TEST(TerrainScenarios, PlatformOf10cmTurning) { walksInCirclesOver("platform_0.10"); }
+TEST(TerrainScenarios, RampUpOf15DegreesTurning) { walksInCirclesOver("ramp_up_15"); }
 
 }  // namespace
 }  // namespace walknet::robustness

@@ -185,6 +185,35 @@ TEST(KinematicWorld, NonFiniteAndInvalidCommandsKeepJointsStill) {
   EXPECT_THROW(world.step(c, 0.0), std::invalid_argument);
 }
 
+TEST(KinematicWorld, OnARampTheBodyStartsAboveItAndASwingFootTouchesDownOnTheSlope) {
+  WorldConfig config;
+  Ramp ramp;  // 0.3 m over 1 m, rising under the whole robot from x = -1
+  ramp.from = -1.0;
+  ramp.to = 1.0;
+  ramp.rise = 0.3;
+  config.ramps = {ramp};
+  KinematicWorld world = makeWorld(config);
+  EXPECT_NEAR(world.body().pose.translation.z(), 0.15 + config.start.height, 1e-9) << "origin above the slope";
+  EXPECT_EQ(world.body().legs_in_stance, 6);
+  for (LegId leg : kAllLegs) {
+    const Eigen::Vector3d foot = world.leg(leg).foot_world;
+    EXPECT_NEAR(foot.z(), 0.15 * (foot.x() + 1.0), 1e-6) << name(leg) << " stands on the slope";
+  }
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, 4.0, 0.0);
+  for (int k = 0; k < 3; ++k) world.step(c);
+  ASSERT_FALSE(world.leg(LegId::L1).ground_contact);
+  command(c, LegId::L1, 0.5, -2.0, 0.0);  // forward and down, onto higher ground
+  int steps = 0;
+  while (!world.leg(LegId::L1).ground_contact && steps < 50) {
+    world.step(c);
+    ++steps;
+  }
+  ASSERT_TRUE(world.leg(LegId::L1).ground_contact);
+  const Eigen::Vector3d ground = world.groundPoint(LegId::L1);
+  EXPECT_NEAR(ground.z(), 0.15 * (ground.x() + 1.0), 1e-9) << "on the slope where it landed";
+}
+
 TEST(KinematicWorld, ASwingFootReachingTheGroundTouchesDownOnTheSurface) {
   KinematicWorld world = makeWorld();
   LegCommands c = still();

@@ -25,6 +25,28 @@ TEST(TerrainSteps, EachStepSetsTheGroundFromItsXOnAcrossTheWholeWidth) {
   EXPECT_EQ(t.surfaceHeight(1.5, 0.0), 0.10);
 }
 
+TEST(TerrainRamps, TheFloorRisesLinearlyOverTheRampAndStaysRisenBeyondIt) {
+  Ramp up;
+  up.from = 1.0;
+  up.to = 2.0;
+  up.rise = 0.2;
+  Ramp across;
+  across.along_y = true;
+  across.from = 0.0;
+  across.to = 1.0;
+  across.rise = -0.1;
+  const Terrain t({}, {}, {}, {up, across});
+  EXPECT_NEAR(t.surfaceHeight(0.5, -3.0), 0.0, 1e-12);
+  EXPECT_NEAR(t.surfaceHeight(1.5, -3.0), 0.1, 1e-12);
+  EXPECT_NEAR(t.surfaceHeight(1.75, -800.0), 0.15, 1e-12) << "full width";
+  EXPECT_NEAR(t.surfaceHeight(5.0, -3.0), 0.2, 1e-12);
+  EXPECT_NEAR(t.surfaceHeight(0.5, 0.25), -0.025, 1e-12) << "the cross ramp goes down along y";
+  EXPECT_NEAR(t.surfaceHeight(1.5, 2.0), 0.1 - 0.1, 1e-12) << "ramps add up";
+  const Terrain with_block({{1.4, 1.6, -1.0, 1.0, 0.05}}, {}, {}, {up});
+  EXPECT_NEAR(with_block.surfaceHeight(1.5, 0.0), 0.1, 1e-12) << "a column lower than the ramp there is buried";
+  EXPECT_NEAR(with_block.surfaceHeight(1.1, 0.0), 0.02, 1e-12);
+}
+
 TEST(TerrainSteps, ALevelIsAColumnDownToTheFloorWithNothingUnderIt) {
   const Terrain t({}, {{0.6, -0.10}});  // the robot starts on the upper level and steps down
   EXPECT_EQ(t.floor(), -0.10);

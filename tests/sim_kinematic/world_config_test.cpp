@@ -52,6 +52,21 @@ TEST(WorldConfig, EveryShippedScenarioLoadsAndStartsStanding) {
   EXPECT_GE(count, 5 + 18);  // the examples and the behaviour scenarios
 }
 
+TEST(WorldConfig, ReadsRampsAndNamesWhatIsWrongWithOne) {
+  const WorldConfig c = parseScenario("world:\n  ramps: [{x: [0.7, 1.7], rise: 0.27}, {y: [-1, 1], rise: -0.5}]\n", "r.yaml");
+  ASSERT_EQ(c.ramps.size(), 2u);
+  EXPECT_FALSE(c.ramps[0].along_y);
+  EXPECT_EQ(c.ramps[0].from, 0.7);
+  EXPECT_EQ(c.ramps[0].to, 1.7);
+  EXPECT_EQ(c.ramps[0].rise, 0.27);
+  EXPECT_TRUE(c.ramps[1].along_y);
+  EXPECT_NE(errorOf("world:\n  ramps: [{x: [0, 1], y: [0, 1], rise: 0.1}]\n").find("either x"), std::string::npos);
+  EXPECT_NE(errorOf("world:\n  ramps: [{rise: 0.1}]\n").find("either x"), std::string::npos);
+  EXPECT_NE(errorOf("world:\n  ramps: [{x: [1, 0], rise: 0.1}]\n").find("low < high"), std::string::npos);
+  EXPECT_NE(errorOf("world:\n  ramps: [{x: [0, 0.1], rise: 0.2}]\n").find("steeper than 45 degrees"), std::string::npos);
+  EXPECT_NE(errorOf("world:\n  ramps: [{x: [0, 1], rise: .nan}]\n").find("rise"), std::string::npos);
+}
+
 TEST(WorldConfig, ReadsEveryDisturbanceKind) {
   const WorldConfig c = parseScenario(R"(
 world:

@@ -1,7 +1,8 @@
 #pragma once
-// The ground (world frame): a floor and columns standing on it — blocks, the levels
-// between full-width steps, random tiles (world_config.hpp). The surface is the highest
-// column over a point, else the floor; nothing overhangs, nothing is inclined.
+// The ground (world frame): a floor, sloped by full-width ramps, and columns standing on it
+// — blocks, the levels between full-width steps, random tiles (world_config.hpp). The
+// surface is the highest column over a point, else the floor; nothing overhangs, and only
+// the floor is inclined.
 
 #include <Eigen/Core>
 
@@ -17,11 +18,12 @@ class Terrain {
   // The floor is the lowest level the steps give (0 without steps below it); the levels
   // above it become full-width columns, and each tile field is kept as a grid.
   explicit Terrain(std::vector<Block> blocks = {}, const std::vector<GroundStep>& steps = {},
-                   const std::vector<TileField>& tiles = {});
+                   const std::vector<TileField>& tiles = {}, std::vector<Ramp> ramps = {});
 
   // Height of the surface under (x, y): the highest column covering it (its edges
-  // included), else the floor [m].
+  // included), else the floor there [m].
   double surfaceHeight(double x, double y) const;
+  // The floor's level where no ramp has raised or lowered it [m].
   double floor() const { return floor_; }
   // True if `point` is inside a column, deeper than `margin` below its faces and top (a
   // negative margin grows the column: a point on a face counts as inside).
@@ -56,6 +58,7 @@ class Terrain {
   double floor_ = 0.0;
   std::vector<Block> blocks_;
   std::vector<TileGrid> grids_;
+  std::vector<Ramp> ramps_;
 };
 
 }  // namespace walknet

@@ -44,6 +44,21 @@ struct GroundStep {
   double z = 0.0;
 };
 
+// A full-width ramp: the floor rises by `rise` (< 0: falls), linearly over [from, to]
+// along x (or, with along_y, along y), and stays risen beyond `to`. Ramps add up, and
+// columns stand at their own heights above them: a slope of the floor, not a column [m].
+struct Ramp {
+  bool along_y = false;
+  double from = 0.0, to = 0.0;
+  double rise = 0.0;
+  double heightAt(double x, double y) const {
+    const double s = along_y ? y : x;
+    return rise * (s <= from ? 0.0 : s >= to ? 1.0 : (s - from) / (to - from));
+  }
+};
+// Steeper ramps than this (rise over run) are an error: the kinematic world has no slipping.
+constexpr double kMaxRampSlope = 1.0;
+
 // Random tiles: the region [x_lo, x_hi] x [y_lo, y_hi] cut into squares of side `size`
 // from its low corner (the last row and column cut at the region's edge), each a column
 // whose top z is drawn uniformly from [height_lo, height_hi] (world frame) by
@@ -102,6 +117,7 @@ struct WorldConfig {
   StartPosture start;
   std::vector<Block> blocks;      // as the scenario gives them; a block without y is full width
   std::vector<GroundStep> steps;  // by increasing x
+  std::vector<Ramp> ramps;
   std::vector<TileField> tiles;
   std::vector<CompliantPatch> compliant;
   std::vector<LegWindow> clamp_foot;    // the tarsus cannot leave the ground
