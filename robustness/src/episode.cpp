@@ -204,6 +204,21 @@ std::string terrainYaml(GroundKind ground, double height, std::uint64_t seed) {
     for (std::size_t k = behind.size(); k-- > 0;)
       y << "    - {x: " << number(behind[k].first) << ", z: " << number(k > 0 ? behind[k - 1].second : 0.0) << "}\n";
     for (const auto& [x, level] : ahead) y << "    - {x: " << number(x) << ", z: " << number(level) << "}\n";
+  } else if (ground == GroundKind::Ramps) {
+    // Ahead of the start square only: a ramp lifts the floor beyond it too, so one behind
+    // the body would lift the start.
+    y << "  ramps:\n";
+    double level = 0.0;
+    for (double x = kAhead + onGrid(draw.uniform(0.0, 0.5), 100); x < kFar;) {
+      const double run = onGrid(draw.uniform(0.8, 1.5), 100);
+      const double rise = onGrid(draw.uniform(0.5, 1.0) * height, 1000);
+      const bool may_rise = level + rise <= 2 * height + 1e-9, may_fall = level - rise >= -2 * height - 1e-9;
+      const double signed_rise = may_rise && (!may_fall || draw.chance(0.5)) ? rise : -rise;
+      level = onGrid(level + signed_rise, 1000);
+      y << "    - {x: [" << number(x) << ", " << number(onGrid(x + run, 100)) << "], rise: " << number(signed_rise)
+        << "}\n";
+      x = onGrid(x + run + draw.uniform(0.5, 1.0), 100);
+    }
   }
   return y.str();
 }
@@ -258,6 +273,7 @@ std::string toString(GroundKind kind) {
     case GroundKind::Compliant: return "compliant";
     case GroundKind::Tiles: return "tiles";
     case GroundKind::Steps: return "steps";
+    case GroundKind::Ramps: return "ramps";
   }
   return "?";
 }
@@ -276,7 +292,8 @@ Episode drawEpisode(const std::string& seed_set, int episode_index, const Episod
     e.ground = draw.chance(ranges.compliant_probability) ? GroundKind::Compliant : GroundKind::Flat;
   else
     e.ground = draw.chance(0.5) ? GroundKind::Tiles : GroundKind::Steps;
-  if (e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps) e.terrain_height = ranges.terrain_height;
+  if (e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps || e.ground == GroundKind::Ramps)
+    e.terrain_height = ranges.terrain_height;
   e.profile = drawProfile(ranges, draw);
   e.disturbances = drawDisturbances(ranges, e.profile, draw);
   e.robot_file_name = e.id + ".robot.yaml";

@@ -161,6 +161,10 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
                "  uniform in [0, terrain height], or full-width steps up or down by 0.5–1 terrain height\n"
                "  every 0.8–1.5 m (levels within ±2), around a flat start square, half each"
              : "")
+     << (f.no_fall_ramps.trials > 0
+             ? "; with `--ground ramps` instead full-width ramps up or down by 0.5–1 terrain height over\n"
+               "  0.8–1.5 m between level stretches of 0.5–1 m (levels within ±2), ahead of a flat start"
+             : "")
      << ".\n\n"
      << "A held reference is judged from 2 s after it began to its end (if that leaves ≥ 2 s),\n"
      << "unless a fall or a disturbance falls in that time. Steps to settle: on the first held\n"
@@ -177,6 +181,7 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
      << "| compliant ground | " << proportion(f.no_fall_compliant) << " |\n";
   if (f.no_fall_tiles.trials > 0) md << "| tiles | " << proportion(f.no_fall_tiles) << " |\n";
   if (f.no_fall_steps.trials > 0) md << "| steps | " << proportion(f.no_fall_steps) << " |\n";
+  if (f.no_fall_ramps.trials > 0) md << "| ramps | " << proportion(f.no_fall_ramps) << " |\n";
   md << "| of those that fell: upright at the end | " << proportion(f.stood_up) << " |\n\n";
   std::map<std::string, Proportion> by_kind;
   for (const EpisodeRun& run : runs) {

@@ -4,12 +4,14 @@
 //  - RegressionGuard asserts the figures this controller reaches on this seed set, with a
 //    margin of about two standard errors below them, so that a change that makes the walk
 //    worse fails here;
-//  - TerrainRegressionGuard does the same on uneven ground (issue #13): tiles up to 5 cm and
-//    full-width steps up to 10 cm;
+//  - TerrainRegressionGuard does the same on uneven ground (issue #13): tiles up to 5 cm,
+//    full-width steps up to 10 cm and ramps rising up to 0.134 m (slopes up to 9.5 degrees);
 //  - IssueTargets asserts the figures the controller is meant to reach (issue #12). They do
 //    not hold yet: labelled robustness_pending, left out of ./scripts/test, run by
 //    ./scripts/test -L pending. The numbers both were set from are in docs/robustness.md.
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "walknet/robustness/benchmark.hpp"
 
@@ -29,6 +31,11 @@ constexpr double kGuardStoodUp = 0.5;     // measured 0.75 (3 of 4)
 constexpr int kTerrainEpisodes = 100;     // per ground
 constexpr double kGuardTilesNoFall = 0.92;  // measured 0.96 (96 of 100)
 constexpr double kGuardStepsNoFall = 0.72;  // measured 0.80 (80 of 100)
+constexpr double kGuardRampsNoFall = 0.95;  // measured 1.00 (100 of 100)
+// Speed within 10 % on those grounds: standing at the first edge does not fall either.
+constexpr double kGuardTilesSpeed = 0.19;   // measured 0.254 (52 of 205); without the swing's search 0.137
+constexpr double kGuardStepsSpeed = 0.19;   // measured 0.254 (48 of 189); without it 0.029
+constexpr double kGuardRampsSpeed = 0.72;   // measured 0.776 (159 of 205); without it 0.557
 
 const BenchmarkFigures& figures() {
   static const BenchmarkFigures f = [] {
@@ -74,14 +81,24 @@ BenchmarkFigures terrainFigures(GroundKind ground, double height) {
 }
 
 TEST(RobustnessCi, TerrainRegressionGuard) {
-  const BenchmarkFigures tiles = terrainFigures(GroundKind::Tiles, 0.05);
-  const BenchmarkFigures steps = terrainFigures(GroundKind::Steps, 0.10);
-  report("tiles up to 5 cm: without a fall", tiles.no_fall);
-  report("steps up to 10 cm: without a fall", steps.no_fall);
-  ASSERT_EQ(tiles.no_fall.trials, kTerrainEpisodes);
-  ASSERT_EQ(steps.no_fall.trials, kTerrainEpisodes);
-  EXPECT_GE(tiles.no_fall.rate(), kGuardTilesNoFall);
-  EXPECT_GE(steps.no_fall.rate(), kGuardStepsNoFall);
+  struct Ground {
+    const char* name;
+    GroundKind kind;
+    double height;
+    double guard_no_fall, guard_speed;
+  };
+  // Speed within 10 % too: a robot that stands at the first edge does not fall either.
+  const Ground grounds[] = {{"tiles up to 5 cm", GroundKind::Tiles, 0.05, kGuardTilesNoFall, kGuardTilesSpeed},
+                            {"steps up to 10 cm", GroundKind::Steps, 0.10, kGuardStepsNoFall, kGuardStepsSpeed},
+                            {"ramps up to 9.5 degrees", GroundKind::Ramps, 0.134, kGuardRampsNoFall, kGuardRampsSpeed}};
+  for (const Ground& g : grounds) {
+    const BenchmarkFigures f = terrainFigures(g.kind, g.height);
+    report((std::string(g.name) + ": without a fall").c_str(), f.no_fall);
+    report((std::string(g.name) + ": speed within 10 %").c_str(), f.speed_within_10);
+    ASSERT_EQ(f.no_fall.trials, kTerrainEpisodes) << g.name;
+    EXPECT_GE(f.no_fall.rate(), g.guard_no_fall) << g.name;
+    EXPECT_GE(f.speed_within_10.rate(), g.guard_speed) << g.name;
+  }
 }
 
 TEST(RobustnessCi, IssueTargets) {

@@ -160,6 +160,38 @@ TEST(RobustnessEpisode, UnevenGroundIsDrawnOnlyWhenAskedAndChangesNothingElse) {
   EXPECT_GT(steps, 10);
 }
 
+TEST(RobustnessEpisode, RampsAreDrawnOnlyWhenAskedAheadOfAFlatStart) {
+  EpisodeRanges ramps;
+  ramps.ground = GroundKind::Ramps;
+  ramps.terrain_height = 0.2;
+  for (int i = 0; i < 20; ++i) {
+    const Episode mixed = draw("ramps", i), e = draw("ramps", i, ramps);
+    EXPECT_NE(mixed.ground, GroundKind::Ramps) << mixed.id;
+    ASSERT_EQ(e.ground, GroundKind::Ramps) << e.id;
+    EXPECT_EQ(e.seed, mixed.seed) << e.id;
+    const EpisodeSetup parsed = parseEpisode(e);
+    ASSERT_GT(parsed.world.ramps.size(), 5u) << e.id;
+    const KinematicWorld world(parsed.world_robot, parsed.world);
+    EXPECT_EQ(world.body().legs_in_stance, 6) << e.id;
+    for (double x = -10; x < 0.7; x += 0.1) ASSERT_EQ(world.terrain().surfaceHeight(x, 0.3), 0.0) << e.id << " x " << x;
+    double lowest = 0.0, highest = 0.0, steepest = 0.0;
+    for (const Ramp& r : parsed.world.ramps) {
+      EXPECT_FALSE(r.along_y);
+      EXPECT_GE(std::abs(r.rise), 0.1 - 1e-9) << e.id;
+      EXPECT_LE(std::abs(r.rise), 0.2 + 1e-9) << e.id;
+      steepest = std::max(steepest, std::abs(r.rise) / (r.to - r.from));
+    }
+    for (double x = 0.7; x <= 15; x += 0.05) {
+      lowest = std::min(lowest, world.terrain().surfaceHeight(x, 0.0));
+      highest = std::max(highest, world.terrain().surfaceHeight(x, 0.0));
+    }
+    EXPECT_GE(lowest, -0.4 - 1e-9) << e.id;
+    EXPECT_LE(highest, 0.4 + 1e-9) << e.id;
+    EXPECT_GT(highest - lowest, 0.15) << e.id;
+    EXPECT_LE(steepest, 0.2 / 0.8 + 1e-9) << e.id;
+  }
+}
+
 TEST(RobustnessEpisode, ATerrainEpisodeWrittenOutLoadsAsTheProgramsLoadIt) {
   EpisodeRanges ranges;
   ranges.ground = GroundKind::Tiles;

@@ -35,6 +35,8 @@ enum class GroundKind {
   Compliant,  // everywhere: feet sink 2 cm and drift
   Tiles,      // random tiles of 0.1-0.3 m, tops in [0, terrain_height]
   Steps,      // full-width steps up or down by 0.5-1 x terrain_height every 0.8-1.5 m, levels within ±2 x
+  Ramps,      // ahead of the start: full-width ramps up or down by 0.5-1 x terrain_height over 0.8-1.5 m,
+              // between level stretches of 0.5-1 m, levels within ±2 x (only with --ground ramps)
 };
 std::string toString(GroundKind kind);
 // Which grounds the episodes draw from (walknet_robustness --ground).
@@ -62,7 +64,7 @@ struct EpisodeRanges {
   GroundMix ground_mix = GroundMix::FlatOrCompliant;
   // When set, every episode has this ground (e.g. the CI subset runs both grounds).
   std::optional<GroundKind> ground;
-  double terrain_height = 0.05;  // of tiles and steps [m]
+  double terrain_height = 0.05;  // of tiles, steps and ramps [m]
 };
 
 struct Disturbances {
@@ -79,7 +81,7 @@ struct Episode {
   StartKind start_kind = StartKind::Uniform;
   std::array<double, kLegCount> start_step_position{};  // as drawn, L1..R3
   GroundKind ground = GroundKind::Flat;
-  double terrain_height = 0.0;  // of tiles or steps [m]
+  double terrain_height = 0.0;  // of tiles, steps or ramps [m]
   std::vector<Setpoint> profile;
   Disturbances disturbances;
   std::string scenario_yaml;  // the scenario file; names `robot_file_name` as its robot
