@@ -148,7 +148,10 @@ bool LegAgentNode::tryCompute(bool give_up_waiting) {
     if (neighbours_[slot].live(now, neighbour_timeout)) {
       if (const CoordinationSignal* c = neighbours_[slot].atOrBefore(k - 1)) *slots[slot] = *c;
     } else {
-      *silent[slot] = neighbours_[slot].everHeard();
+      // Silent after it walked: its leg may be in the air. One only announced (status) has
+      // not moved its leg, and status alone comes at about the timeout: counting such a
+      // neighbour made the first ticks of a lockstep run depend on wall-clock timing.
+      *silent[slot] = !neighbours_[slot].empty();
     }
   }
   in.dt = (previous_utime_ && pending_->utime > *previous_utime_) ? (pending_->utime - *previous_utime_) * 1e-6 : 0.01;

@@ -159,15 +159,31 @@ TEST_F(LegAgentNodeTest, ALegBehindItsPepLiftsBesideNeighboursThatNeverSpoke) {
 }
 
 TEST_F(LegAgentNodeTest, ANeighbourThatFellSilentKeepsTheLegOnTheGroundAsASwingingOneWould) {
-  neighboursAndSupervisorAt(-1);  // the neighbours spoke ...
+  neighboursAndSupervisorAt(-1);
+  sendWorld(0);
+  deliver();
+  for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) sendNeighbour(leg, 0);  // they walked ...
   deliver();
   clock_.advance(std::chrono::seconds(1));  // ... and fell silent (longer than neighbour_timeout)
+  sendSupervisor(0);
+  sendWorld(1, kBehindThePep);
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u);
+  EXPECT_EQ(commands_[1].state, static_cast<int8_t>(LegState::Stance))
+      << "a silent neighbour's foot may be in the air: lifting beside it took away the support";
+}
+
+TEST_F(LegAgentNodeTest, ANeighbourOnlyAnnouncedThatFallsQuietDoesNotInhibit) {
+  // Announced (status) but never ticked: its leg has not moved. Status comes about once per
+  // neighbour_timeout, so counting it would make the first ticks depend on wall-clock time.
+  neighboursAndSupervisorAt(-1);
+  deliver();
+  clock_.advance(std::chrono::seconds(1));
   sendSupervisor(-1);
   sendWorld(0, kBehindThePep);
   deliver();
   ASSERT_EQ(commands_.size(), 1u);
-  EXPECT_EQ(commands_[0].state, static_cast<int8_t>(LegState::Stance))
-      << "a silent neighbour's foot may be in the air: lifting beside it took away the support";
+  EXPECT_EQ(commands_[0].state, static_cast<int8_t>(LegState::Swing));
 }
 
 TEST_F(LegAgentNodeTest, AReSentTickGetsTheSameAnswer) {

@@ -32,7 +32,6 @@ class TickHistory {
     heard_ = true;
   }
   bool live(TimePoint now, Duration timeout) const { return heard_ && now - last_heard_ <= timeout; }
-  bool everHeard() const { return heard_; }
   bool empty() const { return by_tick_.empty(); }
   int64_t newestTick() const { return by_tick_.empty() ? INT64_MIN : by_tick_.rbegin()->first; }
   // The newest message computed for `tick` or earlier.

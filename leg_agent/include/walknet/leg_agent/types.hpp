@@ -50,10 +50,11 @@ struct CoordinationSignal {
 };
 
 // The neighbours a leg listens to. An empty slot is a neighbour that does not exist, has
-// not spoken yet, or has fallen silent. A silent one (heard before: its agent died or its
-// link dropped) may have its foot in the air, frozen there; its neighbours lifting too took
-// away a tripod's support. So it counts for rule 1 as a swinging leg and keeps this leg on
-// the ground, and exerts no other influence. One that never spoke exerts none at all.
+// not spoken yet, or has fallen silent. A silent one (it sent coordination messages
+// before: its agent died or its link dropped) may have its foot in the air, frozen there;
+// its neighbours lifting too took away a tripod's support. So it counts for rule 1 as a
+// swinging leg and keeps this leg on the ground, and exerts no other influence. One that
+// never sent a coordination message exerts none at all.
 struct Neighbours {
   std::optional<CoordinationSignal> rostral;        // next leg towards the head, same side
   std::optional<CoordinationSignal> caudal;         // next leg towards the tail, same side
