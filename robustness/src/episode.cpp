@@ -163,7 +163,15 @@ std::string robotYaml(const std::string& nominal_yaml, const RobotGeometry& nomi
          "'s segments changed (the controller is not told).\n" + out.c_str() + "\n";
 }
 
-// The terrain of a tiles or steps episode, as scenario lines under world:. Drawn from its
+// The next change of level of steps or ramps: up or down by 0.5-1 heights, the level kept
+// within ±2 heights [m].
+double levelChange(PortableRandom& draw, double level, double height) {
+  const double rise = onGrid(draw.uniform(0.5, 1.0) * height, 1000);
+  const bool may_rise = level + rise <= 2 * height + 1e-9, may_fall = level - rise >= -2 * height - 1e-9;
+  return may_rise && (!may_fall || draw.chance(0.5)) ? rise : -rise;
+}
+
+// The terrain of a tiles, steps or ramps episode, as scenario lines under world:. Drawn from its
 // own generator (seeded by the episode's seed), so that the rest of the episode is what
 // the same index draws on any other ground.
 std::string terrainYaml(GroundKind ground, double height, std::uint64_t seed) {
@@ -191,9 +199,7 @@ std::string terrainYaml(GroundKind ground, double height, std::uint64_t seed) {
       std::vector<std::pair<double, double>> out;  // (x of the edge, level beyond it)
       double level = 0.0;
       for (double x = from; std::abs(x) < kFar; x += direction * onGrid(draw.uniform(0.8, 1.5), 100)) {
-        const double rise = onGrid(draw.uniform(0.5, 1.0) * height, 1000);
-        const bool may_rise = level + rise <= 2 * height + 1e-9, may_fall = level - rise >= -2 * height - 1e-9;
-        level = onGrid(may_rise && (!may_fall || draw.chance(0.5)) ? level + rise : level - rise, 1000);
+        level = onGrid(level + levelChange(draw, level, height), 1000);
         out.push_back({onGrid(x, 100), level});
       }
       return out;
@@ -211,12 +217,9 @@ std::string terrainYaml(GroundKind ground, double height, std::uint64_t seed) {
     double level = 0.0;
     for (double x = kAhead + onGrid(draw.uniform(0.0, 0.5), 100); x < kFar;) {
       const double run = onGrid(draw.uniform(0.8, 1.5), 100);
-      const double rise = onGrid(draw.uniform(0.5, 1.0) * height, 1000);
-      const bool may_rise = level + rise <= 2 * height + 1e-9, may_fall = level - rise >= -2 * height - 1e-9;
-      const double signed_rise = may_rise && (!may_fall || draw.chance(0.5)) ? rise : -rise;
-      level = onGrid(level + signed_rise, 1000);
-      y << "    - {x: [" << number(x) << ", " << number(onGrid(x + run, 100)) << "], rise: " << number(signed_rise)
-        << "}\n";
+      const double rise = levelChange(draw, level, height);
+      level = onGrid(level + rise, 1000);
+      y << "    - {x: [" << number(x) << ", " << number(onGrid(x + run, 100)) << "], rise: " << number(rise) << "}\n";
       x = onGrid(x + run + draw.uniform(0.5, 1.0), 100);
     }
   }

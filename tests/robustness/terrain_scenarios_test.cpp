@@ -31,14 +31,19 @@ struct Walk {
   double path = 0.0;  // [m] body origin, summed every 0.5 s
 };
 
-Walk walkScenario(const std::string& scenario, double v_ref, double yaw_rate_ref) {
-  BenchmarkSetup setup =
+const BenchmarkSetup& setup() {
+  static const BenchmarkSetup s =
       loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
+  return s;
+}
+
+Walk walkScenario(const std::string& scenario, double v_ref, double yaw_rate_ref) {
+  const BenchmarkSetup& s = setup();
   ClosedLoopSetup loop;
-  loop.world_robot = setup.nominal_robot;
-  loop.controller_robot = setup.nominal_robot;
-  loop.parameters = setup.parameters;
-  loop.target_nets = setup.target_nets;
+  loop.world_robot = s.nominal_robot;
+  loop.controller_robot = s.nominal_robot;
+  loop.parameters = s.parameters;
+  loop.target_nets = s.target_nets;
   loop.world = loadScenario(kConfig + "scenarios/" + scenario + ".yaml");
   loop.profile = SetpointProfile::constant(true, v_ref, yaw_rate_ref);
   loop.duration_s = kDuration;
