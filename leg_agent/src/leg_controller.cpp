@@ -54,6 +54,22 @@ int LegController::holdDistance(bool holding_here, const Neighbours& n) const {
   return nearest < reach ? nearest + 1 : kNoHold;
 }
 
+JointAngles LegController::footLowering(const JointAngles& q) const {
+  const Eigen::Matrix3d jacobian = kinematics_.jacobian(q);
+  const Eigen::Matrix<double, 3, 2> beta_gamma = jacobian.rightCols<2>();
+  const Eigen::Matrix2d normal = beta_gamma.transpose() * beta_gamma;
+  const Eigen::Vector2d down = beta_gamma.transpose() * -Eigen::Vector3d::UnitZ();
+  const double det = normal(0, 0) * normal(1, 1) - normal(0, 1) * normal(1, 0);
+  // A leg stretched straight (tibia in line with the femur) cannot move its foot down by
+  // both joints at once: beta lowers it, and the search ends at beta's limit.
+  if (!(std::abs(det) > 1e-12)) return JointAngles(0.0, -1.0, 0.0);
+  const Eigen::Vector2d d(( normal(1, 1) * down[0] - normal(0, 1) * down[1]) / det,
+                          (-normal(1, 0) * down[0] + normal(0, 0) * down[1]) / det);
+  const double largest = d.cwiseAbs().maxCoeff();
+  if (!d.allFinite() || largest < 1e-9) return JointAngles(0.0, -1.0, 0.0);
+  return JointAngles(0.0, d[0] / largest, d[1] / largest);
+}
+
 JointAngles LegController::swingTarget(const Neighbours& n) const {
   const LegGeometry& g = kinematics_.geometry();
   JointAngles target = aep_angles_;
@@ -107,11 +123,16 @@ LegOutputs LegController::step(const LegInputs& in) {
   const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit ||
                                   s.angles[0] <= g.limits[0].lo + kJointLimitMargin;
   // A stance leg that has lost the ground carries nothing. At its posterior limit it cannot
-  // retract, and with beta at its lower limit its ground search has nowhere to go (a leg
-  // folded under a body that rises after a fall even lifts its foot as beta lowers): it
-  // steps, and the swing finds the ground at its end.
-  const bool lost_at_limit = walking && !s.ground_contact &&
-                             (at_posterior_limit || s.angles[1] <= g.limits[1].lo + kJointLimitMargin);
+  // retract, and with the joint that leads its ground search at its limit the search has
+  // nowhere to go: it steps, and the swing finds the ground at its end.
+  const JointAngles lowering = s.ground_contact ? JointAngles::Zero() : footLowering(s.angles);
+  auto searchBlocked = [&] {
+    const int lead = std::abs(lowering[1]) >= std::abs(lowering[2]) ? 1 : 2;
+    const JointLimits& limits = g.limits[std::size_t(lead)];
+    return lowering[lead] < 0 ? s.angles[lead] <= limits.lo + kJointLimitMargin
+                              : s.angles[lead] >= limits.hi - kJointLimitMargin;
+  };
+  const bool lost_at_limit = walking && !s.ground_contact && (at_posterior_limit || searchBlocked());
   const bool behind_pep = walking && ((s.ground_contact && foot_x <= shifted_pep && high_enough) || lost_at_limit);
 
   if (!started_) {
@@ -153,7 +174,7 @@ LegOutputs LegController::step(const LegInputs& in) {
     const double speed_factor =
         speed_control_.factor(forwardSpeedAt(reference.v_ref, reference.yaw_rate_ref, foot.y()),
                               forwardSpeedAt(in.body.forward_speed, in.body.yaw_rate, foot.y()), in.dt);
-    out.velocity = stance_net_.velocity(s, height, in.body, reference, touch_down, speed_factor);
+    out.velocity = stance_net_.velocity(s, height, in.body, reference, touch_down, speed_factor, lowering);
     if (at_posterior_limit) out.velocity[0] = std::max(out.velocity[0], 0.0);
     if (hold_distance != kNoHold) out.velocity[0] = 0.0;
     out.state = walking ? LegState::Stance : LegState::Standing;

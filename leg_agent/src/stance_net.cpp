@@ -5,11 +5,16 @@
 namespace walknet {
 
 JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const BodyMotion& body,
-                                const SupervisorReference& reference, bool first_tick, double speed_factor) const {
+                                const SupervisorReference& reference, bool first_tick, double speed_factor,
+                                const JointAngles& foot_lowering) const {
   JointAngles w = JointAngles::Zero();
   // beta: the body-height controller, active also when standing; a stance foot that has
-  // lost the ground (the body rolled away from it, soft ground gave way) searches for it.
-  w[1] = sensors.ground_contact ? p_.height_gain * (height - reference_height_) : -p_.ground_search_velocity;
+  // lost the ground (the body rolled away from it, soft ground gave way) searches for it
+  // straight down.
+  if (sensors.ground_contact)
+    w[1] = p_.height_gain * (height - reference_height_);
+  else
+    w.tail<2>() = p_.ground_search_velocity * foot_lowering.tail<2>();
   if (reference.walking_on) {
     // The swing's last velocity is not a movement the stance should continue. Nor is a
     // foot off the ground moved by the body: what the joints measure then is their own
@@ -18,7 +23,7 @@ JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const 
     const bool passive = sensors.ground_contact && !first_tick;
     const JointAngles measured = passive ? sensors.velocity : JointAngles::Zero();
     w[0] = std::min(p_.feedback_gain * speed_factor * measured[0], -p_.walking_on_velocity);
-    w[2] = p_.gamma_feedback_gain * measured[2];
+    w[2] += p_.gamma_feedback_gain * measured[2];
     if (segment(leg_) != kMiddle)  // front and hind legs steer (Cruse et al. 1998, p. 634)
       w[0] += sideSign(leg_) * p_.yaw_gain * (reference.yaw_rate_ref - body.yaw_rate);
   }

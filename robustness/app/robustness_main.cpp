@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   std::string seed_set = "A", ground = "mixed", out_dir = "robustness", report_file;
   int episodes = 200, first = 0, jobs = 0, worst = 3;
   double duration = 30.0, terrain_height = 0.05;
-  bool quiet = false;
+  bool quiet = false, held = false;
 
   CLI::App app{
       "walknet_robustness: N seeded, randomised episodes of the closed loop in one process — random start "
@@ -104,6 +104,10 @@ int main(int argc, char** argv) {
   app.add_option("--config", controller_file, "controller parameters (YAML)")->capture_default_str();
   app.add_option("--target-net", target_net_file, "rule-4 target nets (YAML)")->capture_default_str();
   app.add_option("--robot", robot_file, "the nominal robot (YAML); episodes change one leg of it")->capture_default_str();
+  app.add_flag("--held", held,
+               "held-reference episodes: one reference each, held from a walking start, without stands or "
+               "disturbances, long enough for 10 stance strokes at v_ref (at least --duration); the gait is "
+               "judged after every leg's fifth step (docs/robustness_held.md)");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   CLI11_PARSE(app, argc, argv);
 
@@ -119,6 +123,7 @@ int main(int argc, char** argv) {
     if (kinds.count(ground)) setup.ranges.ground = kinds.at(ground);
     if (ground == "uneven") setup.ranges.ground_mix = GroundMix::TilesOrSteps;
     setup.ranges.terrain_height = terrain_height;
+    setup.ranges.held_reference = held;
     if (jobs == 0) jobs = int(std::max(1u, std::thread::hardware_concurrency()));
 
     ProgressBar bar(quiet);
@@ -134,7 +139,8 @@ int main(int argc, char** argv) {
     ReportContext context;
     std::ostringstream height_text;
     height_text << terrain_height;
-    context.command = "walknet_robustness --episodes " + std::to_string(episodes) + " --seed-set " + seed_set +
+    context.command = std::string("walknet_robustness ") + (held ? "--held " : "") + "--episodes " +
+                      std::to_string(episodes) + " --seed-set " + seed_set +
                       (first ? " --first " + std::to_string(first) : "") + " --ground " + ground +
                       (ground == "tiles" || ground == "steps" || ground == "uneven" || ground == "ramps"
                            ? " --terrain-height " + height_text.str()
@@ -203,8 +209,9 @@ int main(int argc, char** argv) {
     std::printf("speed within 10 %%: %.1f %% of %d held references; yaw rate within 25 %%: %.1f %% of %d\n",
                 100 * figures.speed_within_10.rate(), figures.speed_within_10.trials, 100 * figures.yaw_within_25.rate(),
                 figures.yaw_within_25.trials);
-    std::printf("slow gait pattern: %.1f %% of %d; tripod at >= 0.4 m/s: %.1f %% of %d; settled within 5 steps: %.1f %% of %d\n",
-                100 * figures.slow_gait.rate(), figures.slow_gait.trials, 100 * figures.fast_tripod.rate(),
+    std::printf("slow gait pattern: %.1f %% of %d (straight %.1f %% of %d); tripod at >= 0.4 m/s: %.1f %% of %d; settled within 5 steps: %.1f %% of %d\n",
+                100 * figures.slow_gait.rate(), figures.slow_gait.trials, 100 * figures.slow_gait_straight.rate(),
+                figures.slow_gait_straight.trials, 100 * figures.fast_tripod.rate(),
                 figures.fast_tripod.trials, 100 * figures.settled_within_5.rate(), figures.settled_within_5.trials);
     std::printf("report: %s\n", (out / "report.md").string().c_str());
   } catch (const std::exception& e) {

@@ -128,7 +128,11 @@ BenchmarkFigures benchmarkFigures(const std::vector<EpisodeRun>& runs) {
         count(f.yaw_within_25, std::abs(*s.yaw_rate_error) <= 0.25);
         f.yaw_rate_errors.push_back(*s.yaw_rate_error);
       }
-      if (s.v_ref <= 0.1) count(f.slow_gait, slowGaitPattern(s));
+      if (!s.gait_judged) continue;
+      if (s.v_ref <= 0.1) {
+        count(f.slow_gait, slowGaitPattern(s));
+        count(s.yaw_rate_ref == 0.0 ? f.slow_gait_straight : f.slow_gait_turning, slowGaitPattern(s));
+      }
       if (s.v_ref >= 0.4) count(f.fast_tripod, s.gait == "tripod");
     }
   }

@@ -30,6 +30,8 @@ PortableRandom drawFor(const std::string& seed_set, int index) {
 // what was drawn (k / per_unit is the double nearest to the decimal, as the reader's is).
 double onGrid(double x, double per_unit) { return std::round(x * per_unit) / per_unit; }
 
+constexpr double kMaxHeldDuration = 600.0;  // a held-reference episode at the slowest v_ref [s]
+
 std::string number(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", x);
@@ -85,6 +87,10 @@ std::vector<Setpoint> drawProfile(const EpisodeRanges& r, PortableRandom& draw) 
   };
   double v = 0, yaw = 0;
   drawReference(v, yaw);
+  if (r.held_reference) {
+    push(0, true, v, yaw);
+    return profile;
+  }
   double t = 0;
   if (draw.chance(r.standing_start_probability)) {
     push(0, false, v, yaw);
@@ -298,7 +304,13 @@ Episode drawEpisode(const std::string& seed_set, int episode_index, const Episod
   if (e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps || e.ground == GroundKind::Ramps)
     e.terrain_height = ranges.terrain_height;
   e.profile = drawProfile(ranges, draw);
-  e.disturbances = drawDisturbances(ranges, e.profile, draw);
+  if (ranges.held_reference) {
+    e.held_reference = true;
+    const double strokes_s = ranges.held_strokes * controller.step.step_length / e.profile.front().v_ref;
+    e.duration_s = onGrid(std::min(std::max(ranges.duration_s, strokes_s), kMaxHeldDuration), 10);
+  } else {
+    e.disturbances = drawDisturbances(ranges, e.profile, draw);
+  }
   e.robot_file_name = e.id + ".robot.yaml";
   e.robot_yaml = robotYaml(nominal_robot_yaml, nominal, e.disturbances);
   const RobotGeometry world_robot = parseRobotGeometry(e.robot_yaml, e.robot_file_name);

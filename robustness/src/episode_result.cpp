@@ -118,14 +118,25 @@ EpisodeResult evaluateEpisode(const Episode& episode, const RunRecord& record) {
     seg.disturbed = (d.pull && overlaps(d.pull->window.from, d.pull->window.to, judged_from, to)) ||
                     (d.block_stance && overlaps(d.block_stance->window.from, d.block_stance->window.to, judged_from, to));
     seg.judged = !seg.fell && !seg.disturbed;
-    const analysis::TimeWindow window{judged_from, to};
     seg.speed_mps = meanForwardSpeed(record, judged_from, to);
     const analysis::TurningSummary turning = analysis::summariseTurning(record, {judged_from, to});
     if (turning.heading_rate_deg_per_s) seg.yaw_rate_rad_s = *turning.heading_rate_deg_per_s * kTwoPi / 360.0;
     if (seg.speed_mps && s.v_ref > 0) seg.speed_error = (*seg.speed_mps - s.v_ref) / s.v_ref;
     if (seg.yaw_rate_rad_s)
       seg.yaw_rate_error = (*seg.yaw_rate_rad_s - s.yaw_rate_ref) / std::max(std::abs(s.yaw_rate_ref), Thresholds::kYawRateFloor);
-    const analysis::GaitSummary gait = analysis::summariseGait(record, timeline, window);
+    seg.gait_from_s = judged_from;
+    if (episode.held_reference) {
+      // From any start posture the gait is to settle within five steps of each leg.
+      for (LegId leg : kAllLegs) {
+        const analysis::LegSteps steps = analysis::findSteps(timeline, leg, s.time, to);
+        seg.gait_from_s = steps.lift_offs.size() >= std::size_t(Thresholds::kHeldGaitAfterSteps)
+                              ? std::max(seg.gait_from_s, steps.lift_offs[Thresholds::kHeldGaitAfterSteps - 1])
+                              : to;
+      }
+    }
+    const analysis::GaitSummary gait = analysis::summariseGait(record, timeline, {seg.gait_from_s, to});
+    seg.gait_judged = seg.judged && (!episode.held_reference || gait.coordination.evidence.min_cycles_per_leg >=
+                                                                     analysis::GaitThresholds::kMinCyclesPerLeg);
     seg.gait = gait.coordination.gait.gait;
     seg.fraction_ge4_stance = gait.support.fraction_time_ge4_stance;
     seg.mean_duty_factor = gait.coordination.evidence.mean_duty_factor;

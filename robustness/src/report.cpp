@@ -80,6 +80,8 @@ nlohmann::ordered_json resultsJson(const std::vector<EpisodeRun>& runs) {
       j["yaw_rate_rad_s"] = optional(s.yaw_rate_rad_s);
       j["speed_error"] = optional(s.speed_error);
       j["yaw_rate_error"] = optional(s.yaw_rate_error);
+      j["gait_judged"] = s.gait_judged;
+      j["gait_from_s"] = s.gait_from_s;
       j["gait"] = s.gait;
       j["fraction_ge4_stance"] = s.fraction_ge4_stance;
       j["duty_factor"] = optional(s.mean_duty_factor);
@@ -135,7 +137,8 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
   std::ostringstream md;
   double simulated = 0;
   for (const EpisodeRun& r : runs) simulated += r.episode.duration_s;
-  md << "# Robustness of the walk\n\n"
+  const bool held = !runs.empty() && runs.front().episode.held_reference;
+  md << (held ? "# Gaits from random starts on held references\n\n" : "# Robustness of the walk\n\n")
      << "Written by `walknet_robustness` — do not edit by hand; regenerate with `" << c.command << "`\n"
      << "(`./scripts/robustness` writes this file).\n\n"
      << "## How it is measured\n\n"
@@ -147,14 +150,18 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
      << "  `uniform`), all feet at one step position (`same_step`), the two tripods half a step\n"
      << "  apart (`tripod_like`), or every foot anywhere in [−0.35, 1.1] with a stance width\n"
      << "  ±3 cm off the nominal (`workspace`);\n"
-     << "- a **reference profile**: v_ref in [0.02, 0.5] m/s, yaw_rate_ref in [−0.5, 0.5] rad/s\n"
-     << "  with a turning radius v_ref/|yaw_rate_ref| ≥ 0.5 m (a fifth straight), each held\n"
-     << "  3–8 s and reached by a step or a 1–3 s ramp; stands (walking_on false, 1–3 s); a\n"
-     << "  standing start in a fifth of the episodes;\n"
-     << "- **disturbances**, each in 30 % of the episodes: a pull on the body while walking\n"
-     << "  (0.2–1 s, up to 0.1 m/s, any direction), one leg's joints frozen in stance (0.5–2 s),\n"
-     << "  one leg's coxa, femur and tibia each scaled by 0.8–1.2 in the world (the controller\n"
-     << "  keeps the nominal geometry);\n"
+     << (held ? "- **one reference**, held from a walking start to the end: v_ref in [0.02, 0.5] m/s,\n"
+                "  yaw_rate_ref in [−0.5, 0.5] rad/s with a turning radius v_ref/|yaw_rate_ref| ≥ 0.5 m\n"
+                "  (a fifth straight); the episode lasts long enough for 10 stance strokes of a step\n"
+                "  length at v_ref (at least `--duration`); no stands and **no disturbances**;\n"
+              : "- a **reference profile**: v_ref in [0.02, 0.5] m/s, yaw_rate_ref in [−0.5, 0.5] rad/s\n"
+                "  with a turning radius v_ref/|yaw_rate_ref| ≥ 0.5 m (a fifth straight), each held\n"
+                "  3–8 s and reached by a step or a 1–3 s ramp; stands (walking_on false, 1–3 s); a\n"
+                "  standing start in a fifth of the episodes;\n"
+                "- **disturbances**, each in 30 % of the episodes: a pull on the body while walking\n"
+                "  (0.2–1 s, up to 0.1 m/s, any direction), one leg's joints frozen in stance (0.5–2 s),\n"
+                "  one leg's coxa, femur and tibia each scaled by 0.8–1.2 in the world (the controller\n"
+                "  keeps the nominal geometry);\n")
      << "- the **ground**: flat, or compliant everywhere (feet sink 2 cm and drift), half each"
      << (f.no_fall_tiles.trials + f.no_fall_steps.trials > 0
              ? "; with `--ground uneven` (or tiles, steps) instead random tiles 0.1–0.3 m square, tops\n"
@@ -209,16 +216,22 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
      << "| speed (±10 %) | " << proportion(f.speed_within_10) << " " << distribution(f.speed_errors) << "\n"
      << "| yaw rate (±25 %) | " << proportion(f.yaw_within_25) << " " << distribution(f.yaw_rate_errors) << "\n\n";
   md << "## Gaits from random starts\n\n"
+     << (held ? "Judged in each episode from the time every leg has made its fifth step (lift-off) to the end, "
+                "if every leg makes two more complete cycles in that time.\n\n"
+              : "Judged over each held reference's judged time (above); at v_ref ≤ 0.1 m/s a step takes 2–8 s, so "
+                "few of these 3–8 s references leave a gait time to settle: `--held` measures that.\n\n")
      << "| | |\n|---|---|\n"
      << "| v_ref ≤ 0.1 m/s: ≥ 4 legs down ≥ 95 % of the time, back-to-front waves on both sides, contralateral phases 0.5 ± 0.15 | "
      << proportion(f.slow_gait) << " |\n"
+     << "| ... walking straight (yaw_rate_ref 0) | " << proportion(f.slow_gait_straight) << " |\n"
+     << "| ... turning | " << proportion(f.slow_gait_turning) << " |\n"
      << "| v_ref ≥ 0.4 m/s: tripod | " << proportion(f.fast_tripod) << " |\n"
      << "| gait settled within 5 steps of each leg (first reference) | " << proportion(f.settled_within_5) << " |\n\n";
   std::map<int, std::map<std::string, int>> gaits;
   for (const EpisodeRun& run : runs)
     for (const SegmentResult& s : run.result.segments)
-      if (s.judged) ++gaits[std::min(4, int(s.v_ref / 0.1))][s.gait];
-  md << "Gait the analyser names, per v_ref band (judged references):\n\n"
+      if (s.gait_judged) ++gaits[std::min(4, int(s.v_ref / 0.1))][s.gait];
+  md << "Gait the analyser names, per v_ref band (gait-judged references):\n\n"
      << "| v_ref [m/s] | wave | tetrapod | tripod | irregular |\n|---|---|---|---|---|\n";
   for (const auto& [band, names] : gaits) {
     md << "| " << fixed(0.1 * band, 1) << "–" << fixed(0.1 * (band + 1), 1);

@@ -13,6 +13,9 @@
 namespace walknet {
 namespace {
 
+// The foot lowering a straight leg gets (LegController::footLowering): beta down alone.
+const JointAngles kBetaDown(0.0, -1.0, 0.0);
+
 const ControllerParameters& params() {
   static const ControllerParameters p = loadControllerParameters(std::string(WALKNET_SOURCE_DIR) + "/config/controller.yaml");
   return p;
@@ -90,14 +93,14 @@ TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {
   LegSensors s;
   s.ground_contact = true;
   s.velocity = JointAngles(0.4, 0.0, 0.0);  // the body was pulled back: the leg protracted passively
-  const JointAngles w = net.velocity(s, 0.2, BodyMotion{-0.05, 0}, walk, false, 2.0);
+  const JointAngles w = net.velocity(s, 0.2, BodyMotion{-0.05, 0}, walk, false, 2.0, kBetaDown);
   EXPECT_LE(w[0], -params().stance.walking_on_velocity);
   s.velocity = JointAngles(-0.5, 0, 0);  // normal retraction is fed back, times the speed factor
-  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 1.5)[0], -0.75);
-  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, true, 1.5)[0], -params().stance.walking_on_velocity)
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 1.5, kBetaDown)[0], -0.75);
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, true, 1.5, kBetaDown)[0], -params().stance.walking_on_velocity)
       << "the swing's last velocity is not fed back";
   // Standing: alpha holds.
-  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{}, SupervisorReference{}, false, 1.5)[0], 0.0);
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.2, BodyMotion{}, SupervisorReference{}, false, 1.5, kBetaDown)[0], 0.0);
 }
 
 // Off the ground a joint measures its own command: fed back times a speed factor above 1,
@@ -108,12 +111,12 @@ TEST(StanceNet, NoPositiveFeedbackWithoutGroundContact) {
   LegSensors s;
   s.ground_contact = false;
   s.velocity = JointAngles(-0.5, 0.0, 0.3);
-  JointAngles w = net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 2.0);
+  JointAngles w = net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 2.0, kBetaDown);
   EXPECT_DOUBLE_EQ(w[0], -params().stance.walking_on_velocity);
   EXPECT_DOUBLE_EQ(w[2], 0.0);
   for (int tick = 0; tick < 50; ++tick) {  // the free joint moves as commanded
     s.velocity = w;
-    w = net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 2.0);
+    w = net.velocity(s, 0.2, BodyMotion{0.1, 0}, walk, false, 2.0, kBetaDown);
   }
   EXPECT_DOUBLE_EQ(w[0], -params().stance.walking_on_velocity) << "no run-away";
 }
@@ -167,10 +170,10 @@ TEST(StanceNet, HeightIsNegativeFeedbackOnBeta) {
   StanceNet net(LegId::R1, params().stance, 0.2);
   LegSensors s;
   s.ground_contact = true;
-  EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false, 1.0)[1], 0.0) << "too low: push the foot down";
-  EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0)[1], 0.0) << "too high: lift the foot";
+  EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0) << "too low: push the foot down";
+  EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0) << "too high: lift the foot";
   s.ground_contact = false;
-  EXPECT_DOUBLE_EQ(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0)[1],
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1],
                    -params().stance.ground_search_velocity)
       << "a stance foot that lost the ground searches for it";
 }
@@ -182,7 +185,7 @@ TEST(StanceNet, YawErrorActsOnFrontAndHindLegsWithOppositeSigns) {
   StanceParameters steering = params().stance;
   steering.yaw_gain = 0.6;
   auto alpha = [&](LegId leg) {
-    return StanceNet(leg, steering, 0.2).velocity(s, 0.2, BodyMotion{0, 0}, turn_left, false, 1.0)[0];
+    return StanceNet(leg, steering, 0.2).velocity(s, 0.2, BodyMotion{0, 0}, turn_left, false, 1.0, kBetaDown)[0];
   };
   EXPECT_GT(alpha(LegId::L1), alpha(LegId::R1)) << "left legs retract less, right legs more";
   EXPECT_GT(alpha(LegId::L3), alpha(LegId::R3));
@@ -300,7 +303,7 @@ TEST(LegController, ALegAtItsAlphaLimitHoldsAsAtThePosteriorLimit) {
 // A stance leg that lost the ground at its posterior limit steps (after a fall a front leg
 // folded under the rising body, at its alpha limit, lifted its foot as its ground search
 // lowered beta, and stayed in the air for the rest of the walk); one that lost it
-// mid-stance keeps searching, until beta reaches its limit.
+// mid-stance searches straight down, until the search reaches a joint limit, and then steps.
 TEST(LegController, AStanceLegThatLostTheGroundAtItsPosteriorLimitSteps) {
   const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
   const ControllerParameters& p = params();
@@ -327,11 +330,52 @@ TEST(LegController, AStanceLegThatLostTheGroundAtItsPosteriorLimitSteps) {
       EXPECT_EQ(out.state, LegState::Swing) << "lost the ground at the posterior limit";
     } else {
       EXPECT_EQ(out.state, LegState::Stance) << "lost the ground mid-stance";
-      EXPECT_DOUBLE_EQ(out.velocity[1], -p.stance.ground_search_velocity);
-      in.sensors.angles[1] = g.limits[1].lo;  // the search has gone as far as beta goes
-      EXPECT_EQ(c.step(in).state, LegState::Swing) << "a ground search at its end steps";
+      // The joints move the foot down, the faster of beta and gamma at the search speed.
+      EXPECT_NEAR(std::max(std::abs(out.velocity[1]), std::abs(out.velocity[2])), p.stance.ground_search_velocity, 1e-12);
+      // Followed tick by tick with no ground under it: the foot only goes down, straight
+      // down, and where the joints can take it no further the leg steps.
+      const Eigen::Vector3d start = k.footPosition(in.sensors.angles);
+      Eigen::Vector3d foot = start;
+      LegOutputs now = out;
+      int ticks = 0;
+      for (; now.state == LegState::Stance && ticks < 2000; ++ticks) {
+        for (int j = 1; j < 3; ++j)
+          in.sensors.angles[j] = g.limits[std::size_t(j)].clamp(in.sensors.angles[j] + now.velocity[j] * 0.01);
+        const Eigen::Vector3d next = k.footPosition(in.sensors.angles);
+        EXPECT_LE(next.z(), foot.z() + 1e-9) << "tick " << ticks;
+        foot = next;
+        now = c.step(in);
+      }
+      EXPECT_EQ(now.state, LegState::Swing) << "a ground search at its end steps";
+      EXPECT_LT(foot.z(), start.z() - 0.05) << "it searched down first";
+      EXPECT_NEAR(foot.y(), start.y(), 0.02) << "straight down";
     }
   }
+}
+
+// How a fall left a front leg: the femur down, the tibia folded back under it at gamma's
+// limit. Lowering beta there lifts the foot (the leg searched upwards for 1.5 s and came
+// down under the body as it rose: it fell again); the search moves the foot down.
+TEST(LegController, AFoldedLegsGroundSearchLowersItsFootWhereBetaAloneWouldLiftIt) {
+  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const LegGeometry& g = robot.leg(LegId::L1);
+  LegKinematics k(g);
+  LegController c(g, params(), std::nullopt);
+  LegInputs in;
+  in.supervisor = SupervisorReference{false, 0.0, 0};  // standing at the reference height: calibrated
+  in.sensors.angles = k.inverse(g.insertion + Eigen::Vector3d(0.05, 0.243, -0.2)).angles;
+  in.sensors.ground_contact = true;
+  ASSERT_EQ(c.step(in).state, LegState::Standing);
+  in.supervisor = SupervisorReference{true, 0.2, 0};
+  in.sensors.angles = JointAngles(0.49, -0.96, -1.19);  // the foot 5 cm under the coxa
+  in.sensors.ground_contact = false;
+  const LegOutputs out = c.step(in);
+  ASSERT_EQ(out.state, LegState::Stance);
+  const Eigen::Matrix3d jacobian = k.jacobian(in.sensors.angles);
+  ASSERT_GT((jacobian * kBetaDown).z(), 0.0) << "the case: beta alone lifts this foot";
+  const Eigen::Vector3d foot_velocity = jacobian * JointAngles(0.0, out.velocity[1], out.velocity[2]);
+  EXPECT_LT(foot_velocity.z(), -0.05) << "the search lowers it";
+  EXPECT_LT(foot_velocity.head<2>().norm(), 1e-3) << "straight down";
 }
 
 // The avoidance reflex outlasts the contact that set it off: the foot leaves the face

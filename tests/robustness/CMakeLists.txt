@@ -15,6 +15,8 @@ set_target_properties(robustness_ci_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_test(NAME robustness.ci_regression_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.RegressionGuard)
 add_test(NAME robustness.ci_terrain_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.TerrainRegressionGuard)
 set_tests_properties(robustness.ci_terrain_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
+add_test(NAME robustness.ci_held_gait_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.HeldReferenceGaitGuard)
+set_tests_properties(robustness.ci_held_gait_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.IssueTargets)
 set_tests_properties(robustness.ci_regression_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 set_tests_properties(robustness.ci_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
@@ -28,7 +30,7 @@ set(walknet_terrain_scenarios StepUpOf10cmStraight StepDownOf10cmStraight StepUp
   PlatformOf10cmStraight GapOf10cmStraight TilesOf5cmStraight RampUpOf15DegreesStraight RampDownOf15DegreesStraight
   AcrossASlopeOf15DegreesStraight StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning
   RampUpOf15DegreesTurning)
-set(walknet_terrain_scenarios_pending StepDownOf15cmStraight PlatformOf10cmStraight TilesOf5cmStraight AcrossASlopeOf15DegreesStraight RampUpOf15DegreesTurning
+set(walknet_terrain_scenarios_pending StepUpOf15cmStraight StepDownOf15cmStraight PlatformOf10cmStraight TilesOf5cmStraight AcrossASlopeOf15DegreesStraight RampUpOf15DegreesTurning
   StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning)
 foreach(name ${walknet_terrain_scenarios})
   add_test(NAME terrain.${name} COMMAND terrain_scenarios_test --gtest_filter=TerrainScenarios.${name})

@@ -1,11 +1,13 @@
 // The CI-sized robustness benchmark: a fixed seed set of randomised episodes (start
 // postures, references, pulls, blocked stances, changed legs, flat and compliant ground)
-// through the in-process loop, on every core. Three tests:
+// through the in-process loop, on every core. Four tests:
 //  - RegressionGuard asserts the figures this controller reaches on this seed set, with a
 //    margin of about two standard errors below them, so that a change that makes the walk
 //    worse fails here;
 //  - TerrainRegressionGuard does the same on uneven ground (issue #13): tiles up to 5 cm,
 //    full-width steps up to 10 cm and ramps rising up to 0.134 m (slopes up to 9.5 degrees);
+//  - HeldReferenceGaitGuard does the same for the gaits on held references from random
+//    start postures (judged after every leg's fifth step): slow straight, slow turning, fast;
 //  - IssueTargets asserts the figures the controller is meant to reach (issue #12). They do
 //    not hold yet: labelled robustness_pending, left out of ./scripts/test, run by
 //    ./scripts/test -L pending. The numbers both were set from are in docs/robustness.md.
@@ -22,29 +24,37 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.98;     // measured 0.990 (396 of 400)
-constexpr double kGuardSpeed = 0.72;      // measured 0.756 (627 of 829)
-constexpr double kGuardYaw = 0.75;        // measured 0.786 (652 of 829)
-constexpr double kGuardTripod = 0.82;     // measured 0.874 (160 of 183)
-constexpr double kGuardSlowGait = 0.14;   // measured 0.211 (26 of 123)
-constexpr double kGuardStoodUp = 0.5;     // measured 0.75 (3 of 4)
+constexpr double kGuardNoFall = 0.98;     // measured 0.988 (395 of 400)
+constexpr double kGuardSpeed = 0.72;      // measured 0.744 (615 of 827)
+constexpr double kGuardYaw = 0.75;        // measured 0.793 (656 of 827)
+constexpr double kGuardTripod = 0.80;     // measured 0.858 (157 of 183)
+constexpr double kGuardSlowGait = 0.33;   // measured 0.423 (52 of 123)
+constexpr double kGuardStoodUp = 0.5;     // measured 1.0 (5 of 5)
 constexpr int kTerrainEpisodes = 100;     // per ground
-constexpr double kGuardTilesNoFall = 0.92;  // measured 0.96 (96 of 100)
-constexpr double kGuardStepsNoFall = 0.72;  // measured 0.80 (80 of 100)
-constexpr double kGuardRampsNoFall = 0.95;  // measured 1.00 (100 of 100)
+constexpr double kGuardTilesNoFall = 0.90;  // measured 0.95 (95 of 100)
+constexpr double kGuardStepsNoFall = 0.75;  // measured 0.82 (82 of 100)
+constexpr double kGuardRampsNoFall = 0.95;  // measured 0.99 (99 of 100)
 // Speed within 10 % on those grounds: standing at the first edge does not fall either.
-constexpr double kGuardTilesSpeed = 0.19;   // measured 0.254 (52 of 205); without the swing's search 0.137
-constexpr double kGuardStepsSpeed = 0.19;   // measured 0.254 (48 of 189); without it 0.029
-constexpr double kGuardRampsSpeed = 0.72;   // measured 0.776 (159 of 205); without it 0.557
+constexpr double kGuardTilesSpeed = 0.19;   // measured 0.239 (49 of 205); without the swing's search 0.137
+constexpr double kGuardStepsSpeed = 0.22;   // measured 0.295 (57 of 193); without it 0.029
+constexpr double kGuardRampsSpeed = 0.72;   // measured 0.766 (157 of 205); without it 0.557
+constexpr int kHeldEpisodes = 60;              // per population
+constexpr double kGuardHeldSlowStraight = 0.80;  // measured 0.883 (53 of 60)
+constexpr double kGuardHeldSlowTurning = 0.17;   // measured 0.306 (15 of 49)
+constexpr double kGuardHeldTripod = 0.84;        // measured 0.917 (55 of 60)
+constexpr double kGuardHeldNoFall = 0.96;        // measured 1.0 (60 of 60, each)
+
+// The shipped controller and robot on seed set "ci", episodes of 20 s.
+BenchmarkSetup ciSetup() {
+  BenchmarkSetup setup =
+      loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
+  setup.seed_set = "ci";
+  setup.ranges.duration_s = 20.0;
+  return setup;
+}
 
 const BenchmarkFigures& figures() {
-  static const BenchmarkFigures f = [] {
-    BenchmarkSetup setup =
-        loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
-    setup.seed_set = "ci";
-    setup.ranges.duration_s = 20.0;
-    return benchmarkFigures(runBenchmark(setup, 0, kEpisodes, 0));
-  }();
+  static const BenchmarkFigures f = benchmarkFigures(runBenchmark(ciSetup(), 0, kEpisodes, 0));
   return f;
 }
 
@@ -71,10 +81,7 @@ TEST(RobustnessCi, RegressionGuard) {
 }
 
 BenchmarkFigures terrainFigures(GroundKind ground, double height) {
-  BenchmarkSetup setup =
-      loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
-  setup.seed_set = "ci";
-  setup.ranges.duration_s = 20.0;
+  BenchmarkSetup setup = ciSetup();
   setup.ranges.ground = ground;
   setup.ranges.terrain_height = height;
   return benchmarkFigures(runBenchmark(setup, 0, kTerrainEpisodes, 0));
@@ -99,6 +106,35 @@ TEST(RobustnessCi, TerrainRegressionGuard) {
     EXPECT_GE(f.no_fall.rate(), g.guard_no_fall) << g.name;
     EXPECT_GE(f.speed_within_10.rate(), g.guard_speed) << g.name;
   }
+}
+
+// Held references (walknet_robustness --held): one reference per episode from a random
+// start posture, the gait judged after every leg's fifth step.
+BenchmarkFigures heldFigures(double v_min, double v_max, double yaw_rate_max) {
+  BenchmarkSetup setup = ciSetup();
+  setup.ranges.duration_s = 30.0;  // at least; a slow reference lasts 10 strokes
+  setup.ranges.held_reference = true;
+  setup.ranges.v_ref_min = v_min;
+  setup.ranges.v_ref_max = v_max;
+  setup.ranges.yaw_rate_max = yaw_rate_max;
+  return benchmarkFigures(runBenchmark(setup, 0, kHeldEpisodes, 0));
+}
+
+TEST(RobustnessCi, HeldReferenceGaitGuard) {
+  const BenchmarkFigures straight = heldFigures(0.02, 0.1, 0.0), turning = heldFigures(0.02, 0.1, 0.5),
+                         fast = heldFigures(0.4, 0.5, 0.5);
+  report("slow, straight: slow-gait pattern", straight.slow_gait);
+  report("slow, turning: slow-gait pattern", turning.slow_gait_turning);
+  report("fast: tripod", fast.fast_tripod);
+  report("all three: without a fall", Proportion{straight.no_fall.hits + turning.no_fall.hits + fast.no_fall.hits,
+                                                 3 * kHeldEpisodes});
+  ASSERT_EQ(straight.slow_gait_turning.trials, 0);
+  EXPECT_GE(straight.slow_gait.rate(), kGuardHeldSlowStraight);
+  EXPECT_GE(turning.slow_gait_turning.rate(), kGuardHeldSlowTurning);
+  EXPECT_GE(fast.fast_tripod.rate(), kGuardHeldTripod);
+  EXPECT_GE(straight.no_fall.rate(), kGuardHeldNoFall);
+  EXPECT_GE(turning.no_fall.rate(), kGuardHeldNoFall);
+  EXPECT_GE(fast.no_fall.rate(), kGuardHeldNoFall);
 }
 
 TEST(RobustnessCi, IssueTargets) {

@@ -3,10 +3,12 @@
 // parallel runner give results that do not depend on the run or the thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "walknet/analysis/gait_timeline.hpp"
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/report.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
@@ -203,6 +205,53 @@ TEST(RobustnessEpisode, ATerrainEpisodeWrittenOutLoadsAsTheProgramsLoadIt) {
   const Terrain a(loaded.blocks, loaded.steps, loaded.tiles), b(parsed.blocks, parsed.steps, parsed.tiles);
   for (double x = -3; x < 3; x += 0.013) EXPECT_EQ(a.surfaceHeight(x, 0.9), b.surfaceHeight(x, 0.9));
   std::filesystem::remove_all(dir);
+}
+
+TEST(RobustnessEpisode, AHeldReferenceEpisodeHoldsOneReferenceWithoutDisturbancesForTenStrokes) {
+  EpisodeRanges held;
+  held.held_reference = true;
+  const double step = setup().parameters.step.step_length;
+  int longer = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Episode e = draw("held", i, held);
+    ASSERT_EQ(e.profile.size(), 1u) << e.id;
+    const Setpoint& s = e.profile.front();
+    EXPECT_TRUE(s.walking_on) << e.id;
+    EXPECT_EQ(s.time, 0.0) << e.id;
+    EXPECT_FALSE(e.disturbances.pull || e.disturbances.block_stance || e.disturbances.changed_leg) << e.id;
+    EXPECT_TRUE(e.held_reference);
+    // Ten strokes of a step at v_ref (on a 0.1 s grid), never shorter than --duration.
+    EXPECT_GE(e.duration_s, held.duration_s) << e.id;
+    EXPECT_NEAR(e.duration_s, std::clamp(10 * step / s.v_ref, held.duration_s, 600.0), 0.05) << e.id;
+    EXPECT_NE(e.scenario_yaml.find("run: {duration: " + std::to_string(int(e.duration_s))), std::string::npos) << e.id;
+    longer += e.duration_s > held.duration_s;
+  }
+  EXPECT_GT(longer, 5);  // the slow references (v_ref < 0.053 m/s) last longer than 30 s
+}
+
+TEST(RobustnessResult, AHeldEpisodesGaitIsJudgedFromEveryLegsFifthStep) {
+  EpisodeRanges held;
+  held.held_reference = true;
+  Episode e;
+  for (int i = 0;; ++i) {  // a fast reference: a short episode
+    e = draw("held", i, held);
+    if (e.profile.front().v_ref > 0.3) break;
+  }
+  const analysis::RunRecord record = runClosedLoop(closedLoopSetup(setup(), e));
+  const SegmentResult seg = evaluateEpisode(e, record).segments.at(0);
+  ASSERT_TRUE(seg.gait_judged);
+  const analysis::GaitTimeline timeline = analysis::buildGaitTimeline(record);
+  int at_fifth = 0;
+  for (LegId leg : kAllLegs) {
+    const analysis::LegSteps steps = analysis::findSteps(timeline, leg, 0.0, seg.gait_from_s);
+    EXPECT_GE(steps.lift_offs.size(), 5u) << name(leg);  // every leg made its five steps before
+    at_fifth += steps.lift_offs.size() == 5 && steps.lift_offs.back() == seg.gait_from_s;
+  }
+  EXPECT_GE(at_fifth, 1);  // and the last of them made its fifth just then
+  // The same run judged as a reference of a changing profile: from 2 s on.
+  Episode changing = e;
+  changing.held_reference = false;
+  EXPECT_EQ(evaluateEpisode(changing, record).segments.at(0).gait_from_s, ResultThresholds::kSettleSeconds);
 }
 
 TEST(RobustnessClosedLoop, IsDeterministicAndWalks) {

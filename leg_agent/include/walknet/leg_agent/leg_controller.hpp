@@ -42,6 +42,11 @@ class LegController {
   // This leg's CoordinationSignal::hold_distance: 0 if it holds the body itself, else one
   // more than its nearest holding neighbour's, within coordination.hold_reach.
   int holdDistance(bool holding_here, const Neighbours& neighbours) const;
+  // The beta and gamma velocities that move the foot straight down in the body frame (least
+  // squares on the leg's Jacobian), the faster of the two at 1: how a stance foot that has
+  // lost the ground searches for it. Beta alone would lift a foot whose tibia is folded
+  // back under the femur (as a fall leaves it) instead of lowering it.
+  JointAngles footLowering(const JointAngles& angles) const;
   // seconds_in_state after an abandoned lift-off: long enough in stance for no rule to act.
   static constexpr double kLongInState = 1.0;
   // A joint this close to its limit is at it (alpha's retraction limit: the posterior

@@ -12,7 +12,8 @@
 // - yaw: the error yaw_rate_ref - yaw_rate adds to the alpha velocity of front and hind legs,
 //   with opposite signs on the two sides;
 // - beta: negative feedback of the leg's own height towards the reference height; a stance
-//   leg whose foot has lost the ground lowers it until it touches again.
+//   leg whose foot has lost the ground lowers it straight down (beta and gamma along
+//   `foot_lowering`) until it touches again.
 
 #include <optional>
 
@@ -30,8 +31,11 @@ class StanceNet {
   // `height`: insertion above the foot, from the leg's own angles [m].
   // `first_tick`: the leg touched down this tick; its measured velocity is still the swing's.
   // `speed_factor`: multiplies the positive feedback (SpeedControl).
+  // `foot_lowering`: the beta and gamma directions that lower the foot, the faster at 1
+  // (LegController from the leg's Jacobian); used while the foot has no ground contact.
   JointAngles velocity(const LegSensors& sensors, double height, const BodyMotion& body,
-                       const SupervisorReference& reference, bool first_tick, double speed_factor) const;
+                       const SupervisorReference& reference, bool first_tick, double speed_factor,
+                       const JointAngles& foot_lowering) const;
 
  private:
   LegId leg_;

@@ -60,8 +60,9 @@ struct BenchmarkFigures {
   Proportion speed_within_10;             // judged held references, |speed error| <= 10 %
   Proportion yaw_within_25;               // |yaw-rate error| <= 25 %
   Proportion settled_within_5;            // episodes whose first reference could be judged
-  Proportion slow_gait;                   // judged references at v_ref <= 0.1 with the slow-gait pattern
-  Proportion fast_tripod;                 // judged references at v_ref >= 0.4 called tripod
+  Proportion slow_gait;                   // gait-judged references at v_ref <= 0.1 with the slow-gait pattern
+  Proportion slow_gait_straight, slow_gait_turning;  // the same with yaw_rate_ref 0 and not 0
+  Proportion fast_tripod;                 // gait-judged references at v_ref >= 0.4 called tripod
   std::vector<double> speed_errors, yaw_rate_errors;  // of the judged references
   std::vector<int> steps_to_settle;
 };

@@ -65,6 +65,12 @@ struct EpisodeRanges {
   // When set, every episode has this ground (e.g. the CI subset runs both grounds).
   std::optional<GroundKind> ground;
   double terrain_height = 0.05;  // of tiles, steps and ramps [m]
+  // Held-reference episodes (walknet_robustness --held): one reference from a walking start
+  // to the end, no stands and no disturbances, lasting at least duration_s and long enough
+  // for held_strokes stance strokes of a step length at v_ref, so that the gait can be
+  // judged after every leg's fifth step (the gait claims of issue #12).
+  bool held_reference = false;
+  double held_strokes = 10.0;
 };
 
 struct Disturbances {
@@ -78,6 +84,7 @@ struct Episode {
   std::string id;  // "<seed set>-<index>", also the scenario's name
   std::uint64_t seed = 0;
   double duration_s = 30.0;
+  bool held_reference = false;  // drawn with EpisodeRanges::held_reference
   StartKind start_kind = StartKind::Uniform;
   std::array<double, kLegCount> start_step_position{};  // as drawn, L1..R3
   GroundKind ground = GroundKind::Flat;

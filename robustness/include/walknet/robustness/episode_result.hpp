@@ -18,6 +18,7 @@ struct ResultThresholds {
   static constexpr double kYawRateFloor = 0.1;     // yaw errors relative to max(|ref|, this) [rad/s]
   static constexpr double kSettlePhaseTolerance = 0.1;  // a settled phase stays this close to its final value
   static constexpr int kMinSettleSamples = 6;      // phase samples a pair needs for a settling judgement
+  static constexpr int kHeldGaitAfterSteps = 5;    // held-reference episodes: the gait is judged after every leg's 5th lift-off
 };
 
 // One held reference with walking_on (a setpoint that lasts; the 0.25 s steps of a ramp
@@ -32,7 +33,12 @@ struct SegmentResult {
   std::optional<double> yaw_rate_rad_s;    // heading change / time over the judged part
   std::optional<double> speed_error;       // (speed - v_ref) / v_ref
   std::optional<double> yaw_rate_error;    // (yaw rate - ref) / max(|ref|, kYawRateFloor)
-  std::string gait;                        // the analyser's name for the judged part
+  // The gait is judged over the judged part, or in a held-reference episode from every
+  // leg's kHeldGaitAfterSteps-th lift-off on (gait_judged: the analyser's minimum of
+  // complete cycles per leg fits in that).
+  bool gait_judged = false;
+  double gait_from_s = 0.0;
+  std::string gait;                        // the analyser's name for the gait-judged part
   double fraction_ge4_stance = 0.0;
   std::optional<double> mean_duty_factor;
   std::optional<double> contralateral_phase_min, contralateral_phase_max;
