@@ -17,6 +17,8 @@ add_test(NAME robustness.ci_terrain_guard COMMAND robustness_ci_test --gtest_fil
 set_tests_properties(robustness.ci_terrain_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_held_gait_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.HeldReferenceGaitGuard)
 set_tests_properties(robustness.ci_held_gait_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
+add_test(NAME robustness.ci_held_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.HeldReferenceIssueTargets)
+set_tests_properties(robustness.ci_held_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.IssueTargets)
 set_tests_properties(robustness.ci_regression_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
 set_tests_properties(robustness.ci_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)

@@ -1,6 +1,6 @@
 // The CI-sized robustness benchmark: a fixed seed set of randomised episodes (start
 // postures, references, pulls, blocked stances, changed legs, flat and compliant ground)
-// through the in-process loop, on every core. Four tests:
+// through the in-process loop, on every core. Five tests:
 //  - RegressionGuard asserts the figures this controller reaches on this seed set, with a
 //    margin of about two standard errors below them, so that a change that makes the walk
 //    worse fails here;
@@ -8,9 +8,10 @@
 //    full-width steps up to 10 cm and ramps rising up to 0.134 m (slopes up to 9.5 degrees);
 //  - HeldReferenceGaitGuard does the same for the gaits on held references from random
 //    start postures (judged after every leg's fifth step): slow straight, slow turning, fast;
-//  - IssueTargets asserts the figures the controller is meant to reach (issue #12). They do
-//    not hold yet: labelled robustness_pending, left out of ./scripts/test, run by
-//    ./scripts/test -L pending. The numbers both were set from are in docs/robustness.md.
+//  - IssueTargets and HeldReferenceIssueTargets assert the figures the controller is meant
+//    to reach (issue #12). They do not hold yet: labelled robustness_pending, left out of
+//    ./scripts/test, run by ./scripts/test -L pending. The numbers the guards were set from
+//    are in docs/robustness.md and docs/robustness_held.md.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -120,9 +121,16 @@ BenchmarkFigures heldFigures(double v_min, double v_max, double yaw_rate_max) {
   return benchmarkFigures(runBenchmark(setup, 0, kHeldEpisodes, 0));
 }
 
+struct HeldFigures {
+  BenchmarkFigures straight, turning, fast;  // slow straight, slow turning, fast
+};
+const HeldFigures& held() {
+  static const HeldFigures f{heldFigures(0.02, 0.1, 0.0), heldFigures(0.02, 0.1, 0.5), heldFigures(0.4, 0.5, 0.5)};
+  return f;
+}
+
 TEST(RobustnessCi, HeldReferenceGaitGuard) {
-  const BenchmarkFigures straight = heldFigures(0.02, 0.1, 0.0), turning = heldFigures(0.02, 0.1, 0.5),
-                         fast = heldFigures(0.4, 0.5, 0.5);
+  const auto& [straight, turning, fast] = held();
   report("slow, straight: slow-gait pattern", straight.slow_gait);
   report("slow, turning: slow-gait pattern", turning.slow_gait_turning);
   report("fast: tripod", fast.fast_tripod);
@@ -135,6 +143,13 @@ TEST(RobustnessCi, HeldReferenceGaitGuard) {
   EXPECT_GE(straight.no_fall.rate(), kGuardHeldNoFall);
   EXPECT_GE(turning.no_fall.rate(), kGuardHeldNoFall);
   EXPECT_GE(fast.no_fall.rate(), kGuardHeldNoFall);
+}
+
+// Issue #12: from any start posture the gait its speed gives, within five steps of each leg.
+TEST(RobustnessCi, HeldReferenceIssueTargets) {
+  EXPECT_GE(held().straight.slow_gait.rate(), 0.9);
+  EXPECT_GE(held().turning.slow_gait_turning.rate(), 0.9);
+  EXPECT_GE(held().fast.fast_tripod.rate(), 0.9);
 }
 
 TEST(RobustnessCi, IssueTargets) {
