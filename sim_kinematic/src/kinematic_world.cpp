@@ -407,7 +407,15 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       bool at_face = false;  // stopped on a face (a side face, or the top for a foot found inside)
       if (const auto stop = terrain_.stopAtFace(previous_foot, foot, kBlockMargin)) {
         const Eigen::Vector3d normal = pose.rotation.transpose() * stop->normal;
-        r[std::abs(normal.x()) >= std::abs(normal.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
+        // r1 is an obstacle in front of the foot. A face behind it (its normal forward along
+        // the body axis: a ledge the foot has passed, met as the foot searches down beyond
+        // it along an arc that bends back) stops the foot all the same, but there is nothing
+        // ahead to step over: lifted there by the avoidance reflex, the foot came back to the
+        // face with the search, for ever, while the body waited. (The top a foot found
+        // inside a block leaves by counts as in front, as before.)
+        const bool face_behind = normal.x() > std::abs(normal.y());
+        if (!face_behind)
+          r[std::abs(normal.x()) >= std::abs(normal.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
         q = yieldToFace(kin, robot_.legs[i], pose, q, stop->point, stop->normal);
         foot = pose.toWorld(kin.footPosition(q));
         at_face = true;
@@ -417,10 +425,9 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       const Eigen::Vector3d foot_on_surface(foot.x(), foot.y(), std::max(foot.z(), surface));
       if (terrain_.segmentHitsBlock(knee, foot_on_surface, kBlockMargin)) r[kTibiaInBlock] = 1.0;
       if (terrain_.insideBlock(knee, kBlockMargin)) r[kKneeInBlock] = 1.0;
-      if (std::any_of(r.begin(), r.end(), [](double v) { return v > 0; })) {
-        out.obstacle = r;
-        ++counters_.obstacle_hits;
-      }
+      const bool felt = std::any_of(r.begin(), r.end(), [](double v) { return v > 0; });
+      if (felt) out.obstacle = r;
+      if (felt || at_face) ++counters_.obstacle_hits;
       angles_[i] = q;
       if (foot.z() <= surface && !(at_face && terrain_.insideBlock(foot, -kBlockMargin))) {
         // Touch-down: the foot is fixed at the surface point, exactly (IK).

@@ -32,12 +32,12 @@ constexpr double kGuardTripod = 0.80;     // measured 0.858 (157 of 183)
 constexpr double kGuardSlowGait = 0.33;   // measured 0.423 (52 of 123)
 constexpr double kGuardStoodUp = 0.5;     // measured 1.0 (5 of 5)
 constexpr int kTerrainEpisodes = 100;     // per ground
-constexpr double kGuardTilesNoFall = 0.90;  // measured 0.95 (95 of 100)
+constexpr double kGuardTilesNoFall = 0.92;  // measured 0.98 (98 of 100)
 constexpr double kGuardStepsNoFall = 0.75;  // measured 0.82 (82 of 100)
 constexpr double kGuardRampsNoFall = 0.95;  // measured 0.99 (99 of 100)
 // Speed within 10 % on those grounds: standing at the first edge does not fall either.
-constexpr double kGuardTilesSpeed = 0.19;   // measured 0.239 (49 of 205); without the swing's search 0.137
-constexpr double kGuardStepsSpeed = 0.22;   // measured 0.295 (57 of 193); without it 0.029
+constexpr double kGuardTilesSpeed = 0.23;   // measured 0.298 (61 of 205); without the swing's search 0.137
+constexpr double kGuardStepsSpeed = 0.25;   // measured 0.321 (61 of 190); without it 0.029
 constexpr double kGuardRampsSpeed = 0.72;   // measured 0.766 (157 of 205); without it 0.557
 constexpr int kHeldEpisodes = 60;              // per population
 constexpr double kGuardHeldSlowStraight = 0.80;  // measured 0.883 (53 of 60)

@@ -364,6 +364,32 @@ TEST(KinematicWorld, ASwingFootHittingABlockFaceStopsThereAndRaisesR1) {
   EXPECT_LT(world.leg(LegId::L1).foot_world.x(), kFaceX - 0.005);
 }
 
+// A face behind the foot (the face of a ledge the foot has passed, met as it searches down
+// beyond it) stops the foot as any face does, but is no obstacle ahead: no r1 (lifted by
+// the avoidance reflex there, the foot came back to the face as it searched, for ever).
+TEST(KinematicWorld, AFootSwungBackIntoAFaceBehindItStopsThereWithoutR1) {
+  constexpr double kFaceBehindX = 0.384;  // 2 cm behind L1's foot
+  WorldConfig config;
+  config.blocks.push_back({0.15, kFaceBehindX, 0.20, 0.45, 0.25});
+  KinematicWorld world = makeWorld(config);
+  LegCommands c = still();
+  command(c, LegId::L1, 0.0, 4.0, 0.0);
+  world.step(c);
+  ASSERT_FALSE(world.leg(LegId::L1).ground_contact);
+  command(c, LegId::L1, -2.0, 0.0, 0.0);  // swung back, low
+  bool at_face = false;
+  for (int k = 0; k < 30; ++k) {
+    world.step(c);
+    const Eigen::Vector3d& foot = world.leg(LegId::L1).foot_world;
+    ASSERT_FALSE(world.terrain().insideBlock(foot, 0.0)) << "step " << k;
+    EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedForward], 0.0) << "step " << k;
+    EXPECT_EQ(world.leg(LegId::L1).obstacle[kFootBlockedSideways], 0.0) << "step " << k;
+    at_face = at_face || std::abs(foot.x() - kFaceBehindX) < 1e-3;
+  }
+  EXPECT_TRUE(at_face) << "the face stopped it";
+  EXPECT_GE(world.counters().obstacle_hits, 1u);
+}
+
 TEST(KinematicWorld, ALiftedFootSlidesUpTheFaceAndOverTheTop) {
   KinematicWorld world = worldWithABlockAheadOfL1(0.10);
   LegCommands c = still();

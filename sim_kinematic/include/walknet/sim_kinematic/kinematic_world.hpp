@@ -33,7 +33,7 @@ using LegCommands = std::array<LegCommandInput, kLegCount>;
 
 // Obstacle inputs of the swing net's avoidance reflex (walknet-model.md, "Avoidance reflex").
 enum ObstacleInput : int {
-  kFootBlockedForward = 0,  // r1: the foot presses against a face whose normal is along the body axis
+  kFootBlockedForward = 0,  // r1: the foot presses against a face in front of it (normal back along the body axis), or a top
   kTibiaInBlock = 1,        // r2: the tibia segment passes through a block
   kKneeInBlock = 2,         // r3: the femur-tibia joint is inside a block
   kFootBlockedSideways = 3  // r4: ... a face whose normal is across the body axis
