@@ -1,5 +1,6 @@
 #include "walknet/leg_agent/leg_controller.hpp"
 
+#include <Eigen/LU>  // the 2x2 inverse of footLowering
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -58,13 +59,10 @@ JointAngles LegController::footLowering(const JointAngles& q) const {
   const Eigen::Matrix3d jacobian = kinematics_.jacobian(q);
   const Eigen::Matrix<double, 3, 2> beta_gamma = jacobian.rightCols<2>();
   const Eigen::Matrix2d normal = beta_gamma.transpose() * beta_gamma;
-  const Eigen::Vector2d down = beta_gamma.transpose() * -Eigen::Vector3d::UnitZ();
-  const double det = normal(0, 0) * normal(1, 1) - normal(0, 1) * normal(1, 0);
   // A leg stretched straight (tibia in line with the femur) cannot move its foot down by
   // both joints at once: beta lowers it, and the search ends at beta's limit.
-  if (!(std::abs(det) > 1e-12)) return JointAngles(0.0, -1.0, 0.0);
-  const Eigen::Vector2d d(( normal(1, 1) * down[0] - normal(0, 1) * down[1]) / det,
-                          (-normal(1, 0) * down[0] + normal(0, 0) * down[1]) / det);
+  if (!(std::abs(normal.determinant()) > 1e-12)) return JointAngles(0.0, -1.0, 0.0);
+  const Eigen::Vector2d d = normal.inverse() * (beta_gamma.transpose() * -Eigen::Vector3d::UnitZ());
   const double largest = d.cwiseAbs().maxCoeff();
   if (!d.allFinite() || largest < 1e-9) return JointAngles(0.0, -1.0, 0.0);
   return JointAngles(0.0, d[0] / largest, d[1] / largest);

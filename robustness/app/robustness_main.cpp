@@ -66,6 +66,16 @@ class ProgressBar {
   int falls_ = 0;
 };
 
+// The options of an envelope other than the default one, as they were given.
+std::string envelopeText(const EpisodeRanges& e) {
+  const EpisodeRanges d;
+  std::ostringstream text;
+  if (e.v_ref_min != d.v_ref_min) text << " --v-ref-min " << e.v_ref_min;
+  if (e.v_ref_max != d.v_ref_max) text << " --v-ref-max " << e.v_ref_max;
+  if (e.yaw_rate_max != d.yaw_rate_max) text << " --yaw-rate-max " << e.yaw_rate_max;
+  return text.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -76,6 +86,7 @@ int main(int argc, char** argv) {
   std::string seed_set = "A", ground = "mixed", out_dir = "robustness", report_file;
   int episodes = 200, first = 0, jobs = 0, worst = 3;
   double duration = 30.0, terrain_height = 0.05;
+  walknet::robustness::EpisodeRanges envelope;
   bool quiet = false, held = false;
 
   CLI::App app{
@@ -108,6 +119,13 @@ int main(int argc, char** argv) {
                "held-reference episodes: one reference each, held from a walking start, without stands or "
                "disturbances, long enough for 10 stance strokes at v_ref (at least --duration); the gait is "
                "judged after every leg's fifth step (docs/robustness_held.md)");
+  app.add_option("--v-ref-min", envelope.v_ref_min, "the slowest v_ref drawn [m/s]")
+      ->check(CLI::Range(0.01, 0.6))->capture_default_str();
+  app.add_option("--v-ref-max", envelope.v_ref_max, "the fastest v_ref drawn [m/s]")
+      ->check(CLI::Range(0.01, 0.6))->capture_default_str();
+  app.add_option("--yaw-rate-max", envelope.yaw_rate_max,
+                 "the largest |yaw_rate_ref| drawn (0: straight only; the turning radius stays >= 0.5 m) [rad/s]")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   CLI11_PARSE(app, argc, argv);
 
@@ -124,6 +142,10 @@ int main(int argc, char** argv) {
     if (ground == "uneven") setup.ranges.ground_mix = GroundMix::TilesOrSteps;
     setup.ranges.terrain_height = terrain_height;
     setup.ranges.held_reference = held;
+    if (envelope.v_ref_min > envelope.v_ref_max) throw std::invalid_argument("--v-ref-min is above --v-ref-max");
+    setup.ranges.v_ref_min = envelope.v_ref_min;
+    setup.ranges.v_ref_max = envelope.v_ref_max;
+    setup.ranges.yaw_rate_max = envelope.yaw_rate_max;
     if (jobs == 0) jobs = int(std::max(1u, std::thread::hardware_concurrency()));
 
     ProgressBar bar(quiet);
@@ -141,7 +163,7 @@ int main(int argc, char** argv) {
     height_text << terrain_height;
     context.command = std::string("walknet_robustness ") + (held ? "--held " : "") + "--episodes " +
                       std::to_string(episodes) + " --seed-set " + seed_set +
-                      (first ? " --first " + std::to_string(first) : "") + " --ground " + ground +
+                      (first ? " --first " + std::to_string(first) : "") + envelopeText(envelope) + " --ground " + ground +
                       (ground == "tiles" || ground == "steps" || ground == "uneven" || ground == "ramps"
                            ? " --terrain-height " + height_text.str()
                            : "");
