@@ -60,6 +60,7 @@ KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
       rng_(config_.seed) {
   if (!(config_.dt > 0) || !std::isfinite(config_.dt))
     throw std::invalid_argument("world dt must be a positive number of seconds");
+  for (Eigen::Vector2d& u : drift_velocity_) u.setZero();
   for (const LegGeometry& g : robot_.legs) {
     kinematics_.emplace_back(g);
     LegGeometry femur_only = g;
@@ -107,8 +108,10 @@ JointAngles KinematicWorld::commandedAngles(int leg, const LegCommandInput& comm
   return robot_.legs[leg].clampToLimits(angles_[leg] + w * dt);
 }
 
-// Soft ground moves under the feet that stand on it: sinking, and a seeded random walk.
+// Soft ground moves under the feet that stand on it: sinking, and a seeded wander whose
+// velocity is an Ornstein-Uhlenbeck process (world_config.hpp, CompliantPatch).
 void KinematicWorld::moveCompliantGround(double dt) {
+  const double keep = std::exp(-dt / kDriftCorrelationTime);
   for (int i = 0; i < kLegCount; ++i) {
     if (!contact_[i]) continue;
     Eigen::Vector3d& p = ground_point_[i];
@@ -118,9 +121,13 @@ void KinematicWorld::moveCompliantGround(double dt) {
       p.z() -= std::max(0.0, sink - sink_[i]);
       sink_[i] = std::max(sink_[i], sink);
       if (patch.drift > 0) {
-        const double sigma = patch.drift * std::sqrt(dt);
-        p.x() += sigma * unit_normal_(rng_);
-        p.y() += sigma * unit_normal_(rng_);
+        // Exact update over dt; the stationary RMS per axis is drift / sqrt(2 tau), so that
+        // over times much longer than tau the foot spreads as drift * sqrt(t).
+        const double rms = patch.drift / std::sqrt(2.0 * kDriftCorrelationTime);
+        const double kick = rms * std::sqrt(1.0 - keep * keep);
+        Eigen::Vector2d& u = drift_velocity_[i];
+        u = keep * u + kick * Eigen::Vector2d(unit_normal_(rng_), unit_normal_(rng_));
+        p.head<2>() += u * dt;
       }
       break;
     }
@@ -247,6 +254,7 @@ void KinematicWorld::settleFeetOnGround(const Pose& pose) {
     }
     contact_[i] = true;
     sink_[i] = 0.0;
+    drift_velocity_[i].setZero();
     const Eigen::Vector3d insertion = pose.toWorld(robot_.legs[i].insertion);
     Eigen::Vector2d outward = (foot - insertion).head<2>();
     outward = outward.norm() > 1e-9 ? Eigen::Vector2d(outward.normalized()) : Eigen::Vector2d(1, 0);
@@ -433,6 +441,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
         // Touch-down: the foot is fixed at the surface point, exactly (IK).
         contact_[i] = true;
         sink_[i] = 0.0;
+        drift_velocity_[i].setZero();
         tarsus_[i] = 0.0;
         ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), surface);
         const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));

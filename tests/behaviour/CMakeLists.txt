@@ -27,9 +27,7 @@ set(walknet_behaviours
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.
-# compliant_substrate: since the tuning on the robustness benchmark (docs/behaviour.md,
-# "Tuned on the robustness benchmark").
-set(walknet_behaviours_pending compliant_substrate)
+set(walknet_behaviours_pending)
 
 foreach(entry ${walknet_behaviours})
   string(REPLACE ":" ";" parts ${entry})

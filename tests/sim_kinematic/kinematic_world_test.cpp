@@ -507,6 +507,34 @@ TEST(KinematicWorld, CompliantGroundLowersTheBodyDeterministically) {
   EXPECT_GT(a.leg(LegId::L1).velocity.norm(), 0.0) << "the soft ground moves the legs passively";
 }
 
+// The soft ground's wander is a property of the ground, not of the world's tick: the body,
+// fitted to six wandering feet, moves at the same RMS speed at 100 and at 500 Hz (a random
+// walk of drift * sqrt(dt) per tick shook it sqrt(5) times harder at 500 Hz), and that
+// speed is what the model gives: each foot at drift / sqrt(2 tau) per axis, the body at
+// about the mean of six feet.
+TEST(KinematicWorld, CompliantGroundMovesTheFeetAtTheSameSpeedAtAnyTickRate) {
+  auto bodySpeedRms = [](double dt) {
+    WorldConfig config;
+    config.dt = dt;
+    config.compliant.push_back({-2, 2, -2, 2, 0.02, 0.02, 0.01});
+    KinematicWorld world = makeWorld(config);
+    const int ticks = int(std::lround(40.0 / dt));
+    double sum = 0;
+    Eigen::Vector3d last = world.body().pose.translation;
+    for (int k = 0; k < ticks; ++k) {
+      world.step(still());
+      const Eigen::Vector3d now = world.body().pose.translation;
+      sum += ((now - last).head<2>() / dt).squaredNorm() / 2.0;  // per axis
+      last = now;
+    }
+    return std::sqrt(sum / ticks);
+  };
+  const double at_100_hz = bodySpeedRms(0.01), at_500_hz = bodySpeedRms(0.002);
+  const double model = 0.01 / std::sqrt(2.0 * kDriftCorrelationTime) / std::sqrt(6.0);
+  EXPECT_NEAR(at_500_hz / at_100_hz, 1.0, 0.2) << at_100_hz << " m/s at 100 Hz, " << at_500_hz << " at 500 Hz";
+  EXPECT_NEAR(at_100_hz, model, 0.35 * model);
+}
+
 TEST(KinematicWorld, AClampedFootCannotLeaveTheGround) {
   WorldConfig config;
   config.clamp_foot.push_back({LegId::L2, {0.0, 0.1}});

@@ -133,6 +133,7 @@ class KinematicWorld {
   std::array<bool, kLegCount> contact_{};
   std::array<Eigen::Vector3d, kLegCount> ground_point_{};
   std::array<double, kLegCount> sink_{};  // how far a foot has sunk into compliant ground [m]
+  std::array<Eigen::Vector2d, kLegCount> drift_velocity_{};  // of a foot's ground point on compliant ground [m/s]
   // Each stance leg's tarsus spring: its deflection along the body z axis from the centre
   // of its travel (+ compressed: the foot nearer the body than the joints put it) [m].
   std::array<double, kLegCount> tarsus_{};

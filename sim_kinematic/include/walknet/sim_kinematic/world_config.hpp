@@ -74,8 +74,13 @@ struct TileField {
 constexpr double kMaxTilesPerField = 1e6;
 
 // Soft ground: a stance foot inside sinks at sink_rate down to max_sink below the surface
-// and wanders in x, y by a random walk of standard deviation drift * sqrt(dt) per step,
-// so that leg speeds vary unpredictably (walknet-model.md, "compliant ground").
+// and wanders in x, y, so that leg speeds vary unpredictably. The wander's velocity is an
+// Ornstein-Uhlenbeck process with correlation time kDriftCorrelationTime, starting at rest
+// at touch-down: over seconds the foot spreads like a random walk of drift * sqrt(t), but
+// its velocity is a property of the ground, not of the tick. (A random walk of
+// drift * sqrt(dt) per tick, the first model here, shook a foot at drift / sqrt(dt): ten
+// times the drift per tick at 100 Hz, and faster the higher the world's rate.)
+inline constexpr double kDriftCorrelationTime = 0.1;  // [s], about a tenth of a slow stance
 struct CompliantPatch {
   double x_lo = 0.0, x_hi = 0.0;
   double y_lo = 0.0, y_hi = 0.0;
