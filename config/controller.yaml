@@ -54,9 +54,9 @@ coordination:
   rule1_contralateral: -0.15    # between the two legs of a segment [m] tuned (robustness benchmark, docs/controller.md "Fifth tuning")
   rule1_rostral: -0.2           # rostral -> caudal: no two neighbours swing at once [m] (added here)
   rule1_after_touch_down: 0.25  # sender activity just after its touch-down [-]
-  rule1_hold: 0.05              # ... for this long [s] tuned (robustness benchmark)
+  rule1_hold: 0.02              # ... for this long [s] tuned (robustness benchmark, docs/controller.md "Seventh tuning")
   rule2_ipsilateral: 0.09       # caudal -> rostral, shortly after the sender's touch-down [m] (reaCog 0.08) tuned
-  rule2_contralateral: 0.02     # [m]
+  rule2_contralateral: 0.03     # [m] tuned (robustness benchmark, docs/controller.md "Seventh tuning")
   rule2_start: 0.02             # window after the sender's touch-down [s]
   rule2_end: 0.12               # [s]
   rule3_ipsilateral: {front: 0.0, middle: 0.045, hind: 0.06}      # rostral -> caudal [m]

@@ -136,6 +136,9 @@ LegOutputs LegController::step(const LegInputs& in) {
   if (!started_) {
     selector_.reset(s.ground_contact);
     was_swinging_ = selector_.swinging();
+    // A leg that starts on the ground has not just touched down: with 0 here, rule 2 would
+    // fire from every leg at once in the first rule2_end seconds (falls at 0.1 s).
+    if (!was_swinging_) seconds_in_state_ = kLongInState;
     started_ = true;
   }
   selector_.update(behind_pep, s.ground_contact, in.dt);
@@ -165,9 +168,18 @@ LegOutputs LegController::step(const LegInputs& in) {
   LegOutputs out;
   if (swinging) {
     const JointAngles target = swingTarget(in.neighbours);
-    out.velocity = lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, avoidance_, seconds_in_state_);
+    // The search, once begun, lasts until the touch-down: a face the foot slides down as it
+    // searches moves alpha too, and if that ended the search, every other tick the field
+    // would lift the foot back (the swing hung at the face of a step down for ever). An
+    // obstacle felt restarts the swing's approach (the avoidance reflex), and the search
+    // with it.
+    const bool felt = std::any_of(s.obstacle.begin(), s.obstacle.end(), [](double r) { return r > 0; });
+    searching_ = !lift_off && !felt && (searching_ || SwingNet::arrived(s.angles, target));
+    out.velocity =
+        lift_off ? JointAngles::Zero() : swing_net_.velocity(s.angles, target, avoidance_, seconds_in_state_, searching_);
     out.state = LegState::Swing;
   } else {
+    searching_ = false;
     const SupervisorReference reference = walking ? *in.supervisor : SupervisorReference{};
     const double speed_factor =
         speed_control_.factor(forwardSpeedAt(reference.v_ref, reference.yaw_rate_ref, foot.y()),

@@ -6,7 +6,7 @@
 namespace walknet {
 
 JointAngles SwingNet::velocity(const JointAngles& current, const JointAngles& target,
-                               const std::array<double, 4>& obstacle, double time_in_swing) const {
+                               const std::array<double, 4>& obstacle, double time_in_swing, bool searching) const {
   const double alpha_to_go = target[0] - current[0];
   const double ramp = p_.protraction_ramp > 0 ? std::min(1.0, time_in_swing / p_.protraction_ramp) : 1.0;
   const double lift = p_.lift_velocity * std::exp(-time_in_swing / p_.lift_time);
@@ -16,7 +16,7 @@ JointAngles SwingNet::velocity(const JointAngles& current, const JointAngles& ta
   // Arrived without ground contact: the ground is lower than the leg expected (a lower
   // tile, a step down). The field alone would hold the foot at the aimed-at height for
   // ever, and its neighbours, waiting for its touch-down, with it; it searches down.
-  if (std::abs(alpha_to_go) < kArrived) w[1] = std::min(w[1], -p_.search_velocity);
+  if (searching) w[1] = std::min(w[1], -p_.search_velocity);
   for (int r = 0; r < 4; ++r)
     for (int j = 0; j < 3; ++j) w[j] += p_.avoidance[r][j] * obstacle[r];
   for (int j = 0; j < 3; ++j) w[j] = std::clamp(w[j], -p_.max_joint_speed, p_.max_joint_speed);

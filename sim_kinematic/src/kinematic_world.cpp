@@ -1,5 +1,7 @@
 #include "walknet/sim_kinematic/kinematic_world.hpp"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,12 +22,24 @@ constexpr double kSlipCounted = 1e-6;
 // lift_off_height, which acts as the contact sensor's hysteresis.
 constexpr double kUnloadTolerance = 1e-3;
 
-// The angles nearest to `q` (least joint motion, within the joint limits) that put the
-// foot on or outside the face through `on_face` with outward normal `normal` (world): a
-// swing leg giving way to a face it is pressed against. Gauss-Newton on the one
-// constraint; a joint at its limit stops taking part.
+
+double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
 JointAngles yieldToFace(const LegKinematics& kin, const LegGeometry& geometry, const Pose& pose, JointAngles q,
                         const Eigen::Vector3d& on_face, const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d slide_to = pose.toBody(on_face);
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const Eigen::Vector3d error = slide_to - kin.footPosition(q);
+    if (error.norm() < 1e-9) break;
+    const Eigen::Matrix3d jacobian = kin.jacobian(q);
+    // Damped: a stretched leg (a singular Jacobian) moves little, not wildly.
+    const Eigen::Matrix3d damped = jacobian * jacobian.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+    const JointAngles step = jacobian.transpose() * damped.ldlt().solve(error);
+    if (!step.allFinite()) break;
+    q = geometry.clampToLimits(q + step);
+  }
   const Eigen::Vector3d normal_body = pose.rotation.transpose() * normal;
   for (int iteration = 0; iteration < 8; ++iteration) {
     const double depth = normal.dot(on_face - pose.toWorld(kin.footPosition(q)));
@@ -39,10 +53,6 @@ JointAngles yieldToFace(const LegKinematics& kin, const LegGeometry& geometry, c
   }
   return q;
 }
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
-}  // namespace
 
 struct KinematicWorld::LiftOffFit {
   Pose pose;

@@ -42,15 +42,15 @@ TEST(SelectorNet, SwingsAtThePepHoldsThroughTheStarterAndStancesAtGroundContact)
 TEST(SwingNet, MovesTowardsTheTargetLiftingFirst) {
   SwingNet net(params().swing);
   const JointAngles pep(-0.3, 0.3, -0.5), aep(0.3, 0.3, -0.5);
-  const JointAngles early = net.velocity(pep, aep, {}, 0.0);
+  const JointAngles early = net.velocity(pep, aep, {}, 0.0, SwingNet::arrived(pep, aep));
   EXPECT_NEAR(early[0], 0.0, 1e-12) << "no protraction before the foot is lifted";
   EXPECT_GT(early[1], 0.0) << "beta lifts at the start";
-  const JointAngles later = net.velocity(pep, aep, {}, 0.2);
+  const JointAngles later = net.velocity(pep, aep, {}, 0.2, SwingNet::arrived(pep, aep));
   EXPECT_GT(later[0], 0.0);
   for (int j = 0; j < 3; ++j) EXPECT_LE(std::abs(later[j]), params().swing.max_joint_speed);
   // The avoidance reflex: r1 lifts the femur and extends the tibia relative to the free
   // swing, and does not protract.
-  const JointAngles blocked = net.velocity(pep, aep, {1, 0, 0, 0}, 0.2);
+  const JointAngles blocked = net.velocity(pep, aep, {1, 0, 0, 0}, 0.2, SwingNet::arrived(pep, aep));
   EXPECT_LE(blocked[0], later[0]);
   EXPECT_GT(blocked[1], later[1]);
   EXPECT_GT(blocked[2], later[2]);
@@ -65,7 +65,7 @@ TEST(SwingNet, DisturbedSwingsReturnToTheTarget) {
   const JointAngles target(0.3, 0.35, -0.45);
   for (const JointAngles& start : {JointAngles(-0.3, 0.3, -0.5), JointAngles(0.0, 0.8, -0.2), JointAngles(0.1, 0.0, -0.9)}) {
     JointAngles q = start;
-    for (int i = 0; i < 300; ++i) q += 0.01 * net.velocity(q, target, {}, 0.01 * i);
+    for (int i = 0; i < 300; ++i) q += 0.01 * net.velocity(q, target, {}, 0.01 * i, SwingNet::arrived(q, target));
     EXPECT_NEAR(q[0], target[0], 0.01);
     EXPECT_NEAR(q[1], target[1] + params().swing.beta_target_offset, 0.02) << "ends below the target: seeks the ground";
   }
@@ -79,12 +79,12 @@ TEST(SwingNet, ASwingThatArrivesWithoutGroundContactSearchesDown) {
   const JointAngles target(0.3, 0.35, -0.45);
   JointAngles q = target;
   q[1] = target[1] + params().swing.beta_target_offset;  // where the field alone would stop
-  EXPECT_DOUBLE_EQ(net.velocity(q, target, {}, 1.0)[1], -params().swing.search_velocity);
-  for (int i = 0; i < 50; ++i) q += 0.01 * net.velocity(q, target, {}, 1.0 + 0.01 * i);
+  EXPECT_DOUBLE_EQ(net.velocity(q, target, {}, 1.0, SwingNet::arrived(q, target))[1], -params().swing.search_velocity);
+  for (int i = 0; i < 50; ++i) q += 0.01 * net.velocity(q, target, {}, 1.0 + 0.01 * i, SwingNet::arrived(q, target));
   EXPECT_LT(q[1], target[1] + params().swing.beta_target_offset - 0.4) << "half a second of search";
   JointAngles far = target;
   far[0] -= 0.5;
-  EXPECT_GT(net.velocity(far, target, {}, 1.0)[1], 0.0) << "far from the target the field still lifts";
+  EXPECT_GT(net.velocity(far, target, {}, 1.0, SwingNet::arrived(far, target))[1], 0.0) << "far from the target the field still lifts";
 }
 
 TEST(StanceNet, WalkingOnRetractsAndATugNeverDrivesTheLegBackwards) {

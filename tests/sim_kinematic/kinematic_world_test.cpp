@@ -390,6 +390,30 @@ TEST(KinematicWorld, AFootSwungBackIntoAFaceBehindItStopsThereWithoutR1) {
   EXPECT_GE(world.counters().obstacle_hits, 1u);
 }
 
+// A foot pressed against a face as it goes down and back — L1's swing searching down just
+// beyond the edge of a 10 cm step down, as a terrain scenario caught it — slides down the
+// face to where its command puts it along the face. Giving way by the least joint motion
+// alone moved it along J Jᵀn instead of the face's normal (here 0.07 mm higher and 2 µm
+// off the face, every tick).
+TEST(KinematicWorld, AFootPressedAgainstAFaceAsItGoesDownSlidesDownTheFace) {
+  const RobotGeometry robot = loadRobotGeometry(kRobotFile);
+  const LegGeometry& l1 = robot.legs[index(LegId::L1)];
+  const LegKinematics kin(l1);
+  Pose pose;
+  pose.translation = Eigen::Vector3d(0.316, 0.0, 0.2);
+  const JointAngles before(0.329, -0.033, -0.356);  // at the face, 14 mm above the lower level
+  const double face_x = pose.toWorld(kin.footPosition(before)).x();
+  const JointAngles commanded = before + 0.01 * JointAngles(-0.2, -1.0, 0.6);  // back, and down
+  const Eigen::Vector3d wanted = pose.toWorld(kin.footPosition(commanded));
+  ASSERT_LT(wanted.x(), face_x) << "the command presses into the face";
+  const Eigen::Vector3d on_face(face_x, wanted.y(), wanted.z());
+  const JointAngles q = yieldToFace(kin, l1, pose, commanded, on_face, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d foot = pose.toWorld(kin.footPosition(q));
+  EXPECT_NEAR(foot.x(), face_x, 1e-6) << "on the face";
+  EXPECT_NEAR(foot.z(), wanted.z(), 1e-6) << "as low as commanded";
+  EXPECT_LT(foot.z(), pose.toWorld(kin.footPosition(before)).z() - 1e-3) << "lower than before";
+}
+
 TEST(KinematicWorld, ALiftedFootSlidesUpTheFaceAndOverTheTop) {
   KinematicWorld world = worldWithABlockAheadOfL1(0.10);
   LegCommands c = still();

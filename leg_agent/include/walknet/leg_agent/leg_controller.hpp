@@ -71,6 +71,7 @@ class LegController {
   double height_calibration_ = 0.0;
   bool was_swinging_ = false;
   double seconds_in_state_ = 0.0;
+  bool searching_ = false;  // this swing has arrived and searches down (until touch-down)
   int ticks_in_swing_ = 0;
   double lift_off_step_position_ = 0.0;
   std::array<double, 4> avoidance_{};  // the obstacle inputs r1..r4 with their decaying trace

@@ -78,6 +78,18 @@ struct WorldCounters {
   std::uint64_t slips = 0;            // foot-steps with slip > 1e-6 m
 };
 
+// A swing leg giving way to a face it is pressed against: the angles that put the foot
+// at `on_face` (world; the commanded foot with its coordinate across the face put on the
+// face), so that the foot slides along the face with what its command moves along it
+// (damped least squares from the commanded angles). Then, if the foot is still beyond the
+// face (out of reach, a joint at its limit), the angles nearest to those (least joint
+// motion) that put it on or outside the face with outward normal `normal`: Gauss-Newton
+// on that one constraint, a joint at its limit no longer taking part. (The least joint
+// motion alone moves the foot along J Jᵀn, which is not the face's normal: it drifted up
+// and away from the face as it was pressed against it.)
+JointAngles yieldToFace(const LegKinematics& kin, const LegGeometry& geometry, const Pose& pose, JointAngles q,
+                        const Eigen::Vector3d& on_face, const Eigen::Vector3d& normal);
+
 class KinematicWorld {
  public:
   // Reported as stability_margin when fewer than three feet are on the ground.

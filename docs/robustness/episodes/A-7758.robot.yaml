@@ -16,6 +16,6 @@ legs:
   L1: {insertion: [0.30, 0.07, 0.0], azimuth_deg: 80, alpha_limits: [-0.6, 1.4]}
   L2: {insertion: [0.00, 0.07, 0.0], azimuth_deg: 90, alpha_limits: [-1.0, 1.0]}
   L3: {insertion: [-0.30, 0.07, 0.0], azimuth_deg: 115, alpha_limits: [-1.6, 0.5]}
-  R1: {insertion: [0.30, -0.07, 0.0], azimuth_deg: -80, alpha_limits: [-0.6, 1.4], coxa: 0.0319, femur: 0.2226, tibia: 0.3546}
+  R1: {insertion: [0.30, -0.07, 0.0], azimuth_deg: -80, alpha_limits: [-0.6, 1.4], coxa: 0.0295, femur: 0.227, tibia: 0.3597}
   R2: {insertion: [0.00, -0.07, 0.0], azimuth_deg: -90, alpha_limits: [-1.0, 1.0]}
   R3: {insertion: [-0.30, -0.07, 0.0], azimuth_deg: -115, alpha_limits: [-1.6, 0.5]}
