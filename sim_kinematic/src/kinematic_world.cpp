@@ -22,7 +22,6 @@ constexpr double kSlipCounted = 1e-6;
 // lift_off_height, which acts as the contact sensor's hysteresis.
 constexpr double kUnloadTolerance = 1e-3;
 
-
 double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
