@@ -143,12 +143,43 @@ void KinematicWorld::moveCompliantGround(double dt) {
   }
 }
 
+// A held leg (block_stance) cannot step or push, so the other feet move the body and drag
+// its foot along the ground; but it still stands on the ground and carries its share of
+// the weight. Its foot joins the fit at the ground point under where the other feet carry
+// it. (Left out of the fit, it held nothing up: with the legs beside it in the air the
+// body rolled about the line of the other side's feet, lifting it off the ground its
+// neighbours were counting on.) Dragged against higher ground (a tile's side face) it is
+// not pushed up onto it: it stays out of the fit.
+void KinematicWorld::holdFrozenFeetUnderTheBody(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
+                                                const std::array<bool, kLegCount>& frozen,
+                                                std::array<bool, kLegCount>& in_fit) {
+  if (std::none_of(frozen.begin(), frozen.end(), [](bool f) { return f; })) return;
+  std::vector<Eigen::Vector3d> body, world;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!in_fit[i]) continue;
+    body.push_back(body_feet[i]);
+    world.push_back(ground_point_[i]);
+  }
+  const BodyFit others = fitBodyPose(body, world, pose_);
+  // Other feet nearly on one line (a side's legs, the legs beside the held one in the air)
+  // do not say how the body rolls about it: then the foot stays where it was.
+  const Pose& carried = others.determined && others.conditioning >= kWellConditionedFit ? others.pose : pose_;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!frozen[i]) continue;
+    const Eigen::Vector3d foot = carried.toWorld(body_feet[i]);
+    const double ground = terrain_.surfaceHeight(foot.x(), foot.y()) - sink_[i];
+    if (ground > ground_point_[i].z() + config_.lift_off_height) continue;
+    ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), ground);
+    in_fit[i] = true;
+  }
+}
+
 // Step 3: Kabsch fit of the commanded body-frame feet (at their tarsus springs' present
 // deflection) to their world points. Contact is unilateral: a foot cannot pull the body
 // down. First the feet the legs lift (above their ground points under the present pose,
-// the springs as they are) leave the fit; then, iteratively, the foot highest above its
-// ground point under the pose the other feet give — with its spring fully extended
-// (`reach`): a spring lets a foot follow the ground the body rises away from by
+// the springs as they are; a held leg lifts nothing) leave the fit; then, iteratively, the
+// foot highest above its ground point under the pose the other feet give — with its spring
+// fully extended (`reach`): a spring lets a foot follow the ground the body rises away from by
 // leg_compliance — if by more than kUnloadTolerance, is unloaded and the rest are fitted
 // again. A foot without which the others could not hold the body up (fewer than three, or
 // the centre of mass outside their polygon) is unloaded only when it is above by
@@ -157,6 +188,7 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
                                                           const std::array<Eigen::Vector3d, kLegCount>& reach,
                                                           std::array<bool, kLegCount> in_fit,
                                                           const std::array<bool, kLegCount>& may_lift,
+                                                          const std::array<bool, kLegCount>& held,
                                                           const Pose& fallback) const {
   std::vector<Eigen::Vector3d> body, world;
   LiftOffFit out;
@@ -166,7 +198,7 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
     int highest = -1;
     double highest_lift = kUnloadTolerance;
     for (int i = 0; i < kLegCount; ++i) {
-      if (!in_fit[i] || !may_lift[i]) continue;
+      if (!in_fit[i] || !may_lift[i] || held[i]) continue;
       const double lift = fallback.toWorld(body_feet[i]).z() - ground_point_[i].z();
       std::array<bool, kLegCount> others = in_fit;
       others[i] = false;
@@ -301,12 +333,13 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
     sprung_feet[i] = commanded_feet[i] + tarsus_[i] * up;
     reach[i] = commanded_feet[i] - travel * up;
     in_fit[i] = contact_[i] && !frozen[i];
-    may_lift[i] = in_fit[i] && !clamped[i];
+    may_lift[i] = contact_[i] && !clamped[i];
   }
   moveCompliantGround(dt);
+  holdFrozenFeetUnderTheBody(sprung_feet, frozen, in_fit);
 
   // Step 3: the body pose from the loaded feet on the ground.
-  const LiftOffFit fit = fitWithLiftOff(sprung_feet, reach, in_fit, may_lift, pose_);
+  const LiftOffFit fit = fitWithLiftOff(sprung_feet, reach, in_fit, may_lift, frozen, pose_);
   Pose pose = pose_;
   std::array<bool, kLegCount> unloaded{}, lifted{};
   body_.strain = 0.0;

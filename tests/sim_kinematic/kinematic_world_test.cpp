@@ -628,6 +628,34 @@ TEST(KinematicWorld, AHeldLegsSpringFollowsTheGroundWhenTheBodyRises) {
   EXPECT_GE(sprung.tarsus, -0.02);
 }
 
+// A held leg still stands: with the legs in front of and behind it in the air, it holds up
+// its side of the body with the three legs of the other side. (Left out of the body's fit
+// it held nothing: the body rested on the other side's feet, nearly on one line, and fell
+// to the held side as soon as the held foot lost the ground.)
+TEST(KinematicWorld, AHeldLegCarriesItsSideWithItsNeighboursInTheAir) {
+  WorldConfig config;
+  config.compliant.push_back({-2, 2, -2, 2, 0.02, 0.02, 0.0});
+  config.block_stance.push_back({LegId::R2, {0.0, 10.0}});
+  KinematicWorld world = makeWorld(config);
+  const double sixth = world.leg(LegId::R2).load;  // of the weight, on six feet
+  LegCommands c = still();
+  command(c, LegId::R1, 0.0, 1.0, 0.0);
+  command(c, LegId::R3, 0.0, 1.0, 0.0);
+  for (int k = 0; k < 15; ++k) world.step(c);
+  ASSERT_FALSE(world.leg(LegId::R1).ground_contact);
+  ASSERT_FALSE(world.leg(LegId::R3).ground_contact);
+  for (LegId leg : kAllLegs) command(c, leg, 0.3, 0.0, 0.0);  // walk on slowly over the held leg
+  command(c, LegId::R1, 0.0, 0.0, 0.0);
+  command(c, LegId::R3, 0.0, 0.0, 0.0);
+  for (int k = 0; k < 100; ++k) {
+    world.step(c);
+    ASSERT_TRUE(world.leg(LegId::R2).ground_contact) << "at " << world.time() << " s";
+    ASSERT_FALSE(world.body().fallen) << "at " << world.time() << " s";
+  }
+  EXPECT_LT(std::abs(world.body().roll_pitch_yaw.x()), 0.01);
+  EXPECT_GT(world.leg(LegId::R2).load, sixth) << "on four feet";
+}
+
 TEST(KinematicWorld, APullDisplacesTheBodyAndTheStanceLegsFollowPassively) {
   WorldConfig config;
   config.pull.push_back({{0.0, 0.5}, Eigen::Vector3d(-0.05, 0, 0)});
