@@ -21,14 +21,15 @@ std::optional<LegSensors> toLegSensors(const leg_sensor_t& msg, LegId expected_l
     why = "leg id " + std::to_string(msg.leg) + " on the channel of " + std::string(name(expected_leg));
     return std::nullopt;
   }
-  if (!finite(msg.angle) || !finite(msg.velocity) || !finite(msg.obstacle)) {
-    why = "non-finite joint angle, velocity or obstacle input";
+  if (!finite(msg.angle) || !finite(msg.velocity) || !finite(msg.obstacle) || !std::isfinite(msg.load)) {
+    why = "non-finite joint angle, velocity, load or obstacle input";
     return std::nullopt;
   }
   LegSensors s;
   s.angles = JointAngles(msg.angle[0], msg.angle[1], msg.angle[2]);
   s.velocity = JointAngles(msg.velocity[0], msg.velocity[1], msg.velocity[2]);
   s.ground_contact = msg.ground_contact;
+  s.load = msg.load;
   for (int i = 0; i < 4; ++i) s.obstacle[i] = msg.obstacle[i];
   return s;
 }

@@ -11,9 +11,14 @@ JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const 
   // beta: the body-height controller, active also when standing; a stance foot that has
   // lost the ground (the body rolled away from it, soft ground gave way) searches for it
   // straight down.
-  if (sensors.ground_contact)
+  if (sensors.ground_contact) {
     w[1] = p_.height_gain * (height - reference_height_);
-  else
+    // A leg lowers the body by lifting its foot against the others. Once it carries little
+    // (the others hold the body up: its foot is on the lower side of a step, or on ground
+    // that gave way), lifting on only takes its foot off the ground, where its neighbours
+    // count on it.
+    if (w[1] > 0 && sensors.load < p_.height_lowering_min_load) w[1] = 0.0;
+  } else
     w.tail<2>() = p_.ground_search_velocity * foot_lowering.tail<2>();
   if (reference.walking_on) {
     // The swing's last velocity is not a movement the stance should continue. Nor is a

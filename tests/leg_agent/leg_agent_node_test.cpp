@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "walknet/leg_agent/leg_agent_node.hpp"
@@ -231,6 +232,12 @@ TEST_F(LegAgentNodeTest, NonFiniteSensorsAreCountedAndDropped) {
   deliver();
   EXPECT_TRUE(commands_.empty());
   EXPECT_EQ(node_.dropped(), 1u);
+  s.angle[1] = 0.0;
+  s.load = std::numeric_limits<double>::infinity();  // the height controller reads it
+  bus_.publish(channels_.legSensor(LegId::L2), s);
+  deliver();
+  EXPECT_TRUE(commands_.empty());
+  EXPECT_EQ(node_.dropped(), 2u);
 }
 
 TEST_F(LegAgentNodeTest, WithoutASupervisorTheLegStands) {

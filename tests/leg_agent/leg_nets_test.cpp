@@ -170,12 +170,30 @@ TEST(StanceNet, HeightIsNegativeFeedbackOnBeta) {
   StanceNet net(LegId::R1, params().stance, 0.2);
   LegSensors s;
   s.ground_contact = true;
+  s.load = 2 * params().stance.height_lowering_min_load;
   EXPECT_LT(net.velocity(s, 0.18, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0) << "too low: push the foot down";
   EXPECT_GT(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0) << "too high: lift the foot";
   s.ground_contact = false;
   EXPECT_DOUBLE_EQ(net.velocity(s, 0.22, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1],
                    -params().stance.ground_search_velocity)
       << "a stance foot that lost the ground searches for it";
+}
+
+// A leg lowers the body by lifting its foot against the other legs. One that carries little
+// — its foot on the lower side of a step, the others holding the body up — would only lift
+// its foot off the ground: it holds its height instead. Raising the body it always may.
+TEST(StanceNet, ALegThatCarriesLittleDoesNotLiftItsFootToLowerTheBody) {
+  StanceNet net(LegId::L3, params().stance, 0.2);
+  LegSensors s;
+  s.ground_contact = true;
+  const double min_load = params().stance.height_lowering_min_load;
+  ASSERT_GT(min_load, 0.0);
+  s.load = 1.1 * min_load;
+  EXPECT_GT(net.velocity(s, 0.3, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0);
+  s.load = 0.9 * min_load;
+  EXPECT_DOUBLE_EQ(net.velocity(s, 0.3, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0);
+  EXPECT_LT(net.velocity(s, 0.15, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1], 0.0)
+      << "too low: it pushes however little it carries";
 }
 
 // The paper's steering impulses (off in the shipped parameters, docs/controller.md).
@@ -449,6 +467,7 @@ TEST(LegController, ALegCalibratesItsHeightReadingAtItsFirstGroundContact) {
   LegInputs in;
   in.sensors.angles = robot.standing();
   in.sensors.ground_contact = true;  // standing, supervisor silent: only the height controller acts
+  in.sensors.load = 2 * params().stance.height_lowering_min_load;  // it carries a share of the weight
   LegController calibrated(robot.nominal.leg(LegId::L2), params(), std::nullopt);
   EXPECT_NEAR(calibrated.step(in).velocity[1], 0.0, 1e-9) << "at the standing height the foot stays where it is";
   EXPECT_NEAR(calibrated.heightCalibration(), robot.nominalHeight(robot.standing()) - params().step.body_height, 1e-9);

@@ -26,19 +26,19 @@ constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
 constexpr double kGuardNoFall = 0.975;    // measured 0.990 (396 of 400)
-constexpr double kGuardSpeed = 0.865;     // measured 0.885 (733 of 828)
-constexpr double kGuardYaw = 0.90;        // measured 0.921 (763 of 828)
+constexpr double kGuardSpeed = 0.865;     // measured 0.883 (732 of 829)
+constexpr double kGuardYaw = 0.90;        // measured 0.920 (763 of 829)
 constexpr double kGuardTripod = 0.86;     // measured 0.902 (165 of 183)
 constexpr double kGuardSlowGait = 0.10;   // measured 0.180 (22 of 122)
 constexpr double kGuardStoodUp = 0.5;     // measured 1.0 (4 of 4)
 constexpr int kTerrainEpisodes = 100;     // per ground
-constexpr double kGuardTilesNoFall = 0.89;  // measured 0.94 (94 of 100)
-constexpr double kGuardStepsNoFall = 0.77;  // measured 0.83 (83 of 100)
-constexpr double kGuardRampsNoFall = 0.92;  // measured 0.98 (98 of 100)
+constexpr double kGuardTilesNoFall = 0.89;  // measured 0.96 (96 of 100)
+constexpr double kGuardStepsNoFall = 0.77;  // measured 0.88 (88 of 100)
+constexpr double kGuardRampsNoFall = 0.92;  // measured 0.97 (97 of 100)
 // Speed within 10 % on those grounds: standing at the first edge does not fall either.
-constexpr double kGuardTilesSpeed = 0.24;   // measured 0.314 (64 of 204); without the swing's search 0.137
-constexpr double kGuardStepsSpeed = 0.24;   // measured 0.311 (60 of 193); without it 0.029
-constexpr double kGuardRampsSpeed = 0.80;   // measured 0.847 (172 of 203); without it 0.557
+constexpr double kGuardTilesSpeed = 0.24;   // measured 0.265 (54 of 204); without the swing's search 0.137
+constexpr double kGuardStepsSpeed = 0.24;   // measured 0.349 (68 of 195); without it 0.029
+constexpr double kGuardRampsSpeed = 0.80;   // measured 0.837 (169 of 202); without it 0.557
 constexpr int kHeldEpisodes = 60;              // per population
 constexpr double kGuardHeldSlowStraight = 0.49;  // measured 0.617 (37 of 60)
 constexpr double kGuardHeldSlowTurning = 0.04;   // measured 0.082 (4 of 49)

@@ -45,6 +45,7 @@ stance:
   speed_factor_max: 2.2      # [-] tuned (robustness benchmark)
   yaw_gain: 0.0              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
+  height_lowering_min_load: 20.0  # a stance leg lowers the body (lifts its foot against the others) only while its foot carries this: the even share of the 12 kg robot's weight on six feet [N] (added here: uneven ground, docs/controller.md) tuned (robustness benchmark)
   ground_search_velocity: 0.5  # a stance foot without ground contact is lowered this fast [rad/s] tuned
   max_joint_speed: 6.2       # [rad/s]
 

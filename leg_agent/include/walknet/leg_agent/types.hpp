@@ -17,6 +17,7 @@ struct LegSensors {
   JointAngles angles = JointAngles::Zero();    // [rad]
   JointAngles velocity = JointAngles::Zero();  // measured over the last step [rad/s]
   bool ground_contact = false;
+  double load = 0.0;                 // vertical load on the foot [N]
   std::array<double, 4> obstacle{};  // r1..r4 of the swing net's avoidance reflex [0..1]
 };
 
