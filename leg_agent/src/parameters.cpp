@@ -68,7 +68,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.stance.speed_factor_max = stance["speed_factor_max"].numberIn(1, 5);
   p.stance.yaw_gain = stance["yaw_gain"].number();
   p.stance.height_gain = stance["height_gain"].number();
-  p.stance.height_lowering_min_load = stance["height_lowering_min_load"].number();
+  p.stance.height_lowering_min_load = stance["height_lowering_min_load"].numberIn(0, 1e4);
   p.stance.ground_search_velocity = stance["ground_search_velocity"].numberIn(0, 10);
   p.stance.max_joint_speed = stance["max_joint_speed"].positive();
 

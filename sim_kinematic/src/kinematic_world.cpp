@@ -188,7 +188,7 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
                                                           const std::array<Eigen::Vector3d, kLegCount>& reach,
                                                           std::array<bool, kLegCount> in_fit,
                                                           const std::array<bool, kLegCount>& may_lift,
-                                                          const std::array<bool, kLegCount>& held,
+                                                          const std::array<bool, kLegCount>& frozen,
                                                           const Pose& fallback) const {
   std::vector<Eigen::Vector3d> body, world;
   LiftOffFit out;
@@ -198,7 +198,7 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
     int highest = -1;
     double highest_lift = kUnloadTolerance;
     for (int i = 0; i < kLegCount; ++i) {
-      if (!in_fit[i] || !may_lift[i] || held[i]) continue;
+      if (!in_fit[i] || !may_lift[i] || frozen[i]) continue;
       const double lift = fallback.toWorld(body_feet[i]).z() - ground_point_[i].z();
       std::array<bool, kLegCount> others = in_fit;
       others[i] = false;

@@ -123,7 +123,7 @@ class KinematicWorld {
                                   const std::array<bool, kLegCount>& frozen, std::array<bool, kLegCount>& in_fit);
   LiftOffFit fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
                             const std::array<Eigen::Vector3d, kLegCount>& reach, std::array<bool, kLegCount> in_fit,
-                            const std::array<bool, kLegCount>& may_lift, const std::array<bool, kLegCount>& held,
+                            const std::array<bool, kLegCount>& may_lift, const std::array<bool, kLegCount>& frozen,
                             const Pose& fallback) const;
   double supportMargin(const Pose& pose, const std::array<bool, kLegCount>& feet) const;
   double heightAboveSurface(const Pose& pose) const;
