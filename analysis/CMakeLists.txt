@@ -1,5 +1,5 @@
-# The run analyser (docs/analysis.md): a pure core (metrics, summary JSON, SVG pictures;
-# no LCM), a reader from an LCM log into the core's structs, and walknet_analyse.
+# The run analyser (docs/analysis.md): a pure core (metrics, summary JSON, SVG pictures,
+# tick latency; no LCM), a reader from an LCM log into the core's structs, and walknet_analyse.
 add_library(walknet_analysis_core
   src/run_record.cpp
   src/gait_timeline.cpp
@@ -8,7 +8,9 @@ add_library(walknet_analysis_core
   src/behaviour_metrics.cpp
   src/expectations.cpp
   src/sweep_plot.cpp
-  src/plots.cpp)
+  src/plots.cpp
+  src/tick_latency.cpp
+  src/output_file.cpp)
 target_include_directories(walknet_analysis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_analysis_core
   PUBLIC Eigen3::Eigen walknet::legs walknet::kinematics walknet::config_file nlohmann_json::nlohmann_json
@@ -47,6 +49,12 @@ target_link_libraries(walknet_analyse PRIVATE
 add_executable(walknet_behaviour app/behaviour_main.cpp)
 target_link_libraries(walknet_behaviour PRIVATE
   walknet::analysis_core walknet::config_file CLI11::CLI11 nlohmann_json::nlohmann_json walknet::warnings)
+
+# walknet_latency: per tick, the delay from the world's BODY_STATE to each agent's command,
+# live on any LCM URL (docs/performance.md).
+add_executable(walknet_latency app/latency_main.cpp)
+target_link_libraries(walknet_latency PRIVATE
+  walknet::analysis_core walknet::analysis_messages walknet::lcm_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
 
 # walknet_record: a logger with a deep queue, for complete logs of lockstep runs.
 add_executable(walknet_record app/record_main.cpp)

@@ -23,6 +23,11 @@ add_library(walknet::lcm_bus ALIAS walknet_lcm_bus)
 add_executable(walknet_keygen app/keygen_main.cpp)
 target_link_libraries(walknet_keygen PRIVATE walknet::message_bus CLI11::CLI11 walknet::warnings)
 
+# walknet's traffic pattern in plain LCM, the limit of the lockstep rate (scripts/latency);
+# a program that uses LCM's library directly, as a user of LCM would, on purpose.
+add_executable(walknet_lcm_baseline bench/raw_lcm_baseline.cpp)
+target_link_libraries(walknet_lcm_baseline PRIVATE walknet::message_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)
+
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(message_check_benchmark bench/message_check_benchmark.cpp)
   target_link_libraries(message_check_benchmark PRIVATE walknet::message_bus benchmark::benchmark walknet::warnings)

@@ -5,10 +5,10 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "walknet/analysis/gait_timeline.hpp"
+#include "walknet/analysis/output_file.hpp"
 #include "walknet/analysis/plots.hpp"
 #include "walknet/analysis/run_log_reader.hpp"
 #include "walknet/analysis/run_summary.hpp"
@@ -51,12 +51,6 @@ std::vector<walknet::analysis::Perturbation> perturbationsOf(const walknet::Worl
   for (const auto& p : world.pull)
     out.push_back({PerturbationKind::Pull, walknet::LegId::L1, p.window.from, p.window.to, p.velocity});
   return out;
-}
-
-void writeFile(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + file.string() + " (is the --out directory writable?)");
 }
 
 }  // namespace
@@ -134,11 +128,11 @@ int main(int argc, char** argv) {
     const GaitTimeline timeline = buildGaitTimeline(log.record);
     const std::filesystem::path out(out_dir);
     std::filesystem::create_directories(out);
-    writeFile(out / "summary.json", toJson(summary).dump(2) + "\n");
-    writeFile(out / "gait_diagram.svg", gaitDiagramSvg(timeline, gait_options));
-    writeFile(out / "trajectory.svg", trajectorySvg(log.record, robot, TrajectoryOptions{}));
-    writeFile(out / "body_height.svg", bodyHeightSvg(log.record, options.perturbations, HeightPlotOptions{}));
-    writeFile(out / "foot_height.svg", footHeightSvg(log.record, robot, FootHeightOptions{}));
+    writeOutputFile(out / "summary.json", toJson(summary).dump(2) + "\n");
+    writeOutputFile(out / "gait_diagram.svg", gaitDiagramSvg(timeline, gait_options));
+    writeOutputFile(out / "trajectory.svg", trajectorySvg(log.record, robot, TrajectoryOptions{}));
+    writeOutputFile(out / "body_height.svg", bodyHeightSvg(log.record, options.perturbations, HeightPlotOptions{}));
+    writeOutputFile(out / "foot_height.svg", footHeightSvg(log.record, robot, FootHeightOptions{}));
 
     std::cout << humanSummary(summary) << "wrote " << (out / "summary.json").string() << ", "
               << (out / "gait_diagram.svg").string() << ", " << (out / "trajectory.svg").string() << ", "

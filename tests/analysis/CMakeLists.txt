@@ -9,3 +9,5 @@ target_compile_definitions(run_log_reader_test PRIVATE WALKNET_ANALYSE="$<TARGET
 walknet_add_test(lcm_log_file_test.cpp LIBS walknet::analysis_log_reader)
 walknet_add_test(plots_test.cpp LIBS walknet::analysis_core walknet::kinematics)
 walknet_add_test(behaviour_metrics_test.cpp LIBS walknet::analysis_core walknet::kinematics walknet::config_file)
+# The tick latency statistics and their message converters (walknet_latency).
+walknet_add_test(tick_latency_test.cpp LIBS walknet::analysis_core walknet::analysis_messages)

@@ -5,6 +5,11 @@ walknet_add_test(walk_multiprocess_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(walk_multiprocess_test sim_kinematic leg_agent body_supervisor walknet_analyse walknet_record)
 set_property(DIRECTORY APPEND PROPERTY LABELS integration)
 
+# walknet_latency attached to lockstep runs of the real programs and of walknet_lcm_baseline,
+# and fed hostile datagrams (about 15 s; alone: each run is nine processes).
+walknet_add_test(latency_tool_test.cpp LIBS walknet::message_bus PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+add_dependencies(latency_tool_test walknet_latency walknet_lcm_baseline walknet_keygen sim_kinematic leg_agent body_supervisor)
+
 walknet_add_test(eight_components_memq_test.cpp
   LIBS walknet::sim_kinematic_node walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
 walknet_add_test(obstacle_sweep_test.cpp

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "../common/child_process.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/message_auth.hpp"
 
@@ -30,12 +31,7 @@ using WallClock = std::chrono::steady_clock;
 
 inline std::string binDir() { return std::string(WALKNET_BINARY_DIR) + "/bin"; }
 
-inline std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::string s;
-  std::getline(in, s, '\0');
-  return s;
-}
+using test::slurp;
 
 // walknet_launch on a deployment written to `dir`/deployment.yaml.
 class Launch {

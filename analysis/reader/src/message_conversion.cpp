@@ -3,6 +3,11 @@
 #include <limits>
 
 namespace walknet::analysis {
+namespace {
+// A world step longer than a minute is no real-time period (a gap in the ticks seen, or a
+// made-up utime): such a tick carries none.
+constexpr std::uint64_t kLongestPeriodUs = 60000000;
+}  // namespace
 
 BodySample toBodySample(const body_state_t& msg) {
   BodySample s;
@@ -51,6 +56,39 @@ SupervisorSample toSupervisorSample(const supervisor_command_t& msg, std::int64_
   s.v_ref = msg.v_ref;
   s.yaw_rate_ref = msg.yaw_rate_ref;
   return s;
+}
+
+std::optional<TickEvent> toTickEvent(const body_state_t& msg, const std::optional<body_state_t>& previous,
+                                     double rate_hz, std::string& why) {
+  if (msg.tick < 0) {
+    why = "tick " + std::to_string(msg.tick) + " is below 0";
+    return std::nullopt;
+  }
+  TickEvent event;
+  event.tick = msg.tick;
+  if (msg.lockstep) return event;
+  if (rate_hz > 0) {
+    event.period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate_hz));
+  } else if (previous && previous->tick < msg.tick && previous->utime < msg.utime) {
+    // In unsigned arithmetic: utime and tick are any 64-bit values a sender chose, and the
+    // difference of two ordered ones always fits.
+    const std::uint64_t step_us = (static_cast<std::uint64_t>(msg.utime) - static_cast<std::uint64_t>(previous->utime)) /
+                                  (static_cast<std::uint64_t>(msg.tick) - static_cast<std::uint64_t>(previous->tick));
+    if (step_us > 0 && step_us <= kLongestPeriodUs) event.period = std::chrono::microseconds(step_us);
+  }
+  return event;
+}
+
+std::optional<std::int64_t> toCommandTick(LegId channel_leg, const leg_command_t& msg, std::string& why) {
+  if (msg.leg != index(channel_leg)) {
+    why = "leg field is " + std::to_string(msg.leg) + ", expected " + std::to_string(index(channel_leg));
+    return std::nullopt;
+  }
+  if (msg.tick < 0) {
+    why = "tick " + std::to_string(msg.tick) + " is below 0";
+    return std::nullopt;
+  }
+  return msg.tick;
 }
 
 }  // namespace walknet::analysis

@@ -22,11 +22,16 @@ inline void addKeyOption(CLI::App& app, BusOptions& options) {
       ->envname("WALKNET_KEY_FILE");
 }
 
-inline void addBusOptions(CLI::App& app, BusOptions& options) {
+// Where the robot's channels are: --lcm-url and --prefix (also for programs that sign nothing).
+inline void addNetworkOptions(CLI::App& app, BusOptions& options) {
   app.add_option("--lcm-url", options.lcm_url,
                  "LCM URL; default: $LCM_DEFAULT_URL, else LCM's udpm://239.255.76.67:7667?ttl=0");
   app.add_option("--prefix", options.prefix,
                  "channel prefix (robot name, e.g. HEX1_) so several robots share a network");
+}
+
+inline void addBusOptions(CLI::App& app, BusOptions& options) {
+  addNetworkOptions(app, options);
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   addKeyOption(app, options);
