@@ -49,9 +49,12 @@ int main(int argc, char** argv) {
     const Channels channels(bus_options.prefix);
     LcmBus bus(bus_options.lcm_url);
     applyKey(bus, bus_options);
+    // Delays between the kernel's arrival stamps of two datagrams: what the world's own
+    // socket saw, however late this process wakes to read them.
+    bus.stampArrivals();
+    auto received = [&] { return bus.arrivalTime().value_or(EventTime(wallClockUtime() * 1000)); };
     const SteadyClock clock;
     const TimePoint started = clock.now();
-    auto received = [&] { return EventTime(clock.now() - started); };
 
     TickLatencyRecorder recorder;
     std::optional<body_state_t> previous_body;

@@ -134,7 +134,7 @@ void TickLatencyRecorder::tickPublished(std::int64_t tick, EventTime at, std::op
   judged_.last_published = std::max(judged_.last_published, at);
   if (period) judged_.period = period;
   while (pending_.size() > window_ticks_) {
-    judge(pending_.begin()->second, judged_);
+    judge(pending_.begin(), judged_);
     judged_up_to_ = pending_.begin()->first;
     pending_.erase(pending_.begin());
   }
@@ -153,7 +153,18 @@ void TickLatencyRecorder::commandArrived(LegId leg, std::int64_t tick, EventTime
     answered = at;
 }
 
-void TickLatencyRecorder::judge(const PendingTick& tick, TickLatencyReport& into) {
+void TickLatencyRecorder::judge(std::map<std::int64_t, PendingTick>::const_iterator it,
+                                TickLatencyReport& into) const {
+  const PendingTick& tick = it->second;
+  // In real time the world steps on its own clock, which no observer sees; it has stepped
+  // by the time it publishes the next tick, and by one period after it published this one
+  // (it publishes at or after each step's due time). The earlier of the two.
+  std::optional<EventTime> deadline;
+  if (tick.period) {
+    deadline = tick.published + *tick.period;
+    const auto next = std::next(it);
+    if (next != pending_.end() && next->first == it->first + 1) deadline = std::min(*deadline, next->second.published);
+  }
   ++into.ticks;
   for (std::size_t i = 0; i < kLegCount; ++i) {
     AgentLatency& agent = into.agents[i];
@@ -164,13 +175,13 @@ void TickLatencyRecorder::judge(const PendingTick& tick, TickLatencyReport& into
     const nanoseconds delay = *tick.answered[i] - tick.published;
     ++agent.answered;
     agent.delays.add(delay);
-    if (tick.period && delay > *tick.period) ++agent.late;
+    if (deadline && *tick.answered[i] > *deadline) ++agent.late;
   }
 }
 
 TickLatencyReport TickLatencyRecorder::report() const {
   TickLatencyReport r = judged_;
-  for (const auto& [tick, pending] : pending_) judge(pending, r);
+  for (auto it = pending_.begin(); it != pending_.end(); ++it) judge(it, r);
   if (r.ticks > 0) r.ticks_not_seen = static_cast<std::uint64_t>(r.last_tick - r.first_tick + 1) - r.ticks;
   return r;
 }
@@ -191,7 +202,7 @@ std::string latencyReportText(const TickLatencyReport& report, const std::string
                 static_cast<unsigned long long>(report.resent_ticks), report.tickRate());
   out << line;
   if (report.period)
-    std::snprintf(line, sizeof line, "late: more than %.3f ms (the next tick was due)", milliseconds(*report.period));
+    std::snprintf(line, sizeof line, "period %.3f ms, late: after the next tick was due", milliseconds(*report.period));
   else
     std::snprintf(line, sizeof line, "lockstep: nothing is late");
   out << line << "; commands for no waiting tick " << report.commands_without_tick << "\n";
@@ -262,7 +273,7 @@ std::string latencyHistogramSvg(const TickLatencyReport& report, const std::stri
                  svgNumber(top + plot_h + 14.0) + ")\"");
   }
   if (report.period) {
-    // The deadline of real time: commands right of it came after the next tick was due.
+    // The period of real time: commands right of it came after the next tick was due.
     for (std::size_t i = 0; i < edges.size(); ++i)
       if (edges[i] >= *report.period) {
         const double x = left + bin_w * double(i + 1);

@@ -9,10 +9,14 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <array>
 #include <cerrno>
+#include <chrono>
+#include <ctime>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -100,11 +104,33 @@ class UdpmSocket {
     pollfd p{recv_fd_, POLLIN, 0};
     return poll(&p, 1, timeout_ms) > 0;
   }
-  // The next waiting datagram, or -1 when none is waiting.
-  ssize_t receive(std::uint8_t* buffer, std::size_t capacity) {
+  // The kernel stamps every datagram it queues; receive() then returns the stamp.
+  bool stampArrivals() {
+    const int one = 1;
+    return setsockopt(recv_fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one) == 0;
+  }
+  // The next waiting datagram, or -1 when none is waiting; `arrival` its kernel stamp, if any.
+  ssize_t receive(std::uint8_t* buffer, std::size_t capacity, std::optional<std::chrono::nanoseconds>& arrival) {
+    iovec data{buffer, capacity};
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+    msghdr message{};
+    message.msg_iov = &data;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = sizeof control;
     for (;;) {
-      const ssize_t n = recv(recv_fd_, buffer, capacity, MSG_DONTWAIT | MSG_TRUNC);
-      if (n >= 0 || errno != EINTR) return n;
+      const ssize_t n = recvmsg(recv_fd_, &message, MSG_DONTWAIT | MSG_TRUNC);
+      if (n < 0 && errno == EINTR) continue;
+      arrival.reset();
+      if (n >= 0)
+        for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c))
+          if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS &&
+              c->cmsg_len >= CMSG_LEN(sizeof(timespec))) {
+            timespec at;
+            std::memcpy(&at, CMSG_DATA(c), sizeof at);
+            arrival = std::chrono::seconds(at.tv_sec) + std::chrono::nanoseconds(at.tv_nsec);
+          }
+      return n;
     }
   }
 
@@ -138,6 +164,7 @@ LcmBus::LcmBus(const std::string& url) : impl_(std::make_unique<Impl>()), url_(e
   impl_->lcm_all = impl_->lcm->subscribeFunction<LcmBus*>(
       ".*",
       [](const lcm::ReceiveBuffer* rbuf, const std::string& channel, LcmBus* bus) {
+        if (bus->stamp_arrivals_) bus->arrival_ = std::chrono::microseconds(rbuf->recv_utime);
         bus->deliver(channel, rbuf->data, rbuf->data_size);
       },
       this);
@@ -159,6 +186,13 @@ void LcmBus::publishRaw(const std::string& channel, const void* data, std::size_
     drops().drop(channel, "publish failed (message too large or network down)");
 }
 
+void LcmBus::stampArrivals() {
+  if (impl_->udpm && !impl_->udpm->stampArrivals())
+    throw std::runtime_error("the kernel does not stamp datagrams (SO_TIMESTAMPNS) on " + url_ + ": " +
+                             std::strerror(errno));
+  stamp_arrivals_ = true;
+}
+
 int LcmBus::handle(std::chrono::milliseconds timeout) {
   if (!impl_->udpm) {
     int handled = 0;
@@ -177,7 +211,7 @@ int LcmBus::handle(std::chrono::milliseconds timeout) {
   auto& buffer = impl_->receive_buffer;
   if (!impl_->udpm->wait(static_cast<int>(timeout.count()))) return 0;
   for (int n = 0; n < kMaxDatagramsPerHandle; ++n) {
-    const ssize_t size = impl_->udpm->receive(buffer.data(), buffer.size());
+    const ssize_t size = impl_->udpm->receive(buffer.data(), buffer.size(), arrival_);
     if (size < 0) break;
     std::string why;
     const auto packet = static_cast<std::size_t>(size) > buffer.size()

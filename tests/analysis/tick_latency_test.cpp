@@ -73,27 +73,44 @@ TEST(TickLatency, PercentilesAndMaximumOfKnownDelays) {
   EXPECT_NEAR(r.tickRate(), 100.0, 1e-9);
 }
 
-TEST(TickLatency, ACommandAfterTheNextTickWasDueIsLateOnlyInRealTime) {
+TEST(TickLatency, InRealTimeACommandAfterThePeriodOrAfterTheNextTickIsLate) {
   TickLatencyRecorder recorder;
   const nanoseconds period = milliseconds(2);
-  recorder.tickPublished(0, publishedAt(0), period);
-  recorder.commandArrived(LegId::L1, 0, publishedAt(0) + microseconds(1500));
-  recorder.commandArrived(LegId::L2, 0, publishedAt(0) + microseconds(2000));  // exactly due: in time
-  recorder.commandArrived(LegId::L3, 0, publishedAt(0) + microseconds(2001));
-  recorder.commandArrived(LegId::R1, 0, publishedAt(0) + milliseconds(40));
-  recorder.tickPublished(1, publishedAt(1), kLockstep);
-  recorder.commandArrived(LegId::L1, 1, publishedAt(1) + milliseconds(40));  // lockstep: waited for, not late
+  // Tick 1 came 1.8 ms after tick 0 (the world had started tick 0 late), tick 2 2.3 ms
+  // after tick 1 (the world was late publishing it); tick 2 is the last one seen.
+  recorder.tickPublished(0, microseconds(0), period);
+  recorder.tickPublished(1, microseconds(1800), period);
+  recorder.tickPublished(2, microseconds(4100), period);
+  recorder.commandArrived(LegId::L1, 0, microseconds(1500));
+  recorder.commandArrived(LegId::L2, 0, microseconds(1900));  // after tick 1: the world had stepped
+  recorder.commandArrived(LegId::L1, 1, microseconds(1800 + 2000));  // exactly due: in time
+  recorder.commandArrived(LegId::L2, 1, microseconds(1800 + 2100));  // after the period, before tick 2
+  recorder.commandArrived(LegId::L3, 1, milliseconds(40));
+  recorder.commandArrived(LegId::L1, 2, microseconds(4100 + 2000));  // the last tick: its period counts
+  recorder.commandArrived(LegId::L2, 2, microseconds(4100 + 2001));
   const TickLatencyReport r = recorder.report();
   EXPECT_EQ(agent(r, LegId::L1).late, 0u);
-  EXPECT_EQ(agent(r, LegId::L2).late, 0u);
+  EXPECT_EQ(agent(r, LegId::L2).late, 3u);
   EXPECT_EQ(agent(r, LegId::L3).late, 1u);
-  EXPECT_EQ(agent(r, LegId::R1).late, 1u);
-  EXPECT_EQ(r.allAgents().late, 2u);
+  EXPECT_EQ(r.allAgents().late, 4u);
   // A late command has its delay measured all the same; it is not missed.
-  EXPECT_EQ(agent(r, LegId::R1).delays.max(), milliseconds(40));
-  EXPECT_EQ(agent(r, LegId::R1).missed, 1u);  // tick 1 only
+  EXPECT_EQ(agent(r, LegId::L3).delays.max(), milliseconds(40) - microseconds(1800));
+  EXPECT_EQ(agent(r, LegId::L3).missed, 2u);  // ticks 0 and 2
   ASSERT_TRUE(r.period);
   EXPECT_EQ(*r.period, period);
+}
+
+TEST(TickLatency, InLockstepNothingIsLate) {
+  TickLatencyRecorder recorder;
+  recorder.tickPublished(0, milliseconds(0), kLockstep);
+  recorder.commandArrived(LegId::L1, 0, milliseconds(40));
+  recorder.tickPublished(1, milliseconds(41), kLockstep);
+  recorder.commandArrived(LegId::L1, 1, milliseconds(900));
+  const TickLatencyReport r = recorder.report();
+  EXPECT_EQ(agent(r, LegId::L1).late, 0u);
+  EXPECT_EQ(agent(r, LegId::L1).answered, 2u);
+  EXPECT_EQ(agent(r, LegId::L1).delays.max(), milliseconds(859));
+  EXPECT_FALSE(r.period);
 }
 
 TEST(TickLatency, MissedTicksAreCountedPerAgent) {
@@ -169,17 +186,17 @@ std::vector<long> histogramRow(const std::string& text, const std::string& bin) 
 
 TEST(TickLatency, ReportTextAndPictureShowEveryAgent) {
   TickLatencyRecorder recorder;
-  for (std::int64_t k = 0; k < 100; ++k) {
-    recorder.tickPublished(k, publishedAt(k), milliseconds(2));
+  // 500 Hz; tick 50's commands come 3 ms late.
+  for (std::int64_t k = 0; k < 100; ++k) recorder.tickPublished(k, milliseconds(2 * k), milliseconds(2));
+  for (std::int64_t k = 0; k < 100; ++k)
     for (LegId leg : kAllLegs)
-      recorder.commandArrived(leg, k, publishedAt(k) + microseconds(k == 50 ? 3000 : 300 + 10 * index(leg)));
-  }
+      recorder.commandArrived(leg, k, milliseconds(2 * k) + microseconds(k == 50 ? 3000 : 300 + 10 * index(leg)));
   const TickLatencyReport r = recorder.report();
   const std::string text = latencyReportText(r, "title line");
   EXPECT_EQ(text.rfind("title line\n", 0), 0u);
   for (LegId leg : kAllLegs) EXPECT_NE(text.find("\n" + std::string(name(leg)) + " "), std::string::npos) << name(leg);
   EXPECT_NE(text.find("\nall "), std::string::npos);
-  EXPECT_NE(text.find("late: more than 2.000 ms"), std::string::npos) << text;
+  EXPECT_NE(text.find("period 2.000 ms, late: after the next tick was due"), std::string::npos) << text;
   // Six late commands (tick 50), in the 2-5 ms bin of the histogram; the others at 300-350 us.
   EXPECT_EQ(r.allAgents().late, 6u);
   EXPECT_EQ(histogramRow(text, "2 ms - 5 ms"), (std::vector<long>{1, 1, 1, 1, 1, 1, 6})) << text;

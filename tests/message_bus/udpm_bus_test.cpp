@@ -7,10 +7,12 @@
 
 #include <chrono>
 #include <optional>
-
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "../common/hostile_datagrams.hpp"
+#include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 
 extern char** environ;
@@ -118,6 +120,44 @@ TEST(UdpmBus, TheDatagramThatKillsLcmsOwnReceiverIsCountedAndDropped) {
   });
   ASSERT_TRUE(reply) << "the walknet process stopped answering after the datagrams that kill LCM's receiver";
   EXPECT_GE(reply->messages_dropped, 2);
+}
+
+// The kernel's arrival stamp of each datagram, for programs that measure delays: on the
+// wall clock, between the send and the handler, and in the order of sending.
+TEST(UdpmBus, StampsEveryMessageWithItsArrivalWhenAsked) {
+  const std::string url = "udpm://239.255.76.67:7714?ttl=0";
+  const Channels channels("STAMPTEST_");
+  LcmBus sender(url), stamped(url), plain(url);
+  stamped.stampArrivals();
+  // Linux turns its receive stamps on a moment later (a deferred static key); until then a
+  // datagram is stamped when it is read.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::vector<std::chrono::nanoseconds> arrivals;
+  std::vector<std::int64_t> handled_at_us;
+  bool plain_had_a_stamp = false;
+  auto a = stamped.subscribe<supervisor_command_t>(channels.supervisorCommand(), [&](const supervisor_command_t&) {
+    ASSERT_TRUE(stamped.arrivalTime());
+    arrivals.push_back(*stamped.arrivalTime());
+    handled_at_us.push_back(wallClockUtime());
+  });
+  auto b = plain.subscribe<supervisor_command_t>(channels.supervisorCommand(), [&](const supervisor_command_t&) {
+    plain_had_a_stamp = plain_had_a_stamp || plain.arrivalTime().has_value();
+  });
+  const std::int64_t sent_us = wallClockUtime();
+  supervisor_command_t command{};
+  for (int i = 0; i < 3; ++i) sender.publish(channels.supervisorCommand(), command);
+  // Read late, as a loaded process would: the stamps still tell when they came.
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  for (int i = 0; i < 20 && arrivals.size() < 3; ++i) stamped.handle(std::chrono::milliseconds(50));
+  plain.handle(std::chrono::milliseconds(50));
+  ASSERT_EQ(arrivals.size(), 3u);
+  for (std::size_t i = 0; i < arrivals.size(); ++i) {
+    const auto at_us = std::chrono::duration_cast<std::chrono::microseconds>(arrivals[i]).count();
+    EXPECT_GE(at_us, sent_us - 1) << i;
+    EXPECT_LE(at_us + 20000, handled_at_us[i]) << i << ": stamped on arrival, not when read 30 ms later";
+    if (i > 0) EXPECT_GE(arrivals[i], arrivals[i - 1]);
+  }
+  EXPECT_FALSE(plain_had_a_stamp) << "a bus not asked to stamp has no arrival times";
 }
 
 }  // namespace

@@ -5,9 +5,13 @@
 // a text report and an SVG histogram; walknet_latency feeds it from the bus (the
 // converters are in message_conversion.hpp), the tests from hand-made events.
 //
-// Per agent: percentiles and the maximum of the delay, a histogram, the late commands
-// (those that arrived after the next tick was due; only when a tick carries its period,
-// i.e. in real time) and the missed ticks (no command at all). Memory is bounded: the
+// Per agent: percentiles and the maximum of the delay, a histogram, the late commands and
+// the missed ticks (no command at all). Late, only in real time (a tick that carries its
+// period): the command arrived after the next tick was due — one period after this tick's
+// publication, or the next tick's publication if that came first. The world steps at or
+// before both, so these are commands it surely stepped without: a lower bound of its own
+// count, which also holds the ones that came just before it published (sim_kinematic's
+// "missing"). Memory is bounded: the
 // delays go into a histogram of relative resolution 1/64, and at most `window_ticks`
 // ticks wait for their commands — older ones are judged when a newer tick pushes them out.
 
@@ -51,7 +55,7 @@ class LatencyHistogram {
 
 struct AgentLatency {
   std::uint64_t answered = 0;    // ticks with a command of this agent
-  std::uint64_t late = 0;        // of them, arrived after the next tick was due
+  std::uint64_t late = 0;        // of them, arrived after the next tick was due (real time only)
   std::uint64_t missed = 0;      // ticks without a command of this agent
   std::uint64_t duplicates = 0;  // further commands for a tick already answered (re-sent ticks)
   LatencyHistogram delays;       // from the tick's publication to the first command
@@ -79,8 +83,8 @@ class TickLatencyRecorder {
   explicit TickLatencyRecorder(std::size_t window_ticks = 4096);
 
   // The world published `tick` at `at`. `period`: when the next tick is due after this one
-  // (real time); none in lockstep, where nothing is late. A tick published again keeps
-  // its first time.
+  // (real time); none in lockstep, where the world waits and nothing is late. A tick
+  // published again keeps its first time.
   void tickPublished(std::int64_t tick, EventTime at, std::optional<std::chrono::nanoseconds> period);
   // `leg`'s command for `tick` arrived at `at`.
   void commandArrived(LegId leg, std::int64_t tick, EventTime at);
@@ -95,7 +99,8 @@ class TickLatencyRecorder {
     std::optional<std::chrono::nanoseconds> period;
     std::array<std::optional<EventTime>, kLegCount> answered{};
   };
-  static void judge(const PendingTick& tick, TickLatencyReport& into);
+  // Counts the tick at `it` into `into`; the tick after it, if waiting, tells when it ended.
+  void judge(std::map<std::int64_t, PendingTick>::const_iterator it, TickLatencyReport& into) const;
 
   std::size_t window_ticks_;
   std::map<std::int64_t, PendingTick> pending_;

@@ -3,7 +3,9 @@
 // socket code (lcm_packet.hpp), memq:// and LCM's other providers by LCM's library. This
 // header does not include LCM; lcm_bus.cpp is the one file of the project that does.
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "walknet/message_bus/message_bus.hpp"
@@ -21,11 +23,22 @@ class LcmBus final : public MessageBus {
   void publishRaw(const std::string& channel, const void* data, std::size_t size) override;
   int handle(std::chrono::milliseconds timeout) override;
 
+  // From now on, every received message carries the time it arrived: for udpm:// the
+  // kernel's stamp of the datagram (SO_TIMESTAMPNS), for LCM's providers LCM's own. A
+  // program that measures delays needs it: its own wake-up, late under load, would
+  // otherwise shorten every delay it reads in one batch. Linux starts stamping a moment
+  // after the first socket asks (up to ~0.1 s); until then a datagram is stamped when read.
+  void stampArrivals();
+  // The arrival time of the message being delivered (call it in a handler), on the wall
+  // clock (since the Unix epoch); none before stampArrivals() or without a stamp.
+  std::optional<std::chrono::nanoseconds> arrivalTime() const { return arrival_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string url_;
+  bool stamp_arrivals_ = false;
+  std::optional<std::chrono::nanoseconds> arrival_;
 };
 
 }  // namespace walknet
