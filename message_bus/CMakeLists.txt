@@ -23,10 +23,10 @@ add_library(walknet::lcm_bus ALIAS walknet_lcm_bus)
 add_executable(walknet_keygen app/keygen_main.cpp)
 target_link_libraries(walknet_keygen PRIVATE walknet::message_bus CLI11::CLI11 walknet::warnings)
 
-# walknet's traffic pattern in plain LCM, the limit of the lockstep rate (scripts/latency);
-# a program that uses LCM's library directly, as a user of LCM would, on purpose.
+# walknet's traffic pattern and nothing else, the limit of the lockstep rate (scripts/latency):
+# through LCM's library directly, as a user of LCM would (on purpose), or through LcmBus.
 add_executable(walknet_lcm_baseline bench/raw_lcm_baseline.cpp)
-target_link_libraries(walknet_lcm_baseline PRIVATE walknet::message_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)
+target_link_libraries(walknet_lcm_baseline PRIVATE walknet::lcm_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)
 
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(message_check_benchmark bench/message_check_benchmark.cpp)

@@ -1,7 +1,7 @@
 // walknet_latency on real processes over udpm:// (private ports): it sees every agent's
-// command for every tick of a lockstep run of the real programs, and of the plain-LCM
-// baseline (so the baseline makes the same traffic); and hostile datagrams on its channels
-// are counted and dropped, never measured, never a crash.
+// command for every tick of a lockstep run of the real programs, and of walknet_lcm_baseline
+// on both its transports (so the baseline makes the same traffic); and hostile datagrams
+// on its channels are counted and dropped, never measured, never a crash.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -108,10 +108,14 @@ TEST(LatencyTool, SeesEveryAgentsCommandForEveryTickOfALockstepRunOfTheRealProgr
   EXPECT_NE(test::slurp(dir.path() / "latency.svg").find("</svg>"), std::string::npos);
 }
 
-TEST(LatencyTool, SeesEveryAgentsCommandForEveryTickOfThePlainLcmBaseline) {
-  const std::string url = "udpm://239.255.76.67:7762?ttl=0", prefix = "LATTEST2_";
-  TestDir dir("baseline");
-  const std::vector<std::string> bus = {"--lcm-url", url, "--prefix", prefix};
+class LatencyToolOnTheBaseline : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LatencyToolOnTheBaseline, SeesEveryAgentsCommandForEveryTick) {
+  const std::string transport = GetParam();
+  const std::string url = "udpm://239.255.76.67:" + std::string(transport == "lcm" ? "7762" : "7765") + "?ttl=0";
+  const std::string prefix = "LATTEST2_";
+  TestDir dir("baseline_" + transport);
+  const std::vector<std::string> bus = {"--lcm-url", url, "--prefix", prefix, "--transport", transport};
   auto baseline = [&](std::vector<std::string> args) {
     args.insert(args.begin(), kBin + "walknet_lcm_baseline");
     args.insert(args.end(), bus.begin(), bus.end());
@@ -124,7 +128,7 @@ TEST(LatencyTool, SeesEveryAgentsCommandForEveryTickOfThePlainLcmBaseline) {
   std::vector<std::unique_ptr<test::ChildProcess>> agents;
   for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"})
     agents.push_back(std::make_unique<test::ChildProcess>(baseline({"--role", "agent", "--leg", leg}),
-                                               dir.path() / ("agent_" + std::string(leg) + ".txt")));
+                                                          dir.path() / ("agent_" + std::string(leg) + ".txt")));
   test::ChildProcess world(baseline({"--role", "world", "--ticks", "300"}), dir.path() / "world.txt");
   ASSERT_EQ(world.waitForExit(std::chrono::seconds(90)), 0) << world.output();
   EXPECT_NE(world.output().find("300 ticks at "), std::string::npos) << world.output();
@@ -134,6 +138,9 @@ TEST(LatencyTool, SeesEveryAgentsCommandForEveryTickOfThePlainLcmBaseline) {
   expectEveryCommandOfEveryTick(report, 300);
   EXPECT_GT(tableRow(report, "all").at(1), 0.0) << "a median delay was measured";
 }
+
+// LCM's own library ("raw LCM") and walknet's transport.
+INSTANTIATE_TEST_SUITE_P(Transports, LatencyToolOnTheBaseline, ::testing::Values("lcm", "walknet"));
 
 TEST(LatencyTool, CountsAndDropsHostileDatagramsAndMeasuresOnlyTheWellFormed) {
   const std::string url = "udpm://239.255.76.67:7763?ttl=0", prefix = "LATTEST3_";
