@@ -155,7 +155,9 @@ TEST(UdpmBus, StampsEveryMessageWithItsArrivalWhenAsked) {
     const auto at_us = std::chrono::duration_cast<std::chrono::microseconds>(arrivals[i]).count();
     EXPECT_GE(at_us, sent_us - 1) << i;
     EXPECT_LE(at_us + 20000, handled_at_us[i]) << i << ": stamped on arrival, not when read 30 ms later";
-    if (i > 0) EXPECT_GE(arrivals[i], arrivals[i - 1]);
+    if (i > 0) {
+      EXPECT_GE(arrivals[i], arrivals[i - 1]);
+    }
   }
   EXPECT_FALSE(plain_had_a_stamp) << "a bus not asked to stamp has no arrival times";
 }
