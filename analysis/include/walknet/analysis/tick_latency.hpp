@@ -84,7 +84,8 @@ class TickLatencyRecorder {
 
   // The world published `tick` at `at`. `period`: when the next tick is due after this one
   // (real time); none in lockstep, where the world waits and nothing is late. A tick
-  // published again keeps its first time.
+  // published again keeps its first time; so one recorder measures one run of a world (a
+  // restarted world's ticks, numbered from 0 again, would count as re-sent).
   void tickPublished(std::int64_t tick, EventTime at, std::optional<std::chrono::nanoseconds> period);
   // `leg`'s command for `tick` arrived at `at`.
   void commandArrived(LegId leg, std::int64_t tick, EventTime at);
