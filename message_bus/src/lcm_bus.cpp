@@ -15,10 +15,10 @@
 #include <array>
 #include <cerrno>
 #include <chrono>
-#include <ctime>
-#include <optional>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <optional>
 #include <stdexcept>
 
 #include "walknet/message_bus/lcm_packet.hpp"
@@ -117,8 +117,8 @@ class UdpmSocket {
     message.msg_iov = &data;
     message.msg_iovlen = 1;
     message.msg_control = control;
-    message.msg_controllen = sizeof control;
     for (;;) {
+      message.msg_controllen = sizeof control;  // recvmsg shortens it to what it wrote
       const ssize_t n = recvmsg(recv_fd_, &message, MSG_DONTWAIT | MSG_TRUNC);
       if (n < 0 && errno == EINTR) continue;
       arrival.reset();

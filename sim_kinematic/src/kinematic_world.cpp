@@ -143,6 +143,25 @@ void KinematicWorld::moveCompliantGround(double dt) {
   }
 }
 
+// The angles on the straight joint-space path from `from` to `to` at which the foot first
+// meets the ground (bisection; both ends are within the joint limits, so every point between
+// them is). A foot below the surface already at `from` — lifted off soft ground it had sunk
+// into, not yet out of it — is in the ground wherever the command takes it: `to`.
+JointAngles KinematicWorld::whereThePathMeetsTheGround(int leg, const Pose& pose, const JointAngles& from,
+                                                       const JointAngles& to) const {
+  auto below = [&](const JointAngles& q) {
+    const Eigen::Vector3d foot = pose.toWorld(kinematics_[leg].footPosition(q));
+    return foot.z() <= terrain_.surfaceHeight(foot.x(), foot.y());
+  };
+  if (below(from)) return to;
+  double above = 0.0, under = 1.0;
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const double mid = 0.5 * (above + under);
+    (below(from + mid * (to - from)) ? under : above) = mid;
+  }
+  return from + under * (to - from);
+}
+
 // A held leg (block_stance) cannot step or push, so the other feet move the body and drag
 // its foot along the ground; but it still stands on the ground and carries its share of
 // the weight. Its foot joins the fit at the ground point under where the other feet carry
@@ -480,14 +499,22 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
       if (felt || at_face) ++counters_.obstacle_hits;
       angles_[i] = q;
       if (foot.z() <= surface && !(at_face && terrain_.insideBlock(foot, -kBlockMargin))) {
-        // Touch-down: the foot is fixed at the surface point, exactly (IK).
+        // Touch-down: the foot is fixed at the surface point, exactly (IK). A leg that cannot
+        // put it there (a joint at its limit) met the ground on its way: its foot stands
+        // where its path from the last tick entered the ground.
         contact_[i] = true;
         sink_[i] = 0.0;
         drift_velocity_[i].setZero();
         tarsus_[i] = 0.0;
         ground_point_[i] = Eigen::Vector3d(foot.x(), foot.y(), surface);
         const IkSolution ik = kin.inverse(pose.toBody(ground_point_[i]));
-        if (ik.reachable && ik.within_limits) angles_[i] = ik.angles;
+        if (ik.reachable && ik.within_limits) {
+          angles_[i] = ik.angles;
+        } else {
+          angles_[i] = whereThePathMeetsTheGround(i, pose, previous[i], q);
+          ground_point_[i] = pose.toWorld(kin.footPosition(angles_[i]));
+          sink_[i] = std::max(0.0, terrain_.surfaceHeight(ground_point_[i].x(), ground_point_[i].y()) - ground_point_[i].z());
+        }
         ++counters_.touch_downs;
       }
     }

@@ -233,6 +233,40 @@ TEST(KinematicWorld, ASwingFootReachingTheGroundTouchesDownOnTheSurface) {
   EXPECT_EQ(world.body().legs_in_stance, 6);
 }
 
+// A foot that sank into soft ground and is lifted by a leg at its beta limit leaves the
+// ground still below the untouched surface around it, and so meets the ground again at
+// once. The leg cannot put it on that surface: it stands where its path met the ground,
+// and the body stays where the other feet hold it. (Fixed at the surface point with the
+// joints short of it, the foot pushed its corner of the body up by as much as it was
+// below: most falls on soft ground of legs longer in the tibia than the controller knew.)
+TEST(KinematicWorld, AFootTheLegCannotPutOnTheSurfaceTouchesDownWhereItsPathMetTheGround) {
+  WorldConfig config;
+  config.compliant.push_back({-2, 2, -2, 2, 0.02, 0.02, 0.0});
+  RobotGeometry robot = loadRobotGeometry(kRobotFile);
+  KinematicWorld sunk(robot, config);
+  for (int k = 0; k < 150; ++k) sunk.step(still());
+  const double beta = sunk.leg(LegId::L2).angles[1];
+  robot.leg(LegId::L2).limits[1].hi = beta + 0.04;  // lifting by 0.04 rad raises the foot ~1 cm
+
+  KinematicWorld world(robot, config);
+  for (int k = 0; k < 150; ++k) world.step(still());
+  const double height = world.body().height;
+  const double sunk_foot = world.leg(LegId::L2).foot_world.z();
+  ASSERT_LT(sunk_foot, -0.015) << "the feet sank by max_sink";
+  LegCommands c = still();
+  command(c, LegId::L2, 0.0, 10.0, 0.0);  // as far up as the limit lets it
+  world.step(c);
+  ASSERT_NEAR(world.leg(LegId::L2).angles[1], beta + 0.04, 1e-9) << "at its limit";
+  ASSERT_EQ(world.counters().lift_offs, 1u);
+  EXPECT_EQ(world.counters().touch_downs, 1u) << "it met the ground again in the same step";
+  EXPECT_TRUE(world.leg(LegId::L2).ground_contact);
+  EXPECT_GT(world.groundPoint(LegId::L2).z(), sunk_foot + 0.005) << "it stands where it was lifted to";
+  EXPECT_LT(world.groundPoint(LegId::L2).z(), -0.005) << "below the surface around it, not on it";
+  for (int k = 0; k < 5; ++k) world.step(c);
+  EXPECT_NEAR(world.body().height, height, 1e-3) << "the body stays where the feet hold it";
+  expectFeetOnGroundPoints(world, 1e-6);
+}
+
 TEST(KinematicWorld, FewerThanThreeFeetMakeTheBodyFallAndTheLegsLiftItAgain) {
   KinematicWorld world = makeWorld();
   LegCommands c = still();

@@ -119,6 +119,8 @@ class KinematicWorld {
   struct LiftOffFit;
   JointAngles commandedAngles(int leg, const LegCommandInput& command, double dt);
   void moveCompliantGround(double dt);
+  JointAngles whereThePathMeetsTheGround(int leg, const Pose& pose, const JointAngles& from,
+                                         const JointAngles& to) const;
   void holdFrozenFeetUnderTheBody(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
                                   const std::array<bool, kLegCount>& frozen, std::array<bool, kLegCount>& in_fit);
   LiftOffFit fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
