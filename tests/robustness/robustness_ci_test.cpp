@@ -25,12 +25,12 @@ const std::string kConfig = std::string(WALKNET_SOURCE_DIR) + "/config/";
 constexpr int kEpisodes = 400;
 // Measured at this commit on seed set "ci" (docs/robustness.md), less about two standard
 // errors: raise them when the controller gets better.
-constexpr double kGuardNoFall = 0.975;    // measured 0.990 (396 of 400)
-constexpr double kGuardSpeed = 0.865;     // measured 0.883 (732 of 829)
-constexpr double kGuardYaw = 0.90;        // measured 0.920 (763 of 829)
+constexpr double kGuardNoFall = 0.99;     // measured 0.998 (399 of 400)
+constexpr double kGuardSpeed = 0.865;     // measured 0.882 (734 of 832)
+constexpr double kGuardYaw = 0.90;        // measured 0.919 (765 of 832)
 constexpr double kGuardTripod = 0.86;     // measured 0.902 (165 of 183)
-constexpr double kGuardSlowGait = 0.10;   // measured 0.180 (22 of 122)
-constexpr double kGuardStoodUp = 0.5;     // measured 1.0 (4 of 4)
+constexpr double kGuardSlowGait = 0.10;   // measured 0.179 (22 of 123)
+constexpr double kGuardStoodUp = 0.5;     // measured 1.0 (1 of 1)
 constexpr int kTerrainEpisodes = 100;     // per ground
 constexpr double kGuardTilesNoFall = 0.89;  // measured 0.96 (96 of 100)
 constexpr double kGuardStepsNoFall = 0.77;  // measured 0.88 (88 of 100)
