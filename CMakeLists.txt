@@ -55,6 +55,13 @@ add_subdirectory(hw_bridge)
 add_subdirectory(analysis)
 add_subdirectory(robustness)
 add_subdirectory(launcher)
+
+# What ./scripts/walk starts (and so builds, with what they link): the first walk of a fresh
+# clone does not wait for the tests.
+add_custom_target(walknet_walk)
+add_dependencies(walknet_walk
+  walknet_keygen walknet_record body_supervisor leg_agent sim_kinematic walknet_analyse walknet_behaviour)
+
 if(WALKNET_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -6,22 +6,34 @@ WALKNET_BUILD="${WALKNET_BUILD:-$WALKNET_ROOT/build}"
 # The libFuzzer build (clang, sanitizers; fuzz/, docs/fuzzing.md), used by ./scripts/test.
 WALKNET_FUZZ_BUILD="${WALKNET_FUZZ_BUILD:-$WALKNET_ROOT/build-fuzz}"
 
-# Debian packages the build, the tests and the scripts need.
-WALKNET_PACKAGES=(
+# Debian packages that configure and build every program (GoogleTest and Google Benchmark
+# too: the configure step finds them). ./scripts/walk installs only these.
+WALKNET_BUILD_PACKAGES=(
   build-essential cmake pkg-config git
-  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless default-jre libjchart2d-java
+  liblcm-dev liblcm-bin libglib2.0-dev
   libsodium-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+)
+# And what the tests, the fuzz stage and lcm-spy need besides: the Java types jar and its
+# decoding test, the CAN VM, network namespaces, ssh, clang with libFuzzer.
+WALKNET_PACKAGES=(
+  "${WALKNET_BUILD_PACKAGES[@]}"
+  liblcm-java default-jdk-headless default-jre libjchart2d-java
   can-utils user-mode-linux busybox-static iproute2 nftables jq openssh-client openssh-server
   clang libclang-rt-14-dev
 )
+# Set once walknet_install_packages has installed something: the next build configures again,
+# so that what the configure step found missing before (the JDK) is found now.
+WALKNET_PACKAGES_ADDED=0
 
 walknet_log() { printf '[walknet] %s\n' "$*" >&2; }
 
+# walknet_install_packages [PACKAGE...]: the missing ones of these (default: WALKNET_PACKAGES).
 walknet_install_packages() {
+  [ $# -gt 0 ] || set -- "${WALKNET_PACKAGES[@]}"
   local missing=()
   local pkg
-  for pkg in "${WALKNET_PACKAGES[@]}"; do
+  for pkg in "$@"; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -41,12 +53,14 @@ walknet_install_packages() {
       return 1
     fi
   fi
+  WALKNET_PACKAGES_ADDED=1
 }
 
+# walknet_build [TARGET...]: configures if needed and builds these targets (default: all).
 walknet_build() {
   local jobs
   jobs="$(nproc 2>/dev/null || echo 2)"
-  if [ ! -f "$WALKNET_BUILD/CMakeCache.txt" ]; then
+  if [ ! -f "$WALKNET_BUILD/CMakeCache.txt" ] || [ "$WALKNET_PACKAGES_ADDED" -eq 1 ]; then
     walknet_log "configuring in $WALKNET_BUILD"
     cmake -S "$WALKNET_ROOT" -B "$WALKNET_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$WALKNET_BUILD.configure.log" 2>&1 || {
       cat "$WALKNET_BUILD.configure.log" >&2
@@ -54,9 +68,11 @@ walknet_build() {
       return 1
     }
   fi
-  walknet_log "building ($jobs jobs)"
+  local targets=()
+  [ $# -eq 0 ] || targets=(--target "$@")
+  walknet_log "building ${*:-everything} ($jobs jobs)"
   local rc=0
-  cmake --build "$WALKNET_BUILD" -j "$jobs" >"$WALKNET_BUILD.build.log" 2>&1 || rc=$?
+  cmake --build "$WALKNET_BUILD" -j "$jobs" "${targets[@]}" >"$WALKNET_BUILD.build.log" 2>&1 || rc=$?
   grep -E "error|warning" "$WALKNET_BUILD.build.log" >&2 || true
   if [ "$rc" -ne 0 ]; then
     tail -n 20 "$WALKNET_BUILD.build.log" >&2
