@@ -8,7 +8,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Programs find the shipped config/ at run time relative to their own executable
+# (config_file/include/walknet/config_dir.hpp): in an installed tree at
+# <prefix>/share/walknet/config; the build tree gets the same layout, the directory being a
+# link to the source tree's config/. Tests and fuzz harnesses, one level below the build
+# tree's root like bin/, see the same link.
+set(WALKNET_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/walknet)
+file(RELATIVE_PATH WALKNET_CONFIG_DIR_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${WALKNET_INSTALL_DATADIR}/config)
+cmake_path(ABSOLUTE_PATH WALKNET_CONFIG_DIR_FROM_BIN BASE_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} NORMALIZE
+           OUTPUT_VARIABLE build_tree_config_dir)
+cmake_path(GET build_tree_config_dir PARENT_PATH build_tree_data_dir)
+file(MAKE_DIRECTORY ${build_tree_data_dir})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${build_tree_config_dir} SYMBOLIC)
 
 option(WALKNET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WALKNET_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -61,6 +75,9 @@ add_subdirectory(launcher)
 add_custom_target(walknet_walk)
 add_dependencies(walknet_walk
   walknet_keygen walknet_record body_supervisor leg_agent sim_kinematic walknet_analyse walknet_behaviour)
+
+include(cmake/walknet_install.cmake)
+include(cmake/walknet_package.cmake)
 
 if(WALKNET_BUILD_TESTS)
   add_subdirectory(tests)

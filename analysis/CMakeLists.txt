@@ -38,8 +38,6 @@ target_link_libraries(walknet_analysis_log_reader
 add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
 
 add_executable(walknet_analyse app/main.cpp)
-target_compile_definitions(walknet_analyse PRIVATE
-  WALKNET_DEFAULT_ROBOT="${PROJECT_SOURCE_DIR}/config/robots/stick_insect.yaml")
 target_link_libraries(walknet_analyse PRIVATE
   walknet::analysis_log_reader walknet::analysis_core walknet::kinematics walknet::config_file
   walknet::sim_kinematic_core walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)

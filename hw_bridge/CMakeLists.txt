@@ -37,16 +37,13 @@ add_library(walknet::hw_bridge_messages ALIAS walknet_hw_bridge_messages)
 add_executable(hw_bridge apps/hw_bridge_main.cpp)
 target_link_libraries(hw_bridge PRIVATE walknet::hw_bridge_messages walknet::lcm_bus walknet::config_file
   spdlog::spdlog CLI11::CLI11 walknet::warnings)
-target_compile_definitions(hw_bridge PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(motor_emulator apps/motor_emulator_main.cpp)
 target_link_libraries(motor_emulator PRIVATE walknet::hw_bridge_core walknet::config_file
   spdlog::spdlog CLI11::CLI11 walknet::warnings)
-target_compile_definitions(motor_emulator PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(bridge_cycle_benchmark apps/bridge_cycle_benchmark.cpp)
   target_link_libraries(bridge_cycle_benchmark PRIVATE walknet::hw_bridge_core walknet::kinematics
-    benchmark::benchmark walknet::warnings)
-  target_compile_definitions(bridge_cycle_benchmark PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    walknet::config_file benchmark::benchmark walknet::warnings)
 endif()

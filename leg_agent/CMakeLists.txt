@@ -20,8 +20,7 @@ target_link_libraries(walknet_leg_agent_core
 add_library(walknet::leg_agent_core ALIAS walknet_leg_agent_core)
 
 add_executable(train_target_net tools/train_target_net.cpp)
-target_link_libraries(train_target_net PRIVATE walknet::leg_agent_core CLI11::CLI11 walknet::warnings)
-target_compile_definitions(train_target_net PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(train_target_net PRIVATE walknet::leg_agent_core walknet::config_file CLI11::CLI11 walknet::warnings)
 
 # The converter between the LCM types and the controller's structs (no bus: the robustness
 # benchmark's in-process loop uses it too).
@@ -40,4 +39,3 @@ add_library(walknet::leg_agent_node ALIAS walknet_leg_agent_node)
 add_executable(leg_agent app/leg_agent_main.cpp)
 target_link_libraries(leg_agent PRIVATE walknet::leg_agent_node walknet::lcm_bus walknet::config_file
   CLI11::CLI11 spdlog::spdlog walknet::warnings)
-target_compile_definitions(leg_agent PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

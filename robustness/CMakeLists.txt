@@ -15,5 +15,4 @@ target_link_libraries(walknet_robustness_core
 add_library(walknet::robustness_core ALIAS walknet_robustness_core)
 
 add_executable(walknet_robustness app/robustness_main.cpp)
-target_compile_definitions(walknet_robustness PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(walknet_robustness PRIVATE walknet::robustness_core walknet::config_file CLI11::CLI11 walknet::warnings)

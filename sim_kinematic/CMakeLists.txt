@@ -8,7 +8,6 @@ target_include_directories(walknet_sim_kinematic_core PUBLIC ${CMAKE_CURRENT_SOU
 target_link_libraries(walknet_sim_kinematic_core
   PUBLIC walknet::kinematics walknet::legs walknet::config_file Eigen3::Eigen
   PRIVATE walknet::warnings)
-target_compile_definitions(walknet_sim_kinematic_core PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_library(walknet::sim_kinematic_core ALIAS walknet_sim_kinematic_core)
 
 #   walknet::sim_kinematic_messages  converters between the world's structs and lcm types.
@@ -36,7 +35,6 @@ add_library(walknet::sim_kinematic_can ALIAS walknet_sim_kinematic_can)
 add_executable(sim_kinematic src/main.cpp)
 target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::sim_kinematic_can walknet::lcm_bus
                                             CLI11::CLI11 spdlog::spdlog walknet::warnings)
-target_compile_definitions(sim_kinematic PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 #   walknet::scripted_legs  an open-loop tripod gait on the bus, for tests and benchmarks.
 add_library(walknet_scripted_legs tools/scripted_legs.cpp)
@@ -47,13 +45,11 @@ target_link_libraries(walknet_scripted_legs
 add_library(walknet::scripted_legs ALIAS walknet_scripted_legs)
 
 add_executable(scripted_legs tools/scripted_legs_main.cpp)
-target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus CLI11::CLI11 spdlog::spdlog
-                                            walknet::warnings)
-target_compile_definitions(scripted_legs PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus walknet::config_file CLI11::CLI11
+                                            spdlog::spdlog walknet::warnings)
 
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(sim_kinematic_bench bench/world_bench.cpp)
   target_link_libraries(sim_kinematic_bench PRIVATE walknet::sim_kinematic_node walknet::scripted_legs
-                                                    walknet::lcm_bus benchmark::benchmark walknet::warnings)
-  target_compile_definitions(sim_kinematic_bench PRIVATE WALKNET_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+                                                    walknet::lcm_bus walknet::config_file benchmark::benchmark walknet::warnings)
 endif()

@@ -12,6 +12,7 @@
 #include "walknet/analysis/plots.hpp"
 #include "walknet/analysis/run_log_reader.hpp"
 #include "walknet/analysis/run_summary.hpp"
+#include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/message_bus/message_auth.hpp"
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
                "foot_height.svg "
                "to --out and prints a short summary. Metrics: docs/analysis.md."};
   std::string log_path, out_dir, prefix, log_level = "info", scenario_file;
-  std::string robot_file = WALKNET_DEFAULT_ROBOT;
+  std::string robot_file = configFile("robots/stick_insect.yaml");
   AnalysisOptions options;
   GaitDiagramOptions gait_options;
   app.add_option("log", log_path, "LCM log of the run")->required();

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/bus_load.hpp"
 #include "walknet/hw_bridge/fake_can_bus.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
@@ -15,13 +16,13 @@
 namespace walknet {
 namespace {
 
-const std::string kJointMap = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
+const std::string kJointMap = configFile("hardware/joint_map.yaml");
 
 // The cycle hw_bridge runs: sample(), the motors answer, sense(), actuate() (two exchanges
 // per motor).
 void BM_BridgeCycle(benchmark::State& state) {
   const JointMap map = loadJointMap(kJointMap);
-  const RobotGeometry geometry = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
+  const RobotGeometry geometry = loadRobotGeometry(configFile("robots/stick_insect.yaml"));
   const MitMotorCodec codec(map.host_id);
   std::vector<std::unique_ptr<FakeCanNetwork>> nets;
   std::vector<std::pair<FakeCanEndpoint*, std::unique_ptr<MotorEmulator>>> motors;

@@ -15,6 +15,7 @@
 #include <memory>
 #include <thread>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/bridge_messages.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/socket_can_bus.hpp"
@@ -41,8 +42,8 @@ int main(int argc, char** argv) {
   CLI::App app{"hw_bridge: six leg agents on real MIT-protocol motors over SocketCAN (docs/hardware.md)"};
   BusOptions bus_options;
   addBusOptions(app, bus_options);
-  std::string joint_map_file = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
-  std::string robot_file = std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml";
+  std::string joint_map_file = configFile("hardware/joint_map.yaml");
+  std::string robot_file = configFile("robots/stick_insect.yaml");
   double rate = 100.0;
   bool auto_activate = false;
   bool insecure = false;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/motor_emulator.hpp"
 #include "walknet/hw_bridge/socket_can_bus.hpp"
@@ -18,7 +19,7 @@ using namespace walknet;
 
 int main(int argc, char** argv) {
   CLI::App app{"motor_emulator: emulated MIT-protocol motors on CAN interfaces (docs/hardware.md)"};
-  std::string joint_map_file = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
+  std::string joint_map_file = configFile("hardware/joint_map.yaml");
   std::vector<std::string> only_buses;
   std::string fail_bus;
   int fail_id = 0;

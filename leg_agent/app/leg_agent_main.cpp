@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/leg_agent_node.hpp"
@@ -9,7 +10,7 @@
 #include "walknet/message_bus/process_options.hpp"
 
 int main(int argc, char** argv) {
-  const std::string config_dir = std::string(WALKNET_SOURCE_DIR) + "/config/";
+  const std::string config_dir = walknet::configDir() + "/";
   std::string leg_name;
   std::string controller_file = config_dir + "controller.yaml";
   std::string robot_file = config_dir + "robots/stick_insect.yaml";

@@ -6,13 +6,14 @@
 #include <iostream>
 #include <sstream>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/target_net_training.hpp"
 
 int main(int argc, char** argv) {
-  std::string robot_file = std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml";
-  std::string controller_file = std::string(WALKNET_SOURCE_DIR) + "/config/controller.yaml";
-  std::string out_file = std::string(WALKNET_SOURCE_DIR) + "/config/target_net.yaml";
+  std::string robot_file = walknet::configFile("robots/stick_insect.yaml");
+  std::string controller_file = walknet::configFile("controller.yaml");
+  std::string out_file = walknet::configFile("target_net.yaml");
   int samples = 800, iterations = 20000;
   unsigned seed = 1;
   CLI::App app{"Train the rule-4 target nets (3-3-3, logistic hidden units) from the leg kinematics."};

@@ -15,6 +15,7 @@
 
 #include "walknet/analysis/gait_timeline.hpp"
 #include "walknet/analysis/plots.hpp"
+#include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/report.hpp"
@@ -79,7 +80,7 @@ std::string envelopeText(const EpisodeRanges& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string config_dir = std::string(WALKNET_SOURCE_DIR) + "/config/";
+  const std::string config_dir = walknet::configDir() + "/";
   std::string controller_file = config_dir + "controller.yaml";
   std::string target_net_file = config_dir + "target_net.yaml";
   std::string robot_file = config_dir + "robots/stick_insect.yaml";

@@ -7,13 +7,14 @@
 #include <string>
 
 #include "scripted_legs.hpp"
+#include "walknet/config_dir.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 
 namespace walknet {
 namespace {
 
-const std::string kRobotFile = std::string(WALKNET_CONFIG_DIR) + "/robots/stick_insect.yaml";
+const std::string kRobotFile = configFile("robots/stick_insect.yaml");
 
 // Stance legs retracting, one leg swinging: the fit, lift-off test, IK and swing checks.
 void BM_WorldStep(benchmark::State& state) {

@@ -8,6 +8,7 @@
 #include <exception>
 #include <memory>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   BusOptions bus_options;
   addBusOptions(app, bus_options);
   std::string scenario_file, robot_file, mode = "realtime", io = "lcm";
-  std::string joint_map_file = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
+  std::string joint_map_file = configFile("hardware/joint_map.yaml");
   SimNodeOptions options;
   app.add_option("--scenario", scenario_file, "scenario YAML (config/scenarios/*.yaml); default: flat ground")
       ->check(CLI::ExistingFile);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 
 namespace walknet {
@@ -171,6 +172,6 @@ WorldConfig parseScenario(const std::string& yaml_text, const std::string& origi
   return worldConfigFrom(ConfigNode::parse(yaml_text, origin));
 }
 
-std::string defaultRobotFile() { return std::string(WALKNET_CONFIG_DIR) + "/robots/stick_insect.yaml"; }
+std::string defaultRobotFile() { return configFile("robots/stick_insect.yaml"); }
 
 }  // namespace walknet

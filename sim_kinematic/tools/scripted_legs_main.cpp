@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "scripted_legs.hpp"
+#include "walknet/config_dir.hpp"
 #include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--period", params.period, "step cycle [s]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--stroke", params.stroke, "foot travel per stance [m]")->capture_default_str();
   app.add_option("--lift", params.lift, "swing height of the foot [m]")->capture_default_str();
-  std::string robot_file = std::string(WALKNET_CONFIG_DIR) + "/robots/stick_insect.yaml";
+  std::string robot_file = configFile("robots/stick_insect.yaml");
   app.add_option("--robot", robot_file, "robot geometry YAML (for the legs' inverse kinematics)")
       ->check(CLI::ExistingFile)
       ->capture_default_str();

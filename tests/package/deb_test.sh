@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The package test: CPack makes the .deb from the build tree; its control fields are checked
+# and its dependencies must be installed here; it is unpacked (dpkg -x: the same files
+# dpkg -i puts under /usr, without touching the system) and its programs, started by its
+# walknet_launch, walk 10 simulated seconds in lockstep without a fall (the analyser's
+# summary.json); the deployment file it ships runs with its programs.
+# Usage: deb_test.sh BUILD_DIR WORK_DIR VERSION
+set -euo pipefail
+build="$1"
+work="$2"
+version="$3"
+fail() { echo "deb_test: $*" >&2; exit 1; }
+
+rm -rf "$work"
+mkdir -p "$work"
+cpack --config "$build/CPackConfig.cmake" -B "$work/cpack" >"$work/cpack.log" 2>&1 || { cat "$work/cpack.log" >&2; fail "cpack failed"; }
+deb="$(ls "$work"/cpack/walknet_*.deb)"
+echo "deb_test: $deb ($(du -h "$deb" | cut -f1))"
+
+field() { dpkg-deb -f "$deb" "$1"; }
+[ "$(field Package)" = walknet ] || fail "Package is '$(field Package)', expected walknet"
+[ "$(field Version)" = "$version" ] || fail "Version is '$(field Version)', expected the project's $version"
+[ -n "$(field Maintainer)" ] || fail "no Maintainer"
+depends="$(field Depends)"
+echo "deb_test: Depends: $depends"
+for lib in liblcm libsodium libyaml-cpp; do
+  grep -q "$lib" <<<"$depends" || fail "Depends does not name $lib (dpkg-shlibdeps): $depends"
+done
+# What dpkg -i would check: every dependency (the first of alternatives) is installed.
+while read -r dep; do
+  name="${dep%% *}"
+  dpkg-query -W -f='${Status}' "$name" 2>/dev/null | grep -q "install ok installed" || fail "dependency $name is not installed"
+done < <(tr ',' '\n' <<<"$depends" | sed 's/|.*//; s/^ *//')
+
+root="$work/root"
+dpkg -x "$deb" "$root"
+bin="$root/usr/bin"
+share="$root/usr/share/walknet"
+
+# A lockstep walk of the installed programs, recorded by the installed recorder.
+port=$((7950 + $$ % 40))
+cat >"$work/walk.yaml" <<YAML
+lcm_url: "udpm://239.255.76.67:${port}?ttl=0&recv_buf_size=4194304"
+prefix: DEB_
+key: fresh
+hosts:
+  here: {local: true}
+processes:
+  - {name: recorder, host: here, program: walknet_record, args: [$work/run.lcmlog], bus: url}
+  - {name: body_supervisor, host: here, program: body_supervisor, args: [--v-ref, "0.2", --min-legs, "0"]}
+$(for leg in L1 L2 L3 R1 R2 R3; do echo "  - {name: leg_agent_$leg, host: here, program: leg_agent, args: [--leg, $leg]}"; done)
+  - {name: sim_kinematic, host: here, program: sim_kinematic, args: [--mode, lockstep, --duration, "10", --wait-for-agents, "6"], start_delay: 1.0, ends_run: true}
+YAML
+"$bin/walknet_launch" "$work/walk.yaml" --log-dir "$work/walk-logs" --quiet --duration 120 >"$work/walk.txt" 2>&1 ||
+  { cat "$work/walk.txt" >&2; tail -n 5 "$work"/walk-logs/*.log >&2; fail "the lockstep walk of the installed programs failed"; }
+"$bin/walknet_analyse" "$work/run.lcmlog" --out "$work/walk-out" --prefix DEB_ >"$work/analyse.txt" 2>&1 ||
+  { cat "$work/analyse.txt" >&2; fail "the installed walknet_analyse failed"; }
+summary="$work/walk-out/summary.json"
+echo "deb_test: walked $(jq .distance_m "$summary") m in $(jq .duration_s "$summary") s, fell: $(jq .fell "$summary")"
+[ "$(jq .fell "$summary")" = false ] || fail "the installed programs' walk fell ($summary)"
+jq -e '.distance_m > 1.0' "$summary" >/dev/null || fail "the installed programs walked less than 1 m in 10 s ($summary)"
+
+# The shipped one-machine deployment with the installed programs: after 5 s every process
+# runs and none was restarted (a program that did not find its config would exit).
+"$bin/walknet_launch" "$share/config/deployments/one_machine.yaml" --log-dir "$work/shipped-logs" \
+  --status-file "$work/shipped-status.json" --status-period 0.5 --quiet --duration 6 >"$work/shipped.txt" 2>&1 &
+launch_pid=$!
+sleep 5
+status="$(cat "$work/shipped-status.json")"
+wait "$launch_pid" || { cat "$work/shipped.txt" >&2; fail "walknet_launch of the shipped one_machine.yaml failed"; }
+jq -e '.processes | length == 8 and all(.state == "running" and .restarts == 0)' <<<"$status" >/dev/null ||
+  { echo "$status" >&2; tail -n 5 "$work"/shipped-logs/*.log >&2; fail "not every process of the shipped one_machine.yaml ran"; }
+echo "deb_test: the shipped one_machine.yaml ran its 8 processes from $bin"
