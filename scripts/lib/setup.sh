@@ -62,7 +62,11 @@ walknet_build() {
   jobs="$(nproc 2>/dev/null || echo 2)"
   if [ ! -f "$WALKNET_BUILD/CMakeCache.txt" ] || [ "$WALKNET_PACKAGES_ADDED" -eq 1 ]; then
     walknet_log "configuring in $WALKNET_BUILD"
-    cmake -S "$WALKNET_ROOT" -B "$WALKNET_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$WALKNET_BUILD.configure.log" 2>&1 || {
+    # -g1: line tables and functions (a backtrace names file and line) without the local
+    # variables' debug information, which costs a third of the compile time; the code is
+    # the same as with -g. Configure a build directory of your own for a debugger's -g.
+    cmake -S "$WALKNET_ROOT" -B "$WALKNET_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" >"$WALKNET_BUILD.configure.log" 2>&1 || {
       cat "$WALKNET_BUILD.configure.log" >&2
       walknet_log "cmake configure failed (log above)"
       return 1
