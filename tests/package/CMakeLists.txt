@@ -1,3 +1,9 @@
+# The first walk builds target walknet_walk only (scripts/walk): it must hold every program
+# the walk starts.
+get_target_property(walk_programs walknet_walk MANUALLY_ADDED_DEPENDENCIES)
+add_test(NAME package.walk_builds_what_it_runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/walk_targets_test.sh ${PROJECT_SOURCE_DIR}/scripts/walk ${walk_programs})
+
 # The package (issue 17): cmake --install into a fresh prefix and a project outside walknet
 # built against it with find_package(walknet); the .deb from CPack unpacked, its programs
 # walking. Both need every installed target built (the default build does that).
