@@ -11,7 +11,8 @@ target_compile_definitions(behaviour_test PRIVATE
   WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WALKNET_BINARY_DIR="${PROJECT_BINARY_DIR}")
 set_target_properties(behaviour_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-add_dependencies(behaviour_test sim_kinematic leg_agent body_supervisor walknet_analyse walknet_record walknet_behaviour)
+# It runs scripts/walk --no-build: the programs of the walk.
+add_dependencies(behaviour_test walknet_walk)
 
 # ctest name -> gtest name
 set(walknet_behaviours

@@ -37,12 +37,14 @@ dpkg -x "$deb" "$root"
 bin="$root/usr/bin"
 share="$root/usr/share/walknet"
 
-# A lockstep walk of the installed programs, recorded by the installed recorder.
+# A lockstep walk of the installed programs, recorded by the installed recorder, every
+# message signed with a key from the installed walknet_keygen.
+"$bin/walknet_keygen" "$work/key" 2>/dev/null || fail "the installed walknet_keygen failed"
 port=$((7950 + $$ % 40))
 cat >"$work/walk.yaml" <<YAML
 lcm_url: "udpm://239.255.76.67:${port}?ttl=0&recv_buf_size=4194304"
 prefix: DEB_
-key: fresh
+key: $work/key
 hosts:
   here: {local: true}
 processes:
@@ -53,7 +55,7 @@ $(for leg in L1 L2 L3 R1 R2 R3; do echo "  - {name: leg_agent_$leg, host: here, 
 YAML
 "$bin/walknet_launch" "$work/walk.yaml" --log-dir "$work/walk-logs" --quiet --duration 120 >"$work/walk.txt" 2>&1 ||
   { cat "$work/walk.txt" >&2; tail -n 5 "$work"/walk-logs/*.log >&2; fail "the lockstep walk of the installed programs failed"; }
-"$bin/walknet_analyse" "$work/run.lcmlog" --out "$work/walk-out" --prefix DEB_ >"$work/analyse.txt" 2>&1 ||
+"$bin/walknet_analyse" "$work/run.lcmlog" --out "$work/walk-out" --prefix DEB_ --key-file "$work/key" >"$work/analyse.txt" 2>&1 ||
   { cat "$work/analyse.txt" >&2; fail "the installed walknet_analyse failed"; }
 summary="$work/walk-out/summary.json"
 echo "deb_test: walked $(jq .distance_m "$summary") m in $(jq .duration_s "$summary") s, fell: $(jq .fell "$summary")"
