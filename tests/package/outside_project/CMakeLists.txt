@@ -6,5 +6,5 @@ project(walknet_outside_project LANGUAGES CXX)
 find_package(walknet 0.1 REQUIRED)
 
 add_executable(step_one_leg step_one_leg.cpp)
-target_link_libraries(step_one_leg PRIVATE walknet::leg_agent_messages walknet::lcm_bus walknet::config_file)
+target_link_libraries(step_one_leg PRIVATE walknet::leg_agent_messages walknet::lcm_bus)
 target_compile_features(step_one_leg PRIVATE cxx_std_17)

@@ -2,11 +2,11 @@
 // a loop of its own: walking_on at 0.15 m/s, the foot on the ground, the joints moving as
 // commanded. Every command goes out on an in-process walknet bus and is read back. Prints
 // what it saw; exits 1 unless every command came back and the leg moved.
-#include <cmath>
+#include <chrono>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
-#include "walknet/config_file.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/leg_controller.hpp"
 #include "walknet/leg_agent/messages.hpp"
@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
     LcmBus bus("memq://");
     const Channels channels("OUTSIDE_");
     int commands_received = 0;
-    auto subscription = bus.subscribe(channels.legCommand(LegId::L1), [&](const leg_command_t&) { ++commands_received; });
+    auto subscription =
+        bus.subscribe<leg_command_t>(channels.legCommand(LegId::L1), [&](const leg_command_t&) { ++commands_received; });
 
     constexpr int kTicks = 300;
     LegInputs inputs;
