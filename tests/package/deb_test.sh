@@ -26,10 +26,13 @@ echo "deb_test: Depends: $depends"
 for lib in liblcm libsodium libyaml-cpp; do
   grep -q "$lib" <<<"$depends" || fail "Depends does not name $lib (dpkg-shlibdeps): $depends"
 done
-# What dpkg -i would check: every dependency (the first of alternatives) is installed.
+# What dpkg -i would check: every dependency (the first of alternatives) is an installed
+# package or provided by one (libspdlog1.10 provides libspdlog1.10-fmt9).
+installed="$(dpkg-query -W -f='${db:Status-Abbrev}|${Package}, ${Provides}\n' | sed -n 's/^ii *|//p' |
+             tr ',' '\n' | sed 's/(.*//; s/ //g')"
 while read -r dep; do
   name="${dep%% *}"
-  dpkg-query -W -f='${Status}' "$name" 2>/dev/null | grep -q "install ok installed" || fail "dependency $name is not installed"
+  grep -qxF "$name" <<<"$installed" || fail "dependency $name is neither installed nor provided by an installed package"
 done < <(tr ',' '\n' <<<"$depends" | sed 's/|.*//; s/^ *//')
 
 root="$work/root"
@@ -55,6 +58,8 @@ $(for leg in L1 L2 L3 R1 R2 R3; do echo "  - {name: leg_agent_$leg, host: here, 
 YAML
 "$bin/walknet_launch" "$work/walk.yaml" --log-dir "$work/walk-logs" --quiet --duration 120 >"$work/walk.txt" 2>&1 ||
   { cat "$work/walk.txt" >&2; tail -n 5 "$work"/walk-logs/*.log >&2; fail "the lockstep walk of the installed programs failed"; }
+grep -q "robot $share/config/robots/stick_insect.yaml" "$work/walk-logs/sim_kinematic.log" ||
+  fail "the installed sim_kinematic did not take its robot from the package's $share/config"
 "$bin/walknet_analyse" "$work/run.lcmlog" --out "$work/walk-out" --prefix DEB_ --key-file "$work/key" >"$work/analyse.txt" 2>&1 ||
   { cat "$work/analyse.txt" >&2; fail "the installed walknet_analyse failed"; }
 summary="$work/walk-out/summary.json"
