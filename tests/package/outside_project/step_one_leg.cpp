@@ -14,8 +14,13 @@
 #include "walknet/message_bus/topics.hpp"
 
 int main(int argc, char** argv) {
+  const char* usage = "usage: step_one_leg CONFIG_DIR (an installed walknet's share/walknet/config)\n";
+  if (argc == 2 && std::string(argv[1]) == "--help") {
+    std::cout << usage;
+    return 0;
+  }
   if (argc != 2) {
-    std::cerr << "usage: step_one_leg CONFIG_DIR (an installed walknet's share/walknet/config)\n";
+    std::cerr << usage;
     return 2;
   }
   using namespace walknet;
