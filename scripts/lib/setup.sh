@@ -60,13 +60,18 @@ walknet_install_packages() {
 walknet_build() {
   local jobs
   jobs="$(nproc 2>/dev/null || echo 2)"
-  if [ ! -f "$WALKNET_BUILD/CMakeCache.txt" ] || [ "$WALKNET_PACKAGES_ADDED" -eq 1 ]; then
+  # A new build directory: -g1, line tables and functions (a backtrace names file and line)
+  # without the local variables' debug information, which costs a third of the compile
+  # time; the code is the same as with -g. Configure a build directory of your own for a
+  # debugger's -g. An existing one is configured again as it is.
+  local configure="$WALKNET_PACKAGES_ADDED" new_build_options=()
+  if [ ! -f "$WALKNET_BUILD/CMakeCache.txt" ]; then
+    configure=1
+    new_build_options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
+  fi
+  if [ "$configure" -eq 1 ]; then
     walknet_log "configuring in $WALKNET_BUILD"
-    # -g1: line tables and functions (a backtrace names file and line) without the local
-    # variables' debug information, which costs a third of the compile time; the code is
-    # the same as with -g. Configure a build directory of your own for a debugger's -g.
-    cmake -S "$WALKNET_ROOT" -B "$WALKNET_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" >"$WALKNET_BUILD.configure.log" 2>&1 || {
+    cmake -S "$WALKNET_ROOT" -B "$WALKNET_BUILD" "${new_build_options[@]}" >"$WALKNET_BUILD.configure.log" 2>&1 || {
       cat "$WALKNET_BUILD.configure.log" >&2
       walknet_log "cmake configure failed (log above)"
       return 1
