@@ -78,3 +78,6 @@ wait "$launch_pid" || { cat "$work/shipped.txt" >&2; fail "walknet_launch of the
 jq -e '.processes | length == 8 and all(.state == "running" and .restarts == 0)' <<<"$status" >/dev/null ||
   { echo "$status" >&2; tail -n 5 "$work"/shipped-logs/*.log >&2; fail "not every process of the shipped one_machine.yaml ran"; }
 echo "deb_test: the shipped one_machine.yaml ran its 8 processes from $bin"
+# Passed: the folder (the package, its staging tree, the unpacked tree, the logs) is kept
+# only when a check fails, to look into.
+rm -rf "$work"

@@ -39,3 +39,5 @@ cmake -S "$here/outside_project" -B "$work/outside_build" -DCMAKE_PREFIX_PATH="$
 cmake --build "$work/outside_build" >"$work/outside.build.log" 2>&1 ||
   { cat "$work/outside.build.log" >&2; fail "building the outside project against the installed walknet failed"; }
 "$work/outside_build/step_one_leg" "$prefix/share/walknet/config" || fail "the outside project's step_one_leg failed"
+# Passed: the folder (a whole installed tree) is kept only when a check fails, to look into.
+rm -rf "$work"
