@@ -19,7 +19,7 @@ namespace {
 class DatagramBus final : public MessageBus {
  public:
   void publishRaw(const std::string&, const void*, std::size_t) override {}
-  int handle(std::chrono::milliseconds) override { return 0; }
+  int handle(std::chrono::microseconds) override { return 0; }
   void inject(const std::uint8_t* data, std::size_t size) {
     std::string why;
     if (const auto packet = parseLcmPacket(data, size, why))

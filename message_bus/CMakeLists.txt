@@ -7,7 +7,8 @@ add_library(walknet_message_bus
   src/wire_check.cpp
   src/lcm_packet.cpp
   src/message_auth.cpp
-  src/process_options.cpp)
+  src/process_options.cpp
+  src/realtime.cpp)
 target_include_directories(walknet_message_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_message_bus
   PUBLIC walknet::lcmtypes walknet::legs CLI11::CLI11
@@ -17,7 +18,7 @@ add_library(walknet::message_bus ALIAS walknet_message_bus)
 add_library(walknet_lcm_bus src/lcm_bus.cpp)
 target_link_libraries(walknet_lcm_bus
   PUBLIC walknet::message_bus
-  PRIVATE PkgConfig::LCM walknet::warnings)
+  PRIVATE PkgConfig::LCM spdlog::spdlog walknet::warnings)
 add_library(walknet::lcm_bus ALIAS walknet_lcm_bus)
 
 add_executable(walknet_keygen app/keygen_main.cpp)

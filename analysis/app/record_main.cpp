@@ -12,6 +12,7 @@
 #include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/message_bus/realtime.hpp"
 
 int main(int argc, char** argv) {
   std::string url, file, channel = ".*";
@@ -19,7 +20,13 @@ int main(int argc, char** argv) {
   app.add_option("file", file, "log file to write (overwritten)")->required();
   app.add_option("--lcm-url", url, "LCM URL; default: $LCM_DEFAULT_URL or LCM's default");
   app.add_option("--channel", channel, "channels to record (regular expression)")->capture_default_str();
+  // A lockstep run of SCHED_FIFO programs leaves a normal process almost no CPU: its receive
+  // queue overflows and the log loses ticks. The recorder keeps up when it runs as they do.
+  walknet::RealtimeOptions realtime_options;
+  walknet::addRealtimeOptions(app, realtime_options);
   CLI11_PARSE(app, argc, argv);
+  const walknet::RealtimeResult realtime = walknet::applyRealtime(realtime_options);
+  if (!realtime.applied) std::cerr << "walknet_record: " << realtime.warning << "; running on without it\n";
 
   lcm::LogFile log(file, "w");
   if (!log.good()) {
@@ -43,6 +50,9 @@ int main(int argc, char** argv) {
         });
     walknet::installStopHandlers();
     while (!walknet::stopRequested()) bus.handle(std::chrono::milliseconds(100));
+    // What the kernel still holds for us was sent before the stop: write it too.
+    while (bus.handle(std::chrono::milliseconds(0)) > 0) {
+    }
     bus.unsubscribe(id);
   } catch (const std::exception& e) {
     std::cerr << "walknet_record: " << e.what() << "\n";

@@ -6,6 +6,7 @@
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/message_bus/realtime.hpp"
 
 int main(int argc, char** argv) {
   double v_ref = 0.15, yaw_rate = 0.0, rate = 20.0;
@@ -36,8 +37,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   walknet::addBusOptions(app, bus_options);
+  walknet::RealtimeOptions realtime_options;
+  walknet::addRealtimeOptions(app, realtime_options);
   CLI11_PARSE(app, argc, argv);
   walknet::setUpLogging("body_supervisor", bus_options.log_level);
+  walknet::applyAndLogRealtime(realtime_options);
   try {
     walknet::SetpointProfile profile = profile_file.empty()
                                            ? walknet::SetpointProfile::constant(!stand, v_ref, yaw_rate)

@@ -8,6 +8,7 @@
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/message_bus/realtime.hpp"
 
 int main(int argc, char** argv) {
   const std::string config_dir = walknet::configDir() + "/";
@@ -28,10 +29,13 @@ int main(int argc, char** argv) {
   app.add_option("--target-nets", target_net_file, "rule-4 target net weights (YAML, from train_target_net)")
       ->capture_default_str();
   walknet::addBusOptions(app, bus_options);
+  walknet::RealtimeOptions realtime_options;
+  walknet::addRealtimeOptions(app, realtime_options);
   CLI11_PARSE(app, argc, argv);
 
   const walknet::LegId leg = *walknet::parseLeg(leg_name);
   walknet::setUpLogging("leg_agent " + leg_name, bus_options.log_level);
+  walknet::applyAndLogRealtime(realtime_options);
   try {
     const auto parameters = walknet::loadControllerParameters(controller_file);
     const auto robot = walknet::loadRobotGeometry(robot_file);

@@ -36,6 +36,7 @@
 #include "walknet/legs.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/message_bus/realtime.hpp"
 #include "walknet/message_bus/topics.hpp"
 
 namespace walknet {
@@ -361,11 +362,15 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   addNetworkOptions(app, bus_options);
+  RealtimeOptions realtime_options;  // as the real programs, so the two compare under one scheduler
+  addRealtimeOptions(app, realtime_options);
   CLI11_PARSE(app, argc, argv);
   if (role == "agent" && leg_name.empty()) {
     std::fprintf(stderr, "walknet_lcm_baseline: --role agent needs --leg L1|L2|L3|R1|R2|R3\n");
     return 2;
   }
+  const RealtimeResult realtime = applyRealtime(realtime_options);
+  if (!realtime.applied) std::fprintf(stderr, "walknet_lcm_baseline: %s\n", realtime.warning.c_str());
   try {
     return transport == "lcm" ? runRole<LcmLibraryTransport>(role, leg_name, ticks, idle_exit_s, bus_options)
                               : runRole<WalknetBusTransport>(role, leg_name, ticks, idle_exit_s, bus_options);

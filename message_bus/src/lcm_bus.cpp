@@ -22,6 +22,7 @@
 #include <stdexcept>
 
 #include "walknet/message_bus/lcm_packet.hpp"
+#include <spdlog/spdlog.h>
 
 namespace walknet {
 namespace {
@@ -99,44 +100,71 @@ class UdpmSocket {
     return sendto(send_fd_, datagram.data(), datagram.size(), 0, reinterpret_cast<const sockaddr*>(&group_),
                   sizeof group_) == static_cast<ssize_t>(datagram.size());
   }
-  // Waits at most `timeout_ms` for a datagram; false on timeout or a signal.
-  bool wait(int timeout_ms) {
+  // Waits at most `timeout` for a datagram; false on timeout or a signal.
+  bool wait(std::chrono::microseconds timeout) {
     pollfd p{recv_fd_, POLLIN, 0};
-    return poll(&p, 1, timeout_ms) > 0;
+    const auto us = std::max<std::int64_t>(0, timeout.count());
+    const timespec t{static_cast<time_t>(us / 1000000), static_cast<long>(us % 1000000) * 1000};
+    return ppoll(&p, 1, &t, nullptr) > 0;
   }
   // The kernel stamps every datagram it queues; receive() then returns the stamp.
   bool stampArrivals() {
     const int one = 1;
     return setsockopt(recv_fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one) == 0;
   }
-  // The next waiting datagram, or -1 when none is waiting; `arrival` its kernel stamp, if any.
-  ssize_t receive(std::uint8_t* buffer, std::size_t capacity, std::optional<std::chrono::nanoseconds>& arrival) {
-    iovec data{buffer, capacity};
-    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
-    msghdr message{};
-    message.msg_iov = &data;
-    message.msg_iovlen = 1;
-    message.msg_control = control;
+  // Only datagrams `filter` passes reach the socket's queue; none: all of them.
+  bool filter(const std::optional<std::vector<sock_filter>>& program) {
+    if (!program) {
+      const int none = 0;
+      return setsockopt(recv_fd_, SOL_SOCKET, SO_DETACH_FILTER, &none, sizeof none) == 0 || errno == ENOENT;
+    }
+    sock_fprog fprog{static_cast<unsigned short>(program->size()), const_cast<sock_filter*>(program->data())};
+    return setsockopt(recv_fd_, SOL_SOCKET, SO_ATTACH_FILTER, &fprog, sizeof fprog) == 0;
+  }
+  // Reads the waiting datagrams, up to kBatch, in one system call (a tick's burst is one
+  // call, not one per datagram); returns how many, 0 when none is waiting.
+  int receiveBatch() {
+    for (int i = 0; i < kBatch; ++i) {
+      iovecs_[i] = {buffers_[i].data(), buffers_[i].size()};
+      headers_[i] = {};
+      headers_[i].msg_hdr.msg_iov = &iovecs_[i];
+      headers_[i].msg_hdr.msg_iovlen = 1;
+      headers_[i].msg_hdr.msg_control = controls_[i].bytes;
+      headers_[i].msg_hdr.msg_controllen = sizeof controls_[i].bytes;
+    }
     for (;;) {
-      message.msg_controllen = sizeof control;  // recvmsg shortens it to what it wrote
-      const ssize_t n = recvmsg(recv_fd_, &message, MSG_DONTWAIT | MSG_TRUNC);
+      const int n = recvmmsg(recv_fd_, headers_.data(), kBatch, MSG_DONTWAIT | MSG_TRUNC, nullptr);
       if (n < 0 && errno == EINTR) continue;
-      arrival.reset();
-      if (n >= 0)
-        for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c))
-          if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS &&
-              c->cmsg_len >= CMSG_LEN(sizeof(timespec))) {
-            timespec at;
-            std::memcpy(&at, CMSG_DATA(c), sizeof at);
-            arrival = std::chrono::seconds(at.tv_sec) + std::chrono::nanoseconds(at.tv_nsec);
-          }
-      return n;
+      return n < 0 ? 0 : n;
     }
   }
+  // Datagram i of the last batch: its bytes, its size before truncation (more than
+  // kDatagramBytes: it was cut), and its kernel stamp if the socket stamps arrivals.
+  const std::uint8_t* data(int i) const { return buffers_[i].data(); }
+  std::size_t size(int i) const { return headers_[i].msg_len; }
+  std::optional<std::chrono::nanoseconds> arrival(int i) {
+    msghdr& message = headers_[i].msg_hdr;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c))
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS && c->cmsg_len >= CMSG_LEN(sizeof(timespec))) {
+        timespec at;
+        std::memcpy(&at, CMSG_DATA(c), sizeof at);
+        return std::chrono::seconds(at.tv_sec) + std::chrono::nanoseconds(at.tv_nsec);
+      }
+    return std::nullopt;
+  }
+  static constexpr std::size_t kDatagramBytes = 65536;
 
  private:
+  static constexpr int kBatch = 16;
   int send_fd_ = -1, recv_fd_ = -1;
   sockaddr_in group_{};
+  std::array<std::array<std::uint8_t, kDatagramBytes>, kBatch> buffers_{};
+  std::array<iovec, kBatch> iovecs_{};
+  std::array<mmsghdr, kBatch> headers_{};
+  struct Control {
+    alignas(cmsghdr) char bytes[CMSG_SPACE(sizeof(timespec))];
+  };
+  std::array<Control, kBatch> controls_{};
 };
 
 }  // namespace
@@ -147,7 +175,6 @@ struct LcmBus::Impl {
   lcm::Subscription* lcm_all = nullptr;
   std::uint32_t seqno = 0;
   std::vector<std::uint8_t> datagram;
-  std::array<std::uint8_t, 65536> receive_buffer{};
 };
 
 LcmBus::LcmBus(const std::string& url) : impl_(std::make_unique<Impl>()), url_(effectiveUrl(url)) {
@@ -193,10 +220,20 @@ void LcmBus::stampArrivals() {
   stamp_arrivals_ = true;
 }
 
-int LcmBus::handle(std::chrono::milliseconds timeout) {
+void LcmBus::subscriptionsChanged() {
+  if (!impl_->udpm) return;
+  const ChannelSet channels = subscribedChannels();
+  const auto program = channels.any ? std::nullopt : lcmChannelFilter(channels.names);
+  // Without the filter every datagram of the group still arrives and is sorted here: slower, not wrong.
+  if (!impl_->udpm->filter(program))
+    spdlog::warn("the kernel refused the channel filter ({}): this process reads every datagram on {}",
+                 std::strerror(errno), url_);
+}
+
+int LcmBus::handle(std::chrono::microseconds timeout) {
   if (!impl_->udpm) {
     int handled = 0;
-    int rc = impl_->lcm->handleTimeout(static_cast<int>(timeout.count()));
+    int rc = impl_->lcm->handleTimeout(static_cast<int>(std::chrono::ceil<std::chrono::milliseconds>(timeout).count()));
     while (rc > 0) {
       ++handled;
       rc = impl_->lcm->handleTimeout(0);
@@ -208,20 +245,25 @@ int LcmBus::handle(std::chrono::milliseconds timeout) {
     return handled;
   }
   int handled = 0;
-  auto& buffer = impl_->receive_buffer;
-  if (!impl_->udpm->wait(static_cast<int>(timeout.count()))) return 0;
-  for (int n = 0; n < kMaxDatagramsPerHandle; ++n) {
-    const ssize_t size = impl_->udpm->receive(buffer.data(), buffer.size(), arrival_);
-    if (size < 0) break;
-    std::string why;
-    const auto packet = static_cast<std::size_t>(size) > buffer.size()
-                            ? std::nullopt
-                            : parseLcmPacket(buffer.data(), static_cast<std::size_t>(size), why);
-    if (!packet) {
-      drops().drop(kUdpmDropChannel, why.empty() ? "datagram larger than 64 KiB" : why);
-      continue;
+  UdpmSocket& socket = *impl_->udpm;
+  if (!socket.wait(timeout)) return 0;
+  for (int read = 0; read < kMaxDatagramsPerHandle;) {
+    const int n = socket.receiveBatch();
+    if (n == 0) break;
+    read += n;
+    for (int i = 0; i < n; ++i) {
+      ++datagrams_read_;
+      arrival_ = socket.arrival(i);
+      const std::size_t size = socket.size(i);
+      std::string why;
+      const auto packet =
+          size > UdpmSocket::kDatagramBytes ? std::nullopt : parseLcmPacket(socket.data(i), size, why);
+      if (!packet) {
+        drops().drop(kUdpmDropChannel, why.empty() ? "datagram larger than 64 KiB" : why);
+        continue;
+      }
+      if (deliver(std::string(packet->channel), packet->payload, packet->size)) ++handled;
     }
-    if (deliver(std::string(packet->channel), packet->payload, packet->size)) ++handled;
   }
   return handled;
 }

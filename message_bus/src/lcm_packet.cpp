@@ -123,4 +123,49 @@ UdpmAddress parseUdpmUrl(const std::string& url) {
   return address;
 }
 
+std::optional<std::vector<sock_filter>> lcmChannelFilter(const std::vector<std::string>& channels) {
+  constexpr std::uint32_t kUdpHeader = 8, kChannelAt = kUdpHeader + kLcmHeaderBytes;
+  constexpr std::uint32_t kPass = 0xffffffffu, kDrop = 0;  // bytes of the datagram to keep
+  constexpr std::size_t kMaxInstructions = 4096;           // BPF_MAXINSNS
+  std::vector<sock_filter> program = {
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, kUdpHeader),  // the magic
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, kLcmShortMagic, 1, 0),
+      BPF_STMT(BPF_RET | BPF_K, kPass),
+  };
+  for (const std::string& channel : channels) {
+    if (channel.empty() || channel.size() > kMaxChannelBytes) continue;  // no short message carries it
+    // The channel's bytes and its NUL, compared 4, 2 and 1 at a time; every mismatch
+    // jumps to the next channel's block, whose start is only known once this one is built.
+    std::string name(channel);
+    name.push_back('\0');
+    const auto n = static_cast<std::uint32_t>(name.size());
+    auto byte = [&name](std::uint32_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(name[i])); };
+    std::vector<sock_filter> block = {
+        BPF_STMT(BPF_LD | BPF_W | BPF_LEN, 0),
+        BPF_JUMP(BPF_JMP | BPF_JGE | BPF_K, kChannelAt + n, 0, 0),  // shorter: not this channel
+    };
+    std::uint32_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      block.push_back(BPF_STMT(BPF_LD | BPF_W | BPF_ABS, kChannelAt + i));
+      block.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, byte(i) << 24 | byte(i + 1) << 16 | byte(i + 2) << 8 | byte(i + 3), 0, 0));
+    }
+    if (i + 2 <= n) {
+      block.push_back(BPF_STMT(BPF_LD | BPF_H | BPF_ABS, kChannelAt + i));
+      block.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, byte(i) << 8 | byte(i + 1), 0, 0));
+      i += 2;
+    }
+    if (i < n) {
+      block.push_back(BPF_STMT(BPF_LD | BPF_B | BPF_ABS, kChannelAt + i));
+      block.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, byte(i), 0, 0));
+    }
+    block.push_back(BPF_STMT(BPF_RET | BPF_K, kPass));
+    for (std::size_t j = 0; j < block.size(); ++j)
+      if (BPF_CLASS(block[j].code) == BPF_JMP) block[j].jf = static_cast<std::uint8_t>(block.size() - j - 1);
+    program.insert(program.end(), block.begin(), block.end());
+  }
+  program.push_back(BPF_STMT(BPF_RET | BPF_K, kDrop));
+  if (program.size() > kMaxInstructions) return std::nullopt;
+  return program;
+}
+
 }  // namespace walknet

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <exception>
 #include <optional>
 #include <regex>
@@ -73,16 +74,31 @@ SubscriptionId MessageBus::add(const std::string& channel, RawHandler handler, b
   entry->checked = checked;
   const SubscriptionId id = next_id_++;
   entries_.emplace(id, std::move(entry));
+  subscriptionsChanged();
   return id;
 }
 
 void MessageBus::unsubscribe(SubscriptionId id) {
   auto it = entries_.find(id);
   if (it == entries_.end()) return;
-  if (dispatch_depth_ > 0)
+  if (dispatch_depth_ > 0) {
     it->second->removed = true;  // erased once the message being delivered is done
-  else
-    entries_.erase(it);
+    return;
+  }
+  entries_.erase(it);
+  subscriptionsChanged();
+}
+
+MessageBus::ChannelSet MessageBus::subscribedChannels() const {
+  ChannelSet set;
+  for (const auto& [id, e] : entries_) {
+    if (e->removed) continue;
+    if (e->regex) set.any = true;
+    else set.names.push_back(e->pattern);
+  }
+  std::sort(set.names.begin(), set.names.end());
+  set.names.erase(std::unique(set.names.begin(), set.names.end()), set.names.end());
+  return set;
 }
 
 void MessageBus::setAuthenticator(std::unique_ptr<MessageAuthenticator> authenticator) {
@@ -120,8 +136,14 @@ bool MessageBus::deliver(const std::string& channel, const void* data, std::size
       drops_.drop(channel, std::string("its handler failed: ") + error.what());
     }
   }
-  if (--dispatch_depth_ == 0)
-    for (auto it = entries_.begin(); it != entries_.end();) it = it->second->removed ? entries_.erase(it) : std::next(it);
+  if (--dispatch_depth_ == 0) {
+    bool erased = false;
+    for (auto it = entries_.begin(); it != entries_.end();) {
+      erased = erased || it->second->removed;
+      it = it->second->removed ? entries_.erase(it) : std::next(it);
+    }
+    if (erased) subscriptionsChanged();
+  }
   return matched;
 }
 

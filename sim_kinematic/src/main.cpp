@@ -12,6 +12,7 @@
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/message_bus/realtime.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/socket_can_bus.hpp"
 #include "walknet/sim_kinematic/can_motors_node.hpp"
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
                "consumes LEG_COMMAND_<leg>. Without --scenario: flat ground, standing start."};
   BusOptions bus_options;
   addBusOptions(app, bus_options);
+  RealtimeOptions realtime_options;
+  addRealtimeOptions(app, realtime_options);
   std::string scenario_file, robot_file, mode = "realtime", io = "lcm";
   std::string joint_map_file = configFile("hardware/joint_map.yaml");
   SimNodeOptions options;
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   setUpLogging("sim_kinematic", bus_options.log_level);
+  applyAndLogRealtime(realtime_options);
   options.mode = mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
 
   try {

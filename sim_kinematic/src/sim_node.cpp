@@ -15,8 +15,8 @@ namespace {
 constexpr const char* kProcessName = "sim_kinematic";
 constexpr const char* kAgentPrefix = "leg_agent_";
 
-std::chrono::milliseconds ceilMilliseconds(Duration d) {
-  return std::max(std::chrono::milliseconds(0), std::chrono::ceil<std::chrono::milliseconds>(d));
+std::chrono::microseconds ceilMicroseconds(Duration d) {
+  return std::max(std::chrono::microseconds(0), std::chrono::ceil<std::chrono::microseconds>(d));
 }
 
 }  // namespace
@@ -192,7 +192,7 @@ void SimNode::run(const std::function<bool()>& stop) {
     } else {
       for (TimePoint now = clock_.now(); now < next_step; now = clock_.now()) {
         if (stop()) break;
-        bus_.handle(std::min(ceilMilliseconds(next_step - now), std::chrono::milliseconds(50)));
+        bus_.handle(std::min<std::chrono::microseconds>(ceilMicroseconds(next_step - now), std::chrono::milliseconds(50)));
       }
       next_step += period;
       if (clock_.now() > next_step) {

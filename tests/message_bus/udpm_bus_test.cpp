@@ -162,5 +162,50 @@ TEST(UdpmBus, StampsEveryMessageWithItsArrivalWhenAsked) {
   EXPECT_FALSE(plain_had_a_stamp) << "a bus not asked to stamp has no arrival times";
 }
 
+// The kernel hands a process only the datagrams on the channels it reads (lcmChannelFilter),
+// and everything that is not a short message, so hostile framing is still counted; a
+// pattern subscription reads every channel again, and dropping it filters again.
+TEST(UdpmBus, TheKernelHandsAProcessOnlyTheChannelsItReads) {
+  const std::string url = "udpm://239.255.76.67:7715?ttl=0";
+  LcmBus sender(url), reader(url);
+  int wanted = 0, seen_by_pattern = 0;
+  const std::uint8_t payload[12] = {};
+  // Names of every length mod 4, and one that only extends the wanted name, to test the NUL.
+  const std::vector<std::string> others = {"FILTERTEST_WANTEDX", "FILTERTEST_WANTE", "FILTERTEST_OTHER_1",
+                                           "FILTERTEST_O", "X", "FILTERTEST_WANTED_"};
+  const std::string wanted_channel = "FILTERTEST_WANTED";
+  const SubscriptionId id = reader.subscribeRaw(wanted_channel, [&](const std::string&, const void*, std::size_t) { ++wanted; });
+  const SubscriptionId also = reader.subscribeRaw("FILTERTEST_W3", [&](const std::string&, const void*, std::size_t) { ++wanted; });
+  auto readAll = [&] {
+    for (int i = 0; i < 10; ++i) reader.handle(std::chrono::milliseconds(20));
+  };
+  for (int round = 0; round < 10; ++round)
+    for (const auto& channel : others) sender.publishRaw(channel, payload, sizeof payload);
+  sender.publishRaw(wanted_channel, payload, sizeof payload);
+  sender.publishRaw("FILTERTEST_W3", payload, sizeof payload);
+  test::RawSender attacker(url);
+  attacker.send(test::Datagram{'X', 'X', 'X', 'X', 0, 0, 0, 1});  // not LCM: passes, counted as dropped
+  readAll();
+  EXPECT_EQ(wanted, 2);
+  EXPECT_EQ(reader.datagramsRead(), 3u) << "60 datagrams on channels it does not read reached the process";
+  EXPECT_EQ(reader.drops().total(), 1u);
+
+  const SubscriptionId all = reader.subscribeRaw(".*", [&](const std::string&, const void*, std::size_t) { ++seen_by_pattern; });
+  for (const auto& channel : others) sender.publishRaw(channel, payload, sizeof payload);
+  readAll();
+  EXPECT_EQ(seen_by_pattern, static_cast<int>(others.size()));
+  EXPECT_EQ(reader.datagramsRead(), 3u + others.size());
+
+  reader.unsubscribe(all);
+  reader.unsubscribe(also);
+  for (const auto& channel : others) sender.publishRaw(channel, payload, sizeof payload);
+  sender.publishRaw("FILTERTEST_W3", payload, sizeof payload);
+  sender.publishRaw(wanted_channel, payload, sizeof payload);
+  readAll();
+  EXPECT_EQ(wanted, 3);
+  EXPECT_EQ(reader.datagramsRead(), 4u + others.size());
+  reader.unsubscribe(id);
+}
+
 }  // namespace
 }  // namespace walknet

@@ -4,6 +4,7 @@
 // header does not include LCM; lcm_bus.cpp is the one file of the project that does.
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,7 +22,7 @@ class LcmBus final : public MessageBus {
   ~LcmBus() override;
 
   void publishRaw(const std::string& channel, const void* data, std::size_t size) override;
-  int handle(std::chrono::milliseconds timeout) override;
+  int handle(std::chrono::microseconds timeout) override;
 
   // From now on, every received message carries the time it arrived: for udpm:// the
   // kernel's stamp of the datagram (SO_TIMESTAMPNS), for LCM's providers LCM's own. A
@@ -33,12 +34,20 @@ class LcmBus final : public MessageBus {
   // clock (since the Unix epoch); none before stampArrivals() or without a stamp.
   std::optional<std::chrono::nanoseconds> arrivalTime() const { return arrival_; }
 
+  // udpm:// datagrams this process has read from its socket. The kernel hands it only
+  // those on a channel it subscribes to (lcmChannelFilter) and anything that is not a
+  // short message; a pattern subscription (".*") reads them all.
+  std::uint64_t datagramsRead() const { return datagrams_read_; }
+
  private:
+  void subscriptionsChanged() override;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string url_;
   bool stamp_arrivals_ = false;
   std::optional<std::chrono::nanoseconds> arrival_;
+  std::uint64_t datagrams_read_ = 0;
 };
 
 }  // namespace walknet

@@ -14,6 +14,8 @@
 // channel name and its NUL, the payload. walknet's messages are all short; fragmented
 // messages ("LC03", payloads over kMaxShortPayload) from other programs are dropped.
 
+#include <linux/filter.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -58,5 +60,13 @@ struct UdpmAddress {
 
 // Throws std::invalid_argument naming what is wrong with the URL.
 UdpmAddress parseUdpmUrl(const std::string& url);
+
+// A classic BPF socket filter (SO_ATTACH_FILTER on a UDP socket; it sees the datagram from
+// its UDP header on) that lets a short message through only on one of `channels`, so the
+// kernel drops the rest of the group's traffic before it wakes the process: a leg agent
+// reads 5 of the 21 datagrams of a tick. Anything that is not a short message (another
+// magic, a fragment) passes, for parseLcmPacket to count and drop. nullopt if the program
+// would be too long for the kernel; then no filter.
+std::optional<std::vector<sock_filter>> lcmChannelFilter(const std::vector<std::string>& channels);
 
 }  // namespace walknet

@@ -74,8 +74,10 @@ class MessageBus {
   // Sends `data` on `channel` as it is (no signature: publish() signs).
   virtual void publishRaw(const std::string& channel, const void* data, std::size_t size) = 0;
   // Dispatches the messages that are waiting, waiting at most `timeout` for the first one.
-  // Returns the number of messages dispatched to at least one subscription.
-  virtual int handle(std::chrono::milliseconds timeout) = 0;
+  // Returns the number of messages dispatched to at least one subscription. Microseconds,
+  // so a loop at 1 kHz can wait for its next tick without rounding it up to a millisecond
+  // (a transport that cannot wait that finely rounds up).
+  virtual int handle(std::chrono::microseconds timeout) = 0;
 
   // Every message on `channel` (a channel name or a regular expression anchored at both
   // ends) as it arrived: unchecked, with its authentication trailer. For recorders.
@@ -114,6 +116,15 @@ class MessageBus {
   const DropCounter& drops() const { return drops_; }
 
  protected:
+  // The channels some subscription reads: exact names, and whether a pattern subscription
+  // (e.g. ".*") reads any channel. A transport may tell its network which to deliver.
+  struct ChannelSet {
+    std::vector<std::string> names;
+    bool any = false;
+  };
+  ChannelSet subscribedChannels() const;
+  // Called whenever subscribedChannels() may have changed.
+  virtual void subscriptionsChanged() {}
   // Transports call this once per received message. Returns true if a subscription matched.
   // An exception out of a handler is counted as a drop: no received byte ends a process.
   bool deliver(const std::string& channel, const void* data, std::size_t size);
