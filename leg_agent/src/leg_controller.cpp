@@ -111,14 +111,22 @@ LegOutputs LegController::step(const LegInputs& in) {
   // bound, but the foot stops at the posterior limit of the workspace and waits there,
   // holding its leg, until the inhibition ends — lifting it regardless could take away
   // the last support of a tripod.
-  const double shifted_pep = std::min(pep_x_ + last_shift_.total(), aep_x_ - p_.step.min_stance_travel);
+  // This stance's PEP: an inner leg in a curve has a shorter stance (curveStanceScale), set
+  // at its touch-down, since a reference that changed in mid-stance would otherwise put
+  // several legs behind their PEP at once. Rule 1 keeps its full strength on it.
+  if (!walking) stance_scale_ = 1.0;
+  const double stance_pep = aep_x_ - stance_scale_ * p_.step.step_length;
+  const double shifted_pep =
+      std::min(stance_pep + last_shift_.total(), aep_x_ - stance_scale_ * p_.step.min_stance_travel);
   // A body lying or crouched low (just stood up after a fall) is raised before any leg
   // lifts: stepping from 5 cm up took away support the body needed and it fell again.
   const bool high_enough = height >= p_.step.min_height_to_step;
-  // The posterior limit of the workspace: posterior_limit behind the PEP, or sooner the
+  // The posterior limit of the workspace: posterior_limit behind the stance's PEP (a shorter
+  // stance ends sooner: else rule 1 held an inner leg in a curve beyond its PEP, where
+  // rule 2 let it lift with the contralateral leg in the air), or sooner the
   // alpha joint's own limit (retraction is negative alpha), which a turn can bring a front
   // leg to with its foot still ahead of it; a leg driven on there is dragged out of reach.
-  const bool at_posterior_limit = foot_x <= pep_x_ - p_.step.posterior_limit ||
+  const bool at_posterior_limit = foot_x <= stance_pep - p_.step.posterior_limit ||
                                   s.angles[0] <= g.limits[0].lo + kJointLimitMargin;
   // A stance leg that has lost the ground carries nothing. At its posterior limit it cannot
   // retract, and with the joint that leads its ground search at its limit the search has
@@ -158,6 +166,9 @@ LegOutputs LegController::step(const LegInputs& in) {
   const bool touch_down = !swinging && was_swinging_;
   const bool lift_off = swinging && !was_swinging_;
   seconds_in_state_ = (lift_off || touch_down) ? 0.0 : seconds_in_state_ + in.dt;
+  if (touch_down && walking)
+    stance_scale_ = curveStanceScale(in.supervisor->v_ref, in.supervisor->yaw_rate_ref, foot.y(),
+                                     p_.step.curve_stance_shortening);
   ticks_in_swing_ = swinging ? ticks_in_swing_ + 1 : 0;
   const double decay = p_.swing.avoidance_time > 0 ? std::exp(-in.dt / p_.swing.avoidance_time) : 0.0;
   for (int r = 0; r < 4; ++r) avoidance_[r] = swinging ? std::max(s.obstacle[r], avoidance_[r] * decay) : 0.0;

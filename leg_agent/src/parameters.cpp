@@ -20,7 +20,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
 
   const ConfigNode step = root["step"];
   step.allowOnly({"body_height", "stance_width", "aep_x", "step_length", "posterior_limit", "min_stance_travel",
-                  "max_height_calibration", "min_height_to_step"});
+                  "max_height_calibration", "min_height_to_step", "curve_stance_shortening"});
   p.step.body_height = step["body_height"].positive();
   p.step.stance_width = step["stance_width"].positive();
   p.step.aep_x = perSegment(step["aep_x"]);
@@ -29,6 +29,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.step.min_stance_travel = step["min_stance_travel"].numberIn(0, p.step.step_length);
   p.step.max_height_calibration = step["max_height_calibration"].numberIn(0, p.step.body_height);
   p.step.min_height_to_step = step["min_height_to_step"].numberIn(0, p.step.body_height);
+  p.step.curve_stance_shortening = step["curve_stance_shortening"].numberIn(0, 0.8);
 
   const ConfigNode selector = root["selector"];
   selector.allowOnly({"swing_starter"});

@@ -137,6 +137,20 @@ TEST(SpeedControl, AmplifiesWhenTheGroundUnderTheFootIsSlowAndDampsWhenFast) {
   EXPECT_DOUBLE_EQ(learnt.integral(), before) << "a non-finite speed is not learnt";
 }
 
+// In a curve an inner leg's stance is scaled so that it would keep the outer legs' step
+// period: the ratio of the speeds the reference asks under the two feet, by the share.
+TEST(CurveStanceScale, ShortensOnlyTheInnerLegsStanceByTheShareOfTheSpeedRatio) {
+  const double y = 0.3;  // a left foot, 0.3 m from the body's axis
+  EXPECT_DOUBLE_EQ(curveStanceScale(0.1, 0.0, y, 0.5), 1.0) << "straight";
+  EXPECT_DOUBLE_EQ(curveStanceScale(0.1, -0.2, y, 0.5), 1.0) << "outer leg of a right turn";
+  // Left turn: under this foot 0.1 - 0.2 * 0.3 = 0.04 m/s, under the outer feet 0.16.
+  EXPECT_NEAR(curveStanceScale(0.1, 0.2, y, 0.5), 1.0 - 0.5 * (1.0 - 0.04 / 0.16), 1e-12);
+  EXPECT_NEAR(curveStanceScale(0.1, 0.2, y, 1.0), 0.25, 1e-12);
+  EXPECT_DOUBLE_EQ(curveStanceScale(0.1, 0.2, y, 0.0), 1.0) << "share 0: off";
+  EXPECT_DOUBLE_EQ(curveStanceScale(0.0, 0.0, y, 0.5), 1.0) << "standing";
+  EXPECT_NEAR(curveStanceScale(0.05, 0.5, y, 0.5), 0.5, 1e-12) << "the ground under the foot moves back: ratio 0";
+}
+
 // The loop the speed factor closes, reduced to one line: each tick the positive feedback
 // carries the speed on times the factor, and loses a fixed share of it (a leg touching down
 // from rest, the fit of legs that disagree). The integral part makes the loss good: the

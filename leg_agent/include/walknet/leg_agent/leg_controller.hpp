@@ -74,6 +74,7 @@ class LegController {
   bool searching_ = false;  // this swing has arrived and searches down (until touch-down)
   int ticks_in_swing_ = 0;
   double lift_off_step_position_ = 0.0;
+  double stance_scale_ = 1.0;  // this stance's length in a curve, set at its touch-down (curveStanceScale)
   std::array<double, 4> avoidance_{};  // the obstacle inputs r1..r4 with their decaying trace
   PepShift last_shift_;
 };

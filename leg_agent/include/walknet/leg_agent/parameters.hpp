@@ -18,6 +18,7 @@ struct StepParameters {
   double min_stance_travel = 0; // the shifted PEP stays at least this far behind the AEP [m]
   double max_height_calibration = 0;  // largest height-reading offset a leg accepts at its first ground contact [m]
   double min_height_to_step = 0;  // a stance leg whose height reading is below this does not lift off: stand up first [m]
+  double curve_stance_shortening = 0;  // in a curve an inner leg's stance is shortened by this share of what gives it the outer legs' step period [-]
 };
 
 struct SelectorParameters {

@@ -16,6 +16,9 @@
 // walk 5-20 % slow and, above 0.2 m/s, made speed oscillate from tick to tick (the loop
 // gain 1 - speed_gain * v_ref passes -1 there): docs/controller.md.
 
+#include <algorithm>
+#include <cmath>
+
 #include "walknet/leg_agent/parameters.hpp"
 
 namespace walknet {
@@ -39,5 +42,18 @@ class SpeedControl {
 
 // The body's forward speed over the ground at lateral position `y` of the body frame (+ = left).
 inline double forwardSpeedAt(double forward_speed, double yaw_rate, double y) { return forward_speed - yaw_rate * y; }
+
+// In a curve the reference asks for a slower ground under an inner foot than under the outer
+// ones; with one step length the inner legs step at a lower rate than the outer legs, and
+// the two sides cannot keep their alternation. An inner leg whose foot the reference moves
+// at `ratio` of the outer feet's speed would keep the outer legs' step period with a stance
+// `ratio` as long; it shortens its stance, its least stance and its posterior limit by
+// `share` of that: the scale 1 - share * (1 - ratio). 1 for an outer leg and when straight.
+inline double curveStanceScale(double v_ref, double yaw_rate_ref, double foot_y, double share) {
+  const double outside = std::abs(v_ref) + std::abs(yaw_rate_ref * foot_y);
+  if (share <= 0 || outside <= 0) return 1.0;
+  const double ratio = std::clamp(forwardSpeedAt(v_ref, yaw_rate_ref, foot_y) / outside, 0.0, 1.0);
+  return 1.0 - share * (1.0 - ratio);
+}
 
 }  // namespace walknet
