@@ -1,25 +1,29 @@
-// The cost of one bridge cycle (ask 18 motors for their state and read the replies, check
-// faults, integrate, encode and send 18 commands, estimate 6 foot loads and the body pose) against emulated motors on
+// The cost of one cycle of hw_bridge's node (ask 18 motors for their state and read the
+// replies, check faults, estimate 6 foot loads and the body pose, publish them and take the
+// six answers, integrate, encode and send 18 commands) against emulated motors on
 // in-process buses, and the CAN bus load that cycle makes at several rates and bitrates.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <memory>
 
+#include "bridge_rig.hpp"
 #include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/bus_load.hpp"
 #include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/motor_emulator.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
 
 namespace walknet {
 namespace {
 
 const std::string kJointMap = configFile("hardware/joint_map.yaml");
 
-// The cycle hw_bridge runs: sample(), the motors answer, sense(), actuate() (two exchanges
-// per motor).
+// The cycle hw_bridge runs (BridgeNode::cycle) on a memq:// bus and a fake clock, with
+// constant-velocity legs answering every tick: sample(), the motors answer, sense(), the
+// body state and six leg sensors published, the six answers dispatched, actuate() (two
+// exchanges per motor). The motors' work is not timed.
 void BM_BridgeCycle(benchmark::State& state) {
   const JointMap map = loadJointMap(kJointMap);
   const RobotGeometry geometry = loadRobotGeometry(configFile("robots/stick_insect.yaml"));
@@ -33,35 +37,44 @@ void BM_BridgeCycle(benchmark::State& state) {
     motors.emplace_back(&nets.back()->endpoint(), std::make_unique<MotorEmulator>(codec, emulatedMotors(map, name)));
   }
   HardwareBridge bridge(map, geometry, codec, buses);
-  FakeClock clock;
-  bridge.transition(LifecycleTransition::Configure, clock.now());
-  bridge.transition(LifecycleTransition::Activate, clock.now());
-  std::vector<CanFrame> frames;
   auto respond = [&] {
+    std::vector<CanFrame> frames;
+    bool answered = false;
     for (auto& [endpoint, emulator] : motors) {
-      frames.clear();
       endpoint->receive(frames);
       for (const auto& f : frames)
-        if (auto r = emulator->handle(f)) endpoint->send(*r);
+        if (auto r = emulator->handle(f)) answered = endpoint->send(*r) || answered;
+      frames.clear();
     }
     for (auto& n : nets) n->clearLog();
+    return answered;
   };
+  LcmBus bus("memq://");
+  const Channels channels("BENCH_");
+  FakeClock clock;
+  BridgeNodeOptions options;
+  options.auto_activate = true;
+  options.insecure = true;  // memq:// in this process only
+  options.rest_height = geometry.body.rest_height;
+  ConstantVelocityLegs legs(bus, channels);
+  legs.setAll({0.1, -0.05, 0.02});
+  BridgeNode node(bus, clock, bridge, channels, options, inProcessWaits(bus, clock, [&] {
+                    state.PauseTiming();
+                    const bool answered = respond();
+                    state.ResumeTiming();
+                    return answered;
+                  }));
   respond();
   for (auto _ : state) {
     clock.advance(std::chrono::milliseconds(10));
-    for (LegId leg : kAllLegs) bridge.setLegCommand(leg, {{0.1, -0.05, 0.02}, 0}, clock.now());
-    bridge.sample(clock.now());
-    state.PauseTiming();
-    respond();
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(bridge.sense(clock.now()));
-    bridge.actuate(clock.now());
+    benchmark::DoNotOptimize(node.cycle());
     state.PauseTiming();
     respond();
     state.ResumeTiming();
   }
   state.counters["frames_per_cycle"] = double(bridge.counters().frames_sent) / double(bridge.counters().cycles);
   if (bridge.legMode(LegId::L1) != LegMode::Commanded) state.SkipWithError("the bridge left the commanded mode");
+  if (node.lateCycles() > 0) state.SkipWithError("a cycle went out without every answer");
 }
 BENCHMARK(BM_BridgeCycle);
 

@@ -5,6 +5,8 @@ walknet_add_test(hardware_bridge_test.cpp LIBS walknet::hw_bridge_core walknet::
 walknet_add_test(joint_map_test.cpp LIBS walknet::hw_bridge_core walknet::config_file)
 walknet_add_test(bridge_messages_test.cpp LIBS walknet::hw_bridge_messages)
 walknet_add_test(fake_can_bus_test.cpp LIBS walknet::can)
+# The process's cycle (BridgeNode) on memq://, fake CAN and a fake clock.
+walknet_add_test(bridge_node_test.cpp LIBS walknet::bridge_rig walknet::lcm_bus walknet::config_file)
 # Hostile frames at the codec, the bridge and the emulator (docs/fuzzing.md).
 walknet_add_test(hostile_frames_test.cpp LIBS walknet::hw_bridge_core walknet::kinematics walknet::config_file)
 
@@ -38,9 +40,9 @@ add_test(NAME HwBridge.UmlFullLoop
 set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
 
 # sim_kinematic's CAN mode (the world as the robot's motors) and the bridge through it.
-walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::lcm_bus)
+walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::bridge_rig walknet::lcm_bus)
 
 # Walking through the bridge in one process (fake CAN, fake clock): the six agents on the
 # bridge's sensors, its leg odometry against the world's true body motion.
 walknet_add_test(bridge_walk_odometry_test.cpp
-  LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::hw_bridge_messages walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
+  LIBS walknet::sim_kinematic_can walknet::bridge_rig walknet::hw_bridge_messages walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)

@@ -1,6 +1,6 @@
 // Walking through the bridge in one process, on a fake clock: the CAN-mode world
-// (WorldMotors on FakeCanNetworks) plays the 18 motors, HardwareBridge drives them in the
-// cycle of hw_bridge's main (sample, sense, the agents answer, actuate), and legs walk on
+// (WorldMotors on FakeCanNetworks) plays the 18 motors, hw_bridge's node drives them in its
+// cycle (sample, sense, publish, the agents answer on memq://, actuate), and legs walk on
 // the bridge's sensors. The bridge's leg odometry (its BODY_STATE) must see the body motion
 // the world really makes: the agents' speed control runs on it. HwBridge.UmlFullLoop runs
 // the same chain as processes in user-mode Linux with vcan.
@@ -15,10 +15,10 @@
 #include <cmath>
 #include <memory>
 
+#include "bridge_rig.hpp"
 #include "walknet/body_supervisor/supervisor_node.hpp"
 #include "walknet/hw_bridge/bridge_messages.hpp"
 #include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
@@ -46,7 +46,7 @@ struct WalkRecord {
 
 // How the legs are connected to the world.
 enum class Path {
-  Sampled,  // through the bridge as hw_bridge runs it: sample, sense, the legs answer, actuate
+  Sampled,  // through hw_bridge's node: its cycle, the agents answering on the bus
   Direct,   // sensors and body from the world, commands straight into it (no bridge): the reference
 };
 
@@ -72,8 +72,6 @@ class BridgeWalk {
     motors_ = std::make_unique<WorldMotors>(world_, map_, codec_, motor_side);
     bridge_ = std::make_unique<HardwareBridge>(map_, geometry_, codec_, host_side);
     clock_.set(TimePoint{} + std::chrono::seconds(1000));
-    EXPECT_TRUE(bridge_->transition(LifecycleTransition::Configure, clock_.now()).ok);
-    EXPECT_TRUE(bridge_->transition(LifecycleTransition::Activate, clock_.now()).ok);
   }
   virtual ~BridgeWalk() = default;
 
@@ -91,9 +89,7 @@ class BridgeWalk {
         if (path_ == Path::Direct) {
           in = truth();
         } else {
-          bridge_->sample(clock_.now());
-          motors_->serviceBuses();  // the replies: the state of now
-          const CycleOutput out = bridge_->sense(clock_.now());
+          const CycleOutput out = bridgeCycle();  // the legs answered within it
           for (const auto& l : out.legs) all = all && l.measured;
           in.legs = out.legs;
           in.body = out.body;
@@ -107,12 +103,9 @@ class BridgeWalk {
               ++r.contact_mismatches;
           speed_sum += in.body.forward_speed;
           r.odometry_distance = in.body.pose.translation.x() - *odo_x0;
-          legs(in);
+          if (path_ == Path::Direct) legs(in);
         }
-        if (path_ == Path::Sampled) {
-          bridge_->actuate(clock_.now());
-          motors_->serviceBuses();  // the commands
-        }
+        if (path_ == Path::Sampled) motors_->serviceBuses();  // the commands
       }
       if (path_ == Path::Direct) {
         LegCommands c;
@@ -135,13 +128,8 @@ class BridgeWalk {
   }
 
  protected:
-  // Sets leg `leg`'s joint-velocity command.
-  void command(LegId leg, const LegVelocityCommand& c) {
-    if (path_ == Path::Direct)
-      direct_[static_cast<std::size_t>(index(leg))] = c.velocity;
-    else
-      bridge_->setLegCommand(leg, c, clock_.now());
-  }
+  // Sets leg `leg`'s joint-velocity command (the direct path).
+  void command(LegId leg, const LegVelocityCommand& c) { direct_[static_cast<std::size_t>(index(leg))] = c.velocity; }
   Sample truth() const {
     Sample s;
     for (LegId leg : kAllLegs) {
@@ -164,7 +152,10 @@ class BridgeWalk {
     s.body.supported = b.supported;
     return s;
   }
+  // The direct path: the legs answer the world's state.
   virtual void legs(const Sample& in) = 0;
+  // The bridged path: one cycle of hw_bridge's node, the legs answering within it.
+  virtual CycleOutput bridgeCycle() = 0;
   std::int64_t utime() const { return std::chrono::duration_cast<std::chrono::microseconds>(clock_.now().time_since_epoch()).count(); }
 
   double world_dt_;
@@ -182,7 +173,8 @@ class BridgeWalk {
 };
 
 // The real system: the supervisor and six LegAgentNodes on a memq:// bus, fed with the
-// bridge's BODY_STATE and LEG_SENSOR_<leg> messages, their LEG_COMMAND_<leg> into the bridge.
+// BODY_STATE and LEG_SENSOR_<leg> messages of hw_bridge's node (or, on the direct path, of
+// the world's truth), their LEG_COMMAND_<leg> into the node (or the world).
 class AgentBridgeWalk : public BridgeWalk {
  public:
   AgentBridgeWalk(double world_dt, int bridge_every, double v_ref, Path path = Path::Sampled)
@@ -190,15 +182,29 @@ class AgentBridgeWalk : public BridgeWalk {
         parameters_(loadControllerParameters(kConfig + "controller.yaml")),
         nets_(loadTargetNets(kConfig + "target_net.yaml")),
         supervisor_(bus_, clock_, channels_, SetpointProfile::constant(true, v_ref, 0.0), 20.0) {
-    for (LegId leg : kAllLegs) {
+    for (LegId leg : kAllLegs)
       agents_.push_back(std::make_unique<LegAgentNode>(
           bus_, clock_, channels_, LegController(geometry_.leg(leg), parameters_, nets_.for_leg[index(leg)]),
           parameters_.timing));
-      subscriptions_.push_back(bus_.subscribe<leg_command_t>(channels_.legCommand(leg), [this, leg](const leg_command_t& m) {
-        std::string why;
-        if (const auto c = legCommandFrom(m, leg, why)) command(leg, *c);
-      }));
+    if (path == Path::Direct) {
+      for (LegId leg : kAllLegs)
+        subscriptions_.push_back(bus_.subscribe<leg_command_t>(channels_.legCommand(leg), [this, leg](const leg_command_t& m) {
+          std::string why;
+          if (const auto c = legCommandFrom(m, leg, why)) command(leg, *c);
+        }));
+      return;
     }
+    BridgeNodeOptions options;
+    options.rate_hz = 1.0 / (world_dt * bridge_every);
+    options.auto_activate = true;
+    options.insecure = true;  // memq:// in this process only
+    options.rest_height = geometry_.body.rest_height;
+    options.wall_utime = [this] { return utime(); };
+    node_ = std::make_unique<BridgeNode>(bus_, clock_, *bridge_, channels_, options,
+                                         inProcessWaits(
+                                             bus_, clock_, [this] { return motors_->serviceBuses() > 0; },
+                                             [this] { return pollNodes(); }));
+    EXPECT_EQ(bridge_->state(), LifecycleState::Active);
   }
 
  protected:
@@ -210,16 +216,25 @@ class AgentBridgeWalk : public BridgeWalk {
     // Let every agent compute this tick (they wait for the neighbours' previous tick).
     for (int i = 0; i < 50; ++i) {
       bus_.handle(std::chrono::milliseconds(0));
-      supervisor_.poll();
+      pollNodes();
       bool done = true;
-      for (auto& a : agents_) {
-        a->poll();
-        done = done && a->lastTick() >= tick_;
-      }
+      for (auto& a : agents_) done = done && a->lastTick() >= tick_;
       if (done) break;
     }
     bus_.handle(std::chrono::milliseconds(0));
     ++tick_;
+  }
+  CycleOutput bridgeCycle() override { return node_->cycle(); }
+  // The supervisor and the agents compute what their inputs allow; true if an agent did.
+  bool pollNodes() {
+    supervisor_.poll();
+    bool computed = false;
+    for (auto& a : agents_) {
+      const std::int64_t before = a->ticksComputed();
+      a->poll();
+      computed = computed || a->ticksComputed() != before;
+    }
+    return computed;
   }
 
  private:
@@ -230,6 +245,7 @@ class AgentBridgeWalk : public BridgeWalk {
   SupervisorNode supervisor_;
   std::vector<std::unique_ptr<LegAgentNode>> agents_;
   std::vector<Subscription> subscriptions_;
+  std::unique_ptr<BridgeNode> node_;
   std::int64_t tick_ = 0;
 };
 

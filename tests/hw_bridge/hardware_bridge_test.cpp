@@ -1,7 +1,8 @@
 // The bridge core against emulated motors on in-process CAN buses, with a fake clock:
 // lifecycle, command integration, watchdog, limits, emergency stop, faults, contact and
-// body state. Each cycle as hw_bridge runs it, seen from the commands: the bridge sends
-// them, the motors answer and move, the bridge asks for their state, they answer, it senses.
+// body state. Each cycle of the core seen from the commands: the bridge sends them, the
+// motors answer and move, the bridge asks for their state, they answer, it senses. The
+// process's cycle around it (BridgeNode) is bridge_node_test's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -58,7 +59,7 @@ class BridgeTest : public ::testing::Test {
     }
   }
 
-  // One cycle of hw_bridge, seen from the commands: those set before the call go out
+  // One cycle of the core, seen from the commands: those set before the call go out
   // (actuate), the motors answer and move for dt, then the bridge asks for their state
   // (sample), they answer, and it senses: the output holds the state the commands led to
   // and the faults raised on the way.
@@ -452,9 +453,10 @@ TEST_F(RobotPolicyBridgeTest, OneMotorFaultMakesTheWholeRobotSafe) {
   for (auto& [name, bus] : buses_) EXPECT_EQ(bus.motors->motorsInMotorMode(), 0) << name;
 }
 
-// The cycle of hw_bridge's main (docs/hardware.md, "Lifecycle and the cycle"): sample()
-// asks every motor for its state with its last frame again, sense() reads the replies,
-// actuate() sends the commands given meanwhile. The motors answer between the calls.
+// The core's three calls of a cycle (docs/hardware.md, "Lifecycle and the cycle"; the
+// order is BridgeNode::cycle's): sample() asks every motor for its state with its last
+// frame again, sense() reads the replies, actuate() sends the commands given meanwhile.
+// The motors answer between the calls.
 class SampledCycleTest : public BridgeTest {
  protected:
   // One cycle of `dt`: sample, the motors answer (without moving), sense, then the legs'

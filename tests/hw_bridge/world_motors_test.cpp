@@ -1,15 +1,15 @@
 // sim_kinematic's CAN mode: the kinematic world as the robot's motors. The PD-to-velocity
 // law, the motor side of the protocol (replies, motor mode, direction), the synthesised
-// stance torques, and the whole chain in one process: HardwareBridge -> fake CAN ->
-// WorldMotors -> KinematicWorld -> fake CAN -> HardwareBridge, on a fake clock.
+// stance torques, and the whole chain in one process: hw_bridge's node -> fake CAN ->
+// WorldMotors -> KinematicWorld -> fake CAN -> the node, on memq:// and a fake clock.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "bridge_rig.hpp"
 #include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/sim_kinematic/can_motors.hpp"
@@ -142,30 +142,39 @@ TEST_F(WorldMotorsTest, StanceTorquesCarryTheBodyWeight) {
   }
 }
 
-// The full chain on one fake clock: the bridge cycles as hw_bridge does (asks for the state,
-// the motors answer, it senses, the commands go out and are answered), the world steps.
+// The full chain on one fake clock: hw_bridge's node cycles (asks for the state, the
+// motors answer, it senses and publishes, legs at set velocities answer, the commands go
+// out), the motors take the commands and the world steps.
 class FullLoopTest : public WorldMotorsTest {
  protected:
   FullLoopTest() : bridge_(map_, robot(), codec_, host_) {
-    EXPECT_TRUE(bridge_.transition(LifecycleTransition::Configure, clock_.now()).ok);
+    BridgeNodeOptions options;
+    options.rate_hz = 1.0 / kDt;
+    options.insecure = true;  // memq:// in this process only
+    options.rest_height = robot().body.rest_height;
+    options.wall_utime = [this] {
+      return std::chrono::duration_cast<std::chrono::microseconds>(clock_.now().time_since_epoch()).count();
+    };
+    node_ = std::make_unique<BridgeNode>(bus_, clock_, bridge_, channels_, options,
+                                         inProcessWaits(bus_, clock_, [this] { return motors_->serviceBuses() > 0; }));
+    EXPECT_EQ(bridge_.state(), LifecycleState::Inactive) << "configured";
   }
 
   CycleOutput cycle(const std::array<std::array<double, 3>, kLegCount>& velocity) {
     clock_.advance(fromSeconds(kDt));
-    bridge_.sample(clock_.now());
-    motors_->serviceBuses();
-    CycleOutput out = bridge_.sense(clock_.now());
-    for (LegId leg : kAllLegs) bridge_.setLegCommand(leg, {velocity[static_cast<std::size_t>(index(leg))], tick_}, clock_.now());
-    bridge_.actuate(clock_.now());
+    for (LegId leg : kAllLegs) legs_.set(leg, velocity[static_cast<std::size_t>(index(leg))]);
+    CycleOutput out = node_->cycle();
     motors_->serviceBuses();
     motors_->step(kDt);
-    ++tick_;
     return out;
   }
 
   FakeClock clock_;
   HardwareBridge bridge_;
-  std::int64_t tick_ = 0;
+  LcmBus bus_{"memq://"};
+  const Channels channels_{"FULLLOOP_"};
+  ConstantVelocityLegs legs_{bus_, channels_};
+  std::unique_ptr<BridgeNode> node_;
 };
 
 TEST_F(FullLoopTest, ALiftedLegLosesItsLoadAndTheOthersTakeIt) {
@@ -216,7 +225,11 @@ TEST_F(FullLoopTest, StanceLegsMoveTheBodyAndTheEmergencyStopFreezesEveryJoint) 
   // The bridge's odometry (the same stance-foot fit) sees the same motion.
   EXPECT_NEAR(out.body.pose.translation.x() - x0, moved, 0.01);
 
-  bridge_.emergencyStop(true, "test", clock_.now());
+  emergency_stop_t stop{};
+  stop.source = "test";
+  stop.engaged = true;
+  bus_.publish(channels_.emergencyStop(), stop);
+  bus_.handle(std::chrono::milliseconds(0));
   motors_->serviceBuses();
   EXPECT_EQ(motors_->motorsInMotorMode(), 0);
   const KinematicWorld before = world_;

@@ -1,0 +1,226 @@
+#include "walknet/hw_bridge/bridge_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+#include "walknet/hw_bridge/bridge_messages.hpp"
+
+namespace walknet {
+namespace {
+
+int8_t statusState(const HardwareBridge& bridge) {
+  if (bridge.emergencyStopEngaged()) return 4;
+  if (bridge.state() != LifecycleState::Active) return 1;
+  for (LegId leg : kAllLegs)
+    if (bridge.legMode(leg) != LegMode::Commanded) return 3;
+  return 2;
+}
+
+}  // namespace
+
+BridgeNode::BridgeNode(MessageBus& bus, const Clock& clock, HardwareBridge& bridge, const Channels& channels,
+                       BridgeNodeOptions options, BridgeWaits waits)
+    : bus_(bus), clock_(clock), bridge_(bridge), channels_(channels), options_(std::move(options)),
+      waits_(std::move(waits)), period_(fromSeconds(1.0 / options_.rate_hz)),
+      reply_wait_(options_.lockstep ? fromSeconds(options_.answer_timeout)
+                                    : std::min<Duration>(period_ / 5, std::chrono::milliseconds(20))),
+      command_wait_(options_.lockstep ? fromSeconds(options_.answer_timeout) : period_ * 4 / 10) {
+  robot_clock_.set(clock_.now());
+  robot_start_ = robot_clock_.now();
+  utime_start_ = options_.wall_utime();
+  answered_tick_.fill(-1);
+  spdlog::info("{}", bridge_.transition(LifecycleTransition::Configure, bridgeNow()).message);
+  subscribe();
+  if (options_.auto_activate && motorModeAllowed()) {
+    const TransitionResult r = bridge_.transition(LifecycleTransition::Activate, bridgeNow());
+    spdlog::info("{}", r.message);
+  } else {
+    spdlog::info("inactive: waiting for LIFECYCLE_COMMAND target hw_bridge transition 1 (activate)");
+  }
+  if (options_.lockstep)
+    spdlog::info("lockstep: the robot's time advances {} s per cycle; answers and replies waited for up to {} s",
+                 seconds(period_), options_.answer_timeout);
+  next_status_ = clock_.now() + std::chrono::seconds(1);
+}
+
+// Motor mode obeys the network: without a key, only when the user said so.
+bool BridgeNode::motorModeAllowed() const {
+  if (bus_.authenticator() || options_.insecure) return true;
+  spdlog::error("not entering motor mode: no message key, so anyone on the network could command the motors; "
+                "give --key-file (walknet_keygen makes one) or, on a closed bench, --insecure");
+  return false;
+}
+
+void BridgeNode::subscribe() {
+  for (LegId leg : kAllLegs) {
+    const auto topic = channels_.legCommand(leg);
+    subscriptions_.push_back(bus_.subscribe<leg_command_t>(topic, [this, leg, topic](const leg_command_t& msg) {
+      ++received_;
+      std::string why;
+      if (const auto cmd = legCommandFrom(msg, leg, why)) {
+        bridge_.setLegCommand(leg, *cmd, bridgeNow());
+        const auto i = static_cast<std::size_t>(index(leg));
+        answered_tick_[i] = std::max(answered_tick_[i], msg.tick);
+        if (spdlog::should_log(spdlog::level::debug))
+          answers_seen_[i] += " " + std::to_string(msg.tick) + "@" +
+                              std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(clock_.now() - published_at_).count());
+      } else {
+        bus_.drops().drop(topic.channel, why);
+      }
+    }));
+  }
+  subscriptions_.push_back(bus_.subscribe<emergency_stop_t>(channels_.emergencyStop(), [this](const emergency_stop_t& msg) {
+    ++received_;
+    // Acted on here, in the handler, not at the next cycle: the exit frames go out now.
+    bridge_.emergencyStop(msg.engaged, msg.source + ": " + msg.reason, bridgeNow());
+    spdlog::warn("emergency stop {} by {}: {}", msg.engaged ? "engaged" : "released", msg.source, msg.reason);
+  }));
+  subscriptions_.push_back(
+      bus_.subscribe<lifecycle_command_t>(channels_.lifecycleCommand(), [this](const lifecycle_command_t& msg) {
+        ++received_;
+        if (msg.target != kProcessName) return;
+        std::string why;
+        const auto t = transitionFrom(msg, why);
+        if (!t) {
+          bus_.drops().drop(channels_.lifecycleCommand().channel, why);
+          return;
+        }
+        if (*t == LifecycleTransition::Activate && !motorModeAllowed()) return;
+        const TransitionResult r = bridge_.transition(*t, bridgeNow());
+        if (r.ok)
+          spdlog::info("{} ({})", r.message, msg.reason);
+        else
+          spdlog::warn("{}", r.message);
+      }));
+}
+
+std::int64_t BridgeNode::cycleUtime() const {
+  if (!options_.lockstep) return options_.wall_utime();
+  return utime_start_ + std::chrono::duration_cast<std::chrono::microseconds>(robot_clock_.now() - robot_start_).count();
+}
+
+void BridgeNode::run(const std::function<bool()>& stop) {
+  TimePoint next = clock_.now();
+  next_status_ = next + std::chrono::seconds(1);
+  while (!stop()) {
+    next += period_;
+    for (TimePoint now = clock_.now(); now < next; now = clock_.now()) waits_.messages(next - now);
+    // Whatever arrived while waiting or while the process was descheduled, the e-stop
+    // above all, is handled before the cycle: a late bridge must not send a cycle of
+    // commands on top of a stop request that is already here.
+    waits_.messages(Duration::zero());
+    const TimePoint now = clock_.now();
+    // After a stall, no burst of catch-up cycles; in lockstep none at all: the world steps
+    // on state requests at least 3/4 of a period apart.
+    if (options_.lockstep ? now > next : now - next > period_) next = now;
+    cycle();
+  }
+  if (bridge_.state() == LifecycleState::Active)
+    spdlog::info("stopping: {}", bridge_.transition(LifecycleTransition::Deactivate, bridgeNow()).message);
+}
+
+CycleOutput BridgeNode::cycle() {
+  const TimePoint now = clock_.now();
+  if (options_.lockstep) robot_clock_.advance(period_);
+  // 1. Ask every motor for its state now and wait for the replies (on a real bus they are
+  //    back within a millisecond; at most reply_wait).
+  bridge_.sample(bridgeNow());
+  waitForReplies(now);
+  // 2. Sensors and body state of now, published as tick k.
+  const int replies_missing = bridge_.repliesOutstanding();
+  CycleOutput out = bridge_.sense(bridgeNow());
+  ++cycles_since_status_;
+  const std::int64_t utime = cycleUtime();
+  bool all_measured = true;
+  for (const auto& leg : out.legs) all_measured = all_measured && leg.measured;
+  if (all_measured) {
+    published_at_ = clock_.now();
+    body_state_t body = toMessage(out.body, tick_, utime, options_.rest_height);
+    body.lockstep = options_.lockstep;
+    bus_.publish(channels_.bodyState(), body);
+    for (LegId leg : kAllLegs)
+      bus_.publish(channels_.legSensor(leg), toMessage(leg, out.legs[static_cast<std::size_t>(index(leg))], tick_, utime));
+  }
+  for (const auto& f : out.faults) {
+    bus_.publish(channels_.fault(), toMessage(f, options_.wall_utime(), kProcessName));  // operator events: wall time
+    if (f.active)
+      spdlog::warn("fault {}: {}", f.code, f.reason);
+    else
+      spdlog::info("cleared {}: {}", f.code, f.reason);
+  }
+  // 3. The agents' answers to tick k, for at most command_wait: the commands go out as soon
+  //    as they are all here, so a command acts on the state it answers, not one cycle
+  //    later. A leg whose answer is late keeps its previous command.
+  if (all_measured) {
+    waitForAnswers();
+    if (spdlog::should_log(spdlog::level::debug)) {
+      std::string line;
+      for (LegId leg : kAllLegs) {
+        const auto i = static_cast<std::size_t>(index(leg));
+        line += std::string(" ") + std::string(name(leg)) + "[" + answers_seen_[i] + " ]";
+        answers_seen_[i].clear();
+      }
+      spdlog::debug("tick {} answers (tick@ms after publishing):{}; replies missing {}; L1 {:.4f} {:.4f} {:.4f} body x {:.4f}",
+                    tick_, line, replies_missing, out.legs[0].angle[0], out.legs[0].angle[1], out.legs[0].angle[2],
+                    out.body.pose.translation.x());
+    }
+    ++tick_;
+  }
+  waits_.messages(Duration::zero());  // an e-stop that came meanwhile goes before the commands
+  // 4. The commands.
+  bridge_.actuate(bridgeNow());
+  if (now >= next_status_) publishStatus(now);
+  return out;
+}
+
+void BridgeNode::waitForReplies(TimePoint since) {
+  const TimePoint replies_due = since + reply_wait_;
+  while (bridge_.repliesOutstanding() > 0 && clock_.now() < replies_due) {
+    waits_.can(std::chrono::milliseconds(1));
+    bridge_.readReplies(bridgeNow());
+  }
+}
+
+void BridgeNode::waitForAnswers() {
+  const TimePoint commands_due = clock_.now() + command_wait_;
+  // In lockstep an agent that missed the previous tick altogether (dead, or not started) is
+  // not waited for, or a killed agent would stretch every cycle to the timeout; one that
+  // answers again is waited for again.
+  std::array<bool, kLegCount> waited;
+  for (std::size_t i = 0; i < kLegCount; ++i) waited[i] = !options_.lockstep || answered_tick_[i] >= tick_ - 1;
+  auto all_answered = [&] {
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      if (waited[i] && answered_tick_[i] < tick_) return false;
+    return true;
+  };
+  for (TimePoint t = clock_.now(); !all_answered() && t < commands_due; t = clock_.now())
+    waits_.messages(std::max<Duration>(std::chrono::milliseconds(1), commands_due - t));
+  if (!all_answered()) ++late_cycles_;
+  for (std::size_t i = 0; i < kLegCount; ++i)
+    if (answered_tick_[i] < tick_) ++late_by_leg_[i];
+}
+
+void BridgeNode::publishStatus(TimePoint now) {
+  process_status_t status{};
+  status.utime = options_.wall_utime();
+  status.source = kProcessName;
+  status.state = statusState(bridge_);
+  status.tick = tick_ - 1;
+  status.rate_hz = static_cast<double>(cycles_since_status_) / seconds(now - (next_status_ - std::chrono::seconds(1)));
+  status.messages_received = static_cast<int64_t>(received_);
+  status.messages_dropped = static_cast<int64_t>(bus_.drops().total() + bridge_.counters().rejected_commands);
+  status.controller_state = -1;
+  std::string by_leg;
+  for (LegId leg : kAllLegs)
+    by_leg += std::string(by_leg.empty() ? "" : " ") + std::string(name(leg)) + " " +
+              std::to_string(late_by_leg_[static_cast<std::size_t>(index(leg))]);
+  status.detail = bridge_.summary() + ", cycles without every answer " + std::to_string(late_cycles_) + " of " +
+                  std::to_string(tick_) + " (" + by_leg + ")";
+  bus_.publish(channels_.status(kProcessName), status);
+  spdlog::info("{:.0f} Hz, tick {}, {}", status.rate_hz, status.tick, status.detail);
+  next_status_ += std::chrono::seconds(1);
+  cycles_since_status_ = 0;
+}
+
+}  // namespace walknet
