@@ -8,14 +8,10 @@
 #include "svg_writer.hpp"
 #include "walknet/analysis/coordination_metrics.hpp"
 #include "walknet/analysis/plots.hpp"
+#include "walknet/kinematics/angles.hpp"
 
 namespace walknet::analysis {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
-
-double wrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 // A world time (scenario seconds, = utime) on the run's time axis (0 at the first body tick).
 double runSeconds(const RunRecord& record, double world_s) {
@@ -28,7 +24,7 @@ double timeOf(const RunRecord& record, const BodySample& b) { return record.seco
 std::vector<double> unwrappedYaw(const RunRecord& record) {
   std::vector<double> yaw(record.body.size(), 0.0);
   for (std::size_t i = 1; i < record.body.size(); ++i)
-    yaw[i] = yaw[i - 1] + wrapToPi(record.body[i].roll_pitch_yaw.z() - record.body[i - 1].roll_pitch_yaw.z());
+    yaw[i] = yaw[i - 1] + wrapAngle(record.body[i].roll_pitch_yaw.z() - record.body[i - 1].roll_pitch_yaw.z());
   return yaw;
 }
 

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "walknet/kinematics/angles.hpp"
+
 namespace walknet::analysis {
 namespace {
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
 
 bool within(const std::optional<double>& value, double lo, double hi) {
   return value && *value >= lo && *value <= hi;

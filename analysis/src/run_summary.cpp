@@ -8,12 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "walknet/kinematics/angles.hpp"
+
 namespace walknet::analysis {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 std::optional<double> meanOf(const std::vector<double>& values) {
   if (values.empty()) return std::nullopt;
@@ -220,7 +218,7 @@ MotionSummary summariseMotion(const RunRecord& record, const TimeWindow& window)
   double yaw_change = 0.0;
   for (std::size_t i = 1; i < body.size(); ++i) {
     m.path_length_m += xyDistance(body[i - 1], body[i]);
-    yaw_change += wrapToPi(body[i].roll_pitch_yaw.z() - body[i - 1].roll_pitch_yaw.z());
+    yaw_change += wrapAngle(body[i].roll_pitch_yaw.z() - body[i - 1].roll_pitch_yaw.z());
   }
   m.heading_change_deg = yaw_change * 180.0 / kPi;
   // The speed is the path between positions kSpeedSampleSeconds apart, not from tick to

@@ -1,12 +1,11 @@
 #include <cmath>
 
 #include "walknet/config_file.hpp"
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/kinematics/geometry.hpp"
 
 namespace walknet {
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 Eigen::Vector3d vector3(const ConfigNode& node) {
   const auto v = node.numbers<3>();
@@ -57,7 +56,7 @@ RobotGeometry robotGeometryFrom(const ConfigNode& root) {
     LegGeometry& g = robot.leg(id);
     g.leg = id;
     g.insertion = vector3(pick(leg, defaults, "insertion"));
-    g.azimuth = pick(leg, defaults, "azimuth_deg").numberIn(-180, 180) * kDegree;
+    g.azimuth = pick(leg, defaults, "azimuth_deg").numberIn(-180, 180) * kDegToRad;
     if (sideSign(id) * g.azimuth <= 0)
       pick(leg, defaults, "azimuth_deg").fail(std::string("a ") + (sideSign(id) > 0 ? "left" : "right") + " leg must point to its own side (" +
                               (sideSign(id) > 0 ? "0 < azimuth < 180" : "-180 < azimuth < 0") + ")");
@@ -71,7 +70,7 @@ RobotGeometry robotGeometryFrom(const ConfigNode& root) {
     if (leg.has("axis_error_deg") || defaults.has("axis_error_deg")) {
       const auto rows = pick(leg, defaults, "axis_error_deg").elements();
       if (rows.size() != 3) pick(leg, defaults, "axis_error_deg").fail("expected three [roll, pitch, yaw] rows, one per joint");
-      for (int j = 0; j < 3; ++j) g.axis_error[j] = vector3(rows[j]) * kDegree;
+      for (int j = 0; j < 3; ++j) g.axis_error[j] = vector3(rows[j]) * kDegToRad;
     }
   }
   return robot;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <tuple>
 
+#include "walknet/kinematics/angles.hpp"
+
 namespace walknet {
 namespace {
 
@@ -17,8 +19,6 @@ Eigen::Matrix3d rotationFromError(const Eigen::Vector3d& rpy) {
           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 
@@ -80,7 +80,7 @@ IkSolution LegKinematics::inverseIdeal(const Eigen::Vector3d& target) const {
   std::tuple<bool, double, double> best_rank;
   bool have = false;
   for (int folded = 0; folded < 2; ++folded) {
-    const double plane = folded ? psi + M_PI : psi;
+    const double plane = folded ? psi + kPi : psi;
     const double r = (folded ? -horizontal : horizontal) - g.coxa;
     const double z = d.z();
     // |foot - beta joint|^2 = f^2 + t^2 + 2 f t sin(gamma)

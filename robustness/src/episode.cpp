@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "walknet/config_file.hpp"
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/portable_random.hpp"
 
@@ -137,7 +138,7 @@ Disturbances drawDisturbances(const EpisodeRanges& r, const std::vector<Setpoint
       const TimeWindow w = walking[std::size_t(draw.integer(int(walking.size())))];
       const double from = onGrid(draw.uniform(w.from + 0.5, w.to - 1.2), 100);
       const double to = onGrid(from + draw.uniform(0.2, 1.0), 100);
-      const double heading = draw.uniform(-3.14159265358979323846, 3.14159265358979323846);
+      const double heading = draw.uniform(-kPi, kPi);
       const double speed = draw.uniform(0.2 * r.pull_speed_max, r.pull_speed_max);
       d.pull = BodyPull{{from, to},
                         Eigen::Vector3d(onGrid(speed * std::cos(heading), 1000), onGrid(speed * std::sin(heading), 1000), 0)};

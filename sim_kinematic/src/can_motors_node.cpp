@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/sim_kinematic/sim_messages.hpp"
 
 namespace walknet {
@@ -93,7 +94,7 @@ std::string CanMotorsNode::statusLine() const {
   std::snprintf(line, sizeof line,
                 "t=%.2f s  body x=%.3f y=%.3f m yaw=%.1f deg  stance=%d  %.0f steps/s  motors in motor mode %d/%d  "
                 "rx %llu tx %llu%s",
-                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * 57.29577951308232,
+                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * kRadToDeg,
                 b.legs_in_stance, step_rate_, motors_.motorsInMotorMode(), kJointCount,
                 static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.replies_sent),
                 b.fallen ? "  FALLEN" : "");

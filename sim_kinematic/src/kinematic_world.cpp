@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "walknet/kinematics/angles.hpp"
+
 namespace walknet {
 namespace {
 
@@ -21,8 +23,6 @@ constexpr double kSlipCounted = 1e-6;
 // give) carries no load and leaves the body fit [m]; it loses ground contact only at
 // lift_off_height, which acts as the contact sensor's hysteresis.
 constexpr double kUnloadTolerance = 1e-3;
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 

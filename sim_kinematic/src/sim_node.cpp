@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/sim_kinematic/sim_messages.hpp"
 
 namespace walknet {
@@ -216,7 +217,7 @@ std::string SimNode::statusLine() const {
   const BodyOutput& b = world_.body();
   char line[256];
   std::snprintf(line, sizeof line, "t=%.2f s  body x=%.3f y=%.3f m yaw=%.1f deg  stance=%d  %.0f ticks/s%s%s%s",
-                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * 57.29577951308232,
+                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * kRadToDeg,
                 b.legs_in_stance, tick_rate_, b.fallen ? "  FALLEN" : "", emergency_stop_ ? "  E-STOP" : "",
                 waiting_for_agents_ ? "  (waiting for agents)" : "");
   return line;

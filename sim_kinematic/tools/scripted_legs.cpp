@@ -2,9 +2,10 @@
 
 #include <cmath>
 
+#include "walknet/kinematics/angles.hpp"
+
 namespace walknet {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 bool firstTripod(LegId leg) { return leg == LegId::L1 || leg == LegId::R2 || leg == LegId::L3; }
 }  // namespace
 

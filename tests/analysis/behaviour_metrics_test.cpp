@@ -10,6 +10,7 @@
 #include "walknet/analysis/run_summary.hpp"
 #include "walknet/analysis/sweep_plot.hpp"
 #include "walknet/config_file.hpp"
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/kinematics/geometry.hpp"
 
 namespace walknet::analysis {
@@ -19,7 +20,6 @@ using testing::kTickSeconds;
 using testing::makeRecord;
 using testing::SyntheticRun;
 
-constexpr double kPi = 3.14159265358979323846;
 // makeRecord's first body state has utime 5 s: scenario (world) times are 5 s later than
 // the run's own time axis.
 constexpr double kWorldOffset = 5.0;

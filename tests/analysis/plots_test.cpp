@@ -6,14 +6,13 @@
 
 #include "synthetic_run.hpp"
 #include "walknet/analysis/plots.hpp"
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/kinematics/body_fit.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
 
 namespace walknet::analysis {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 RobotGeometry robot() { return loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml"); }
 

@@ -8,6 +8,7 @@
 
 #include "synthetic_run.hpp"
 #include "walknet/analysis/run_summary.hpp"
+#include "walknet/kinematics/angles.hpp"
 
 namespace walknet::analysis {
 namespace {
@@ -16,7 +17,6 @@ using testing::kTickSeconds;
 using testing::makeRecord;
 using testing::SyntheticRun;
 
-constexpr double kPi = 3.14159265358979323846;
 
 const PhaseEstimate& ipsi(const RunSummary& s, std::size_t i) { return s.coordination.evidence.ipsilateral[i]; }
 const PhaseEstimate& contra(const RunSummary& s, std::size_t i) { return s.coordination.evidence.contralateral[i]; }

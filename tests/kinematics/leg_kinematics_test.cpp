@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
 
@@ -107,7 +108,7 @@ TEST(LegKinematics, ReachableButOutsideLimitsIsFlagged) {
 
 TEST(LegKinematics, AxisErrorsArePolishedToTheExactChain) {
   LegGeometry g = robot().leg(LegId::R3);
-  const double deg = 3.14159265358979 / 180;
+  const double deg = kDegToRad;
   g.axis_error = {Eigen::Vector3d(2 * deg, -1 * deg, 0), Eigen::Vector3d(0, 1.5 * deg, 1 * deg),
                   Eigen::Vector3d(-1 * deg, 0, 2 * deg)};
   LegKinematics leg(g);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "walknet/config_file.hpp"
+#include "walknet/kinematics/angles.hpp"
 #include "walknet/kinematics/geometry.hpp"
 
 namespace walknet {
@@ -46,7 +47,7 @@ TEST(RobotGeometry, ShippedRobotsLoad) {
   const RobotGeometry r = loadRobotGeometry(kRobots + "stick_insect.yaml");
   EXPECT_EQ(r.name, "stick_insect");
   EXPECT_DOUBLE_EQ(r.leg(LegId::L1).femur, 0.26);
-  EXPECT_NEAR(r.leg(LegId::R3).azimuth, -115 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(r.leg(LegId::R3).azimuth, -115 * kDegToRad, 1e-12);
   EXPECT_DOUBLE_EQ(r.leg(LegId::L2).limits[0].lo, -1.0);
   const RobotGeometry injured = loadRobotGeometry(kRobots + "stick_insect_short_tibia.yaml");
   EXPECT_DOUBLE_EQ(injured.leg(LegId::L2).tibia, 0.15);
