@@ -1,8 +1,16 @@
 # The message bus: a small publish/subscribe interface with a typed layer over the
 # lcm-gen types (walknet::message_bus, no LCM library), its one LCM implementation
 # (walknet::lcm_bus), and the options and signal handling every program shares.
+# The states of process_status_t by name, header only: for the pure cores that read a
+# status (the supervisor's health monitor).
+add_library(walknet_status_state INTERFACE)
+target_include_directories(walknet_status_state INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(walknet_status_state INTERFACE cxx_std_17)
+add_library(walknet::status_state ALIAS walknet_status_state)
+
 add_library(walknet_message_bus
   src/message_bus.cpp
+  src/process_status.cpp
   src/topics.cpp
   src/wire_check.cpp
   src/lcm_packet.cpp
@@ -10,7 +18,7 @@ add_library(walknet_message_bus
   src/process_options.cpp)
 target_include_directories(walknet_message_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_message_bus
-  PUBLIC walknet::lcmtypes walknet::legs CLI11::CLI11
+  PUBLIC walknet::lcmtypes walknet::legs walknet::status_state CLI11::CLI11
   PRIVATE spdlog::spdlog PkgConfig::SODIUM walknet::warnings)
 add_library(walknet::message_bus ALIAS walknet_message_bus)
 

@@ -4,20 +4,15 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "walknet/message_bus/status_state.hpp"
+
 namespace walknet {
 namespace {
 constexpr double kRateWindow = 1.0;  // seconds of coordination messages the answer rate counts
 
 const char* stateName(int state) {
-  switch (state) {
-    case 0: return "starting";
-    case 1: return "ready";
-    case 2: return "running";
-    case 3: return "degraded";
-    case 4: return "fault";
-    case 5: return "stopping";
-    default: return "no status";
-  }
+  const auto named = statusStateFrom(state);
+  return named ? toString(*named) : "no status";
 }
 }  // namespace
 

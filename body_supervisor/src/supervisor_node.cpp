@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "walknet/message_bus/process_status.hpp"
+
 namespace walknet {
 namespace {
 // A world silent for this long is gone: fall back to the own clock.
@@ -32,7 +34,7 @@ void SupervisorNode::onStatus(const process_status_t& msg) {
   const auto leg = parseLeg(msg.source.substr(kAgentPrefix.size()));
   const std::string channel = channels_.status(msg.source).channel;
   if (!leg) return bus_.drops().drop(channel, "unknown leg agent '" + msg.source + "'");
-  if (msg.state < 0 || msg.state > 5) return bus_.drops().drop(channel, "state " + std::to_string(msg.state) + " is not 0..5");
+  if (!statusStateFrom(msg.state)) return bus_.drops().drop(channel, "state " + std::to_string(msg.state) + " is not 0..5");
   health_.onStatus(*leg, msg.state, msg.controller_state, std::isfinite(msg.rate_hz) ? msg.rate_hz : 0.0,
                    seconds(clock_.now().time_since_epoch()));
 }
@@ -103,20 +105,16 @@ void SupervisorNode::poll() {
   if (!world_alive && now - last_sent_ >= period_)
     publish(profileTime(now, world_alive), -1, wallClockUtime());
   if (now - last_status_ >= std::chrono::seconds(1)) {
-    process_status_t st{};
-    st.utime = wallClockUtime();
-    st.source = "body_supervisor";
-    st.state = health_.report().policy_tripped ? 3 : 2;
-    st.tick = -1;
+    ProcessStatus st;
+    st.state = health_.report().policy_tripped ? StatusState::Degraded : StatusState::Running;
     st.messages_dropped = static_cast<int64_t>(bus_.drops().total());
-    st.controller_state = -1;
     const Setpoint& s = profile_.at(profileTime(now, world_alive));
     // Health first: it is what an operator looks for, and what the launcher's view shows.
     st.detail = health_.summary() + "; walking_on " +
                 (s.walking_on && !health_.report().policy_tripped ? "true" : "false") + ", v_ref " +
                 std::to_string(s.v_ref) + " m/s, yaw_rate_ref " + std::to_string(s.yaw_rate_ref) + " rad/s, " +
                 (world_alive ? "following the world clock" : "free-running");
-    bus_.publish(channels_.status("body_supervisor"), st);
+    publishProcessStatus(bus_, channels_, "body_supervisor", st, wallClockUtime());
     spdlog::info("{}", st.detail);
     last_status_ = now;
   }

@@ -5,16 +5,17 @@
 #include <algorithm>
 
 #include "walknet/hw_bridge/bridge_messages.hpp"
+#include "walknet/message_bus/process_status.hpp"
 
 namespace walknet {
 namespace {
 
-int8_t statusState(const HardwareBridge& bridge) {
-  if (bridge.emergencyStopEngaged()) return 4;
-  if (bridge.state() != LifecycleState::Active) return 1;
+StatusState statusState(const HardwareBridge& bridge) {
+  if (bridge.emergencyStopEngaged()) return StatusState::Fault;
+  if (bridge.state() != LifecycleState::Active) return StatusState::Ready;
   for (LegId leg : kAllLegs)
-    if (bridge.legMode(leg) != LegMode::Commanded) return 3;
-  return 2;
+    if (bridge.legMode(leg) != LegMode::Commanded) return StatusState::Degraded;
+  return StatusState::Running;
 }
 
 }  // namespace
@@ -202,22 +203,19 @@ void BridgeNode::waitForAnswers() {
 }
 
 void BridgeNode::publishStatus(TimePoint now) {
-  process_status_t status{};
-  status.utime = options_.wall_utime();
-  status.source = kProcessName;
+  ProcessStatus status;
   status.state = statusState(bridge_);
   status.tick = tick_ - 1;
   status.rate_hz = static_cast<double>(cycles_since_status_) / seconds(now - (next_status_ - std::chrono::seconds(1)));
   status.messages_received = static_cast<int64_t>(received_);
   status.messages_dropped = static_cast<int64_t>(bus_.drops().total() + bridge_.counters().rejected_commands);
-  status.controller_state = -1;
   std::string by_leg;
   for (LegId leg : kAllLegs)
     by_leg += std::string(by_leg.empty() ? "" : " ") + std::string(name(leg)) + " " +
               std::to_string(late_by_leg_[static_cast<std::size_t>(index(leg))]);
   status.detail = bridge_.summary() + ", cycles without every answer " + std::to_string(late_cycles_) + " of " +
                   std::to_string(tick_) + " (" + by_leg + ")";
-  bus_.publish(channels_.status(kProcessName), status);
+  publishProcessStatus(bus_, channels_, kProcessName, status, options_.wall_utime());
   spdlog::info("{:.0f} Hz, tick {}, {}", status.rate_hz, status.tick, status.detail);
   next_status_ += std::chrono::seconds(1);
   cycles_since_status_ = 0;

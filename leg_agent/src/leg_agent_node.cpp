@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "walknet/leg_agent/messages.hpp"
+#include "walknet/message_bus/process_status.hpp"
 
 namespace walknet {
 namespace {
@@ -182,9 +183,7 @@ void LegAgentNode::poll() {
 }
 
 void LegAgentNode::publishStatus(TimePoint now) {
-  process_status_t s{};
-  s.utime = wallClockUtime();
-  s.source = process_name_;
+  ProcessStatus s;
   const bool have_supervisor = supervisor_.live(now, fromSeconds(timing_.supervisor_timeout));
   const Duration neighbour_timeout = fromSeconds(timing_.neighbour_timeout);
   std::string silent;
@@ -192,9 +191,9 @@ void LegAgentNode::publishStatus(TimePoint now) {
     if (neighbour_legs_[slot] && !neighbours_[slot].live(now, neighbour_timeout))
       silent += (silent.empty() ? "" : " ") + std::string(name(*neighbour_legs_[slot]));
   if (last_tick_ < 0)
-    s.state = have_supervisor ? 1 : 0;
+    s.state = have_supervisor ? StatusState::Ready : StatusState::Starting;
   else
-    s.state = silent.empty() && have_supervisor ? 2 : 3;
+    s.state = silent.empty() && have_supervisor ? StatusState::Running : StatusState::Degraded;
   s.tick = last_tick_;
   const double elapsed = status_sent_ ? seconds(now - last_status_) : 0.0;
   s.rate_hz = elapsed > 0 ? (ticks_computed_ - ticks_at_last_status_) / elapsed : 0.0;
@@ -204,7 +203,7 @@ void LegAgentNode::publishStatus(TimePoint now) {
   s.detail = std::string(last_state_ == LegState::Swing ? "swing" : last_state_ == LegState::Stance ? "stance" : "standing") +
              ", PEP shift " + std::to_string(controller_.lastPepShift().total()) + " m" +
              (have_supervisor ? "" : ", no supervisor") + (silent.empty() ? "" : ", silent: " + silent);
-  bus_.publish(channels_.status(process_name_), s);
+  publishProcessStatus(bus_, channels_, process_name_, s, wallClockUtime());
   last_status_ = now;
   ticks_at_last_status_ = ticks_computed_;
   status_sent_ = true;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "walknet/kinematics/angles.hpp"
+#include "walknet/message_bus/process_status.hpp"
 #include "walknet/sim_kinematic/sim_messages.hpp"
 
 namespace walknet {
@@ -125,17 +126,14 @@ void CanMotorsNode::maybeReportStatus(bool force) {
   if (elapsed > 0) step_rate_ = static_cast<double>(steps - steps_at_last_status_) / elapsed;
   steps_at_last_status_ = steps;
   last_status_ = now;
-  process_status_t status{};
-  status.utime = options_.wall_utime();
-  status.source = kProcessName;
-  status.state = world_.body().fallen ? 3 : 2;
+  ProcessStatus status;
+  status.state = world_.body().fallen ? StatusState::Degraded : StatusState::Running;
   status.tick = world_.tick();
   status.rate_hz = step_rate_;
   status.messages_received = static_cast<int64_t>(motors_.counters().frames_received);
   status.messages_dropped = static_cast<int64_t>(motors_.counters().unknown_frames);
-  status.controller_state = -1;
   status.detail = statusLine();
-  bus_.publish(channels_.status(kProcessName), status);
+  publishProcessStatus(bus_, channels_, kProcessName, status, options_.wall_utime());
   if (options_.print_status && !force) std::fprintf(stderr, "%s\n", status.detail.c_str());
 }
 

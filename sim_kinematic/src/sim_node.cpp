@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "walknet/kinematics/angles.hpp"
+#include "walknet/message_bus/process_status.hpp"
 #include "walknet/sim_kinematic/sim_messages.hpp"
 
 namespace walknet {
@@ -76,7 +77,8 @@ void SimNode::onStatus(const process_status_t& msg) {
   if (source.rfind(kAgentPrefix, 0) != 0) return;
   const auto leg = parseLeg(std::string_view(source).substr(std::char_traits<char>::length(kAgentPrefix)));
   if (!leg) return;
-  if (msg.state == 1 || msg.state == 2) ready_[index(*leg)] = true;
+  const auto state = statusStateFrom(msg.state);
+  if (state && readyOrRunning(*state)) ready_[index(*leg)] = true;
 }
 
 int SimNode::readyAgents() const { return static_cast<int>(std::count(ready_.begin(), ready_.end(), true)); }
@@ -245,17 +247,16 @@ void SimNode::maybeReportStatus(bool force) {
   if (elapsed > 0) tick_rate_ = static_cast<double>(stats_.ticks - ticks_at_last_status_) / elapsed;
   ticks_at_last_status_ = stats_.ticks;
   last_status_ = now;
-  process_status_t status{};
-  status.utime = options_.wall_utime();
-  status.source = kProcessName;
-  status.state = waiting_for_agents_ ? 1 : (world_.body().fallen || emergency_stop_ ? 3 : 2);
+  ProcessStatus status;
+  status.state = waiting_for_agents_                           ? StatusState::Ready
+                 : world_.body().fallen || emergency_stop_ ? StatusState::Degraded
+                                                           : StatusState::Running;
   status.tick = world_.tick();
   status.rate_hz = tick_rate_;
   status.messages_received = static_cast<int64_t>(stats_.messages_received);
   status.messages_dropped = static_cast<int64_t>(bus_.drops().total());
-  status.controller_state = -1;
   status.detail = statusLine();
-  bus_.publish(channels_.status(kProcessName), status);
+  publishProcessStatus(bus_, channels_, kProcessName, status, options_.wall_utime());
   if (options_.print_status && !force) std::fprintf(stderr, "%s\n", status.detail.c_str());
 }
 

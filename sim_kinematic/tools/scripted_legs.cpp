@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "walknet/kinematics/angles.hpp"
+#include "walknet/message_bus/process_status.hpp"
 
 namespace walknet {
 namespace {
@@ -64,14 +65,11 @@ ScriptedLegs::ScriptedLegs(MessageBus& bus, const Channels& channels, const Robo
 
 void ScriptedLegs::announce(std::int64_t wall_utime) {
   for (LegId leg : kAllLegs) {
-    process_status_t status{};
-    status.utime = wall_utime;
-    status.source = "leg_agent_" + std::string(name(leg));
-    status.state = last_tick_ < 0 ? 1 : 2;
+    ProcessStatus status;
+    status.state = last_tick_ < 0 ? StatusState::Ready : StatusState::Running;
     status.tick = last_tick_;
-    status.controller_state = -1;
     status.detail = "scripted tripod gait (test utility)";
-    bus_.publish(channels_.status(status.source), status);
+    publishProcessStatus(bus_, channels_, "leg_agent_" + std::string(name(leg)), status, wall_utime);
   }
 }
 

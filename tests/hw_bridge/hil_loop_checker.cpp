@@ -21,6 +21,7 @@
 #include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/status_state.hpp"
 #include "walknet/message_bus/process_options.hpp"
 
 using namespace walknet;
@@ -105,7 +106,8 @@ int main(int argc, char** argv) {
   // command timeout, as an operator would enable the motors.
   std::set<std::string> ready_agents;
   subs.push_back(bus.subscribe<process_status_t>(channels.anyStatus(), [&](const process_status_t& st) {
-    if (st.source.rfind("leg_agent_", 0) == 0 && (st.state == 1 || st.state == 2)) ready_agents.insert(st.source);
+    const auto state = statusStateFrom(st.state);
+    if (st.source.rfind("leg_agent_", 0) == 0 && state && readyOrRunning(*state)) ready_agents.insert(st.source);
   }));
   std::vector<fault_t> faults;
   subs.push_back(bus.subscribe<fault_t>(channels.fault(), [&](const fault_t& f) {

@@ -8,6 +8,7 @@
 
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/process_status.hpp"
 
 namespace walknet {
 namespace {
@@ -61,12 +62,10 @@ class LegAgentNodeTest : public ::testing::Test {
   }
   // The neighbours announce themselves (status "ready") and the supervisor speaks.
   void neighboursAndSupervisorAt(int64_t tick) {
-    for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) {
-      process_status_t st{};
-      st.source = "leg_agent_" + std::string(name(leg));
-      st.state = 1;
-      bus_.publish(channels_.status(st.source), st);
-    }
+    ProcessStatus ready;
+    ready.state = StatusState::Ready;
+    for (LegId leg : {LegId::L1, LegId::L3, LegId::R2})
+      publishProcessStatus(bus_, channels_, "leg_agent_" + std::string(name(leg)), ready, 0);
     sendSupervisor(tick);
   }
 

@@ -1,6 +1,7 @@
 walknet_add_test(lcmtypes_roundtrip_test.cpp LIBS walknet::lcmtypes)
 walknet_add_test(channel_table_test.cpp LIBS walknet::lcm_bus)
 walknet_add_test(memq_bus_test.cpp LIBS walknet::lcm_bus)
+walknet_add_test(process_status_test.cpp LIBS walknet::lcm_bus)
 
 # A second process for the udpm:// test: echoes every supervisor command it hears.
 add_executable(bus_echo_peer bus_echo_peer.cpp)

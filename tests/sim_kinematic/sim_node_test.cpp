@@ -9,6 +9,7 @@
 
 #include "scripted_legs.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/process_status.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 
 namespace walknet {
@@ -188,14 +189,10 @@ TEST(SimNode, LockstepWaitsForReadyAgents) {
   SimNode node(bus, clock, world, channels, lockstep(0));
   int polls = 0;
   EXPECT_FALSE(node.waitForAgents([&] { return ++polls > 3; })) << "nobody is ready: it keeps waiting";
-  process_status_t status{};
-  status.state = 1;
-  for (LegId leg : kAllLegs) {
-    status.source = "leg_agent_" + std::string(name(leg));
-    bus.publish(channels.status(status.source), status);
-  }
-  status.source = "leg_agent_X9";  // not a leg
-  bus.publish(channels.status(status.source), status);
+  ProcessStatus ready;
+  ready.state = StatusState::Ready;
+  for (LegId leg : kAllLegs) publishProcessStatus(bus, channels, "leg_agent_" + std::string(name(leg)), ready, 0);
+  publishProcessStatus(bus, channels, "leg_agent_X9", ready, 0);  // not a leg
   EXPECT_TRUE(node.waitForAgents([] { return false; }));
   EXPECT_EQ(node.readyAgents(), 6);
 }

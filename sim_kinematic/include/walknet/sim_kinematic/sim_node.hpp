@@ -59,7 +59,7 @@ class SimNode {
   void run(const std::function<bool()>& stop);
 
   // Lockstep, before tick 0: waits until `wait_for_agents` legs have said they are ready
-  // (process_status_t state 1 or 2 on STATUS_leg_agent_<leg>). False if stopped first.
+  // (StatusState Ready or Running on STATUS_leg_agent_<leg>). False if stopped first.
   bool waitForAgents(const std::function<bool()>& stop);
   // Publishes the current tick: body state first, then the six leg sensors.
   void publishTick();

@@ -1,0 +1,65 @@
+// The status states by name keep their wire values, and publishProcessStatus fills every
+// field of process_status_t.
+#include <gtest/gtest.h>
+
+#include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/message_bus/process_status.hpp"
+
+namespace walknet {
+namespace {
+
+TEST(StatusState, NamesTheWireValuesOfProcessStatus) {
+  const std::vector<std::pair<StatusState, std::string>> states = {
+      {StatusState::Starting, "starting"}, {StatusState::Ready, "ready"}, {StatusState::Running, "running"},
+      {StatusState::Degraded, "degraded"}, {StatusState::Fault, "fault"}, {StatusState::Stopping, "stopping"}};
+  for (std::size_t wire = 0; wire < states.size(); ++wire) {
+    EXPECT_EQ(static_cast<int>(states[wire].first), static_cast<int>(wire));
+    EXPECT_EQ(toString(states[wire].first), states[wire].second);
+    EXPECT_EQ(statusStateFrom(static_cast<int>(wire)), states[wire].first);
+  }
+  EXPECT_FALSE(statusStateFrom(-1));
+  EXPECT_FALSE(statusStateFrom(6));
+  EXPECT_TRUE(readyOrRunning(StatusState::Ready));
+  EXPECT_TRUE(readyOrRunning(StatusState::Running));
+  EXPECT_FALSE(readyOrRunning(StatusState::Starting));
+  EXPECT_FALSE(readyOrRunning(StatusState::Degraded));
+}
+
+TEST(ProcessStatus, IsPublishedOnTheSendersStatusChannel) {
+  LcmBus bus("memq://");
+  const Channels channels("PS_");
+  std::vector<process_status_t> seen;
+  auto sub = bus.subscribe<process_status_t>(channels.status("leg_agent_L2"),
+                                             [&](const process_status_t& s) { seen.push_back(s); });
+  ProcessStatus status;
+  status.state = StatusState::Degraded;
+  status.tick = 41;
+  status.rate_hz = 99.5;
+  status.messages_received = 7;
+  status.messages_dropped = 2;
+  status.controller_state = 1;
+  status.detail = "swing, silent: L1";
+  publishProcessStatus(bus, channels, "leg_agent_L2", status, 1234);
+  bus.handle(std::chrono::milliseconds(0));
+  ASSERT_EQ(seen.size(), 1u);
+  const process_status_t& m = seen[0];
+  EXPECT_EQ(m.utime, 1234);
+  EXPECT_EQ(m.source, "leg_agent_L2");
+  EXPECT_EQ(m.state, 3);
+  EXPECT_EQ(m.tick, 41);
+  EXPECT_EQ(m.rate_hz, 99.5);
+  EXPECT_EQ(m.messages_received, 7);
+  EXPECT_EQ(m.messages_dropped, 2);
+  EXPECT_EQ(m.controller_state, 1);
+  EXPECT_EQ(m.detail, "swing, silent: L1");
+  // The defaults: no tick yet, no controller state.
+  publishProcessStatus(bus, channels, "leg_agent_L2", ProcessStatus{}, 0);
+  bus.handle(std::chrono::milliseconds(0));
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[1].state, 2);
+  EXPECT_EQ(seen[1].tick, -1);
+  EXPECT_EQ(seen[1].controller_state, -1);
+}
+
+}  // namespace
+}  // namespace walknet
