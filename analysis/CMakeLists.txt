@@ -40,7 +40,7 @@ add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
 add_executable(walknet_analyse app/main.cpp)
 target_link_libraries(walknet_analyse PRIVATE
   walknet::analysis_log_reader walknet::analysis_core walknet::kinematics walknet::config_file
-  walknet::sim_kinematic_core walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
+  walknet::scenario walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
 
 # walknet_behaviour: the behaviour scenarios' helper for scripts/walk and scripts/behaviour
 # (run defaults of a scenario, its expect: claims against summary.json, sweep tables and plots).

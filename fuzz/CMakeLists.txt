@@ -82,7 +82,7 @@ endfunction()
 # Text parsers of config/ (each also reached through its load...(file) function).
 walknet_add_fuzzer(robot_geometry LIBS walknet::kinematics walknet::config_file)
 walknet_add_fuzzer(controller_parameters LIBS walknet::leg_agent_core walknet::config_file)
-walknet_add_fuzzer(scenario LIBS walknet::sim_kinematic_core walknet::config_file)
+walknet_add_fuzzer(scenario LIBS walknet::scenario walknet::config_file)
 walknet_add_fuzzer(joint_map LIBS walknet::hw_bridge_core walknet::config_file)
 walknet_add_fuzzer(deployment LIBS walknet::launcher_core walknet::config_file)
 # CAN: the MIT codec on arbitrary frames, the bridge's receive path, the motor emulator.

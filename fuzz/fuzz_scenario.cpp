@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "fuzz_check.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
+#include "walknet/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace walknet;

@@ -17,7 +17,7 @@
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/message_bus/message_auth.hpp"
 #include "walknet/message_bus/process_options.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
+#include "walknet/scenario/scenario.hpp"
 
 namespace {
 

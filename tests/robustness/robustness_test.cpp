@@ -11,8 +11,8 @@
 #include "walknet/analysis/gait_timeline.hpp"
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/report.hpp"
+#include "walknet/scenario/scenario.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
 
 namespace walknet::robustness {
 namespace {

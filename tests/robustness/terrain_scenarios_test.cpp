@@ -15,7 +15,7 @@
 #include <string>
 
 #include "walknet/robustness/benchmark.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
+#include "walknet/scenario/scenario.hpp"
 
 namespace walknet::robustness {
 namespace {

@@ -15,8 +15,8 @@
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/parameters.hpp"
 #include "walknet/leg_agent/target_net.hpp"
+#include "walknet/scenario/scenario.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
 
 namespace walknet::robustness {
 

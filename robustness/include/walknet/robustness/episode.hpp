@@ -14,7 +14,7 @@
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/parameters.hpp"
 #include "walknet/legs.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
+#include "walknet/scenario/scenario.hpp"
 
 namespace walknet::robustness {
 

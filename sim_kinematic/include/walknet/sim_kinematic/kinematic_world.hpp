@@ -18,8 +18,8 @@
 #include "walknet/kinematics/body_fit.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
+#include "walknet/scenario/scenario.hpp"
 #include "walknet/sim_kinematic/terrain.hpp"
-#include "walknet/sim_kinematic/world_config.hpp"
 
 namespace walknet {
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "walknet/sim_kinematic/world_config.hpp"
+#include "walknet/scenario/scenario.hpp"
 
 namespace walknet {
 

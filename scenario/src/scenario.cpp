@@ -1,4 +1,4 @@
-#include "walknet/sim_kinematic/world_config.hpp"
+#include "walknet/scenario/scenario.hpp"
 
 #include <cmath>
 #include <filesystem>
