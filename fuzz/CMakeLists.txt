@@ -83,12 +83,12 @@ endfunction()
 walknet_add_fuzzer(robot_geometry LIBS walknet::kinematics walknet::config_file)
 walknet_add_fuzzer(controller_parameters LIBS walknet::leg_agent_core walknet::config_file)
 walknet_add_fuzzer(scenario LIBS walknet::scenario walknet::config_file)
-walknet_add_fuzzer(joint_map LIBS walknet::hw_bridge_core walknet::config_file)
+walknet_add_fuzzer(joint_map LIBS walknet::actuator walknet::config_file)
 walknet_add_fuzzer(deployment LIBS walknet::launcher_core walknet::config_file)
 # CAN: the MIT codec on arbitrary frames, the bridge's receive path, the motor emulator.
-walknet_add_fuzzer(mit_motor_codec LIBS walknet::motor_codec walknet::can)
+walknet_add_fuzzer(mit_motor_codec LIBS walknet::actuator)
 walknet_add_fuzzer(hardware_bridge LIBS walknet::hw_bridge_core walknet::kinematics walknet::config_file)
-walknet_add_fuzzer(motor_emulator LIBS walknet::hw_bridge_core walknet::config_file)
+walknet_add_fuzzer(motor_emulator LIBS walknet::actuator walknet::config_file)
 # The LCM log reader of walknet_analyse.
 walknet_add_fuzzer(lcm_log LIBS walknet::analysis_log_reader walknet::analysis_core walknet::message_bus)
 

@@ -16,8 +16,8 @@
 #include <memory>
 
 #include "fuzz_check.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "fuzz_check.hpp"
-#include "walknet/hw_bridge/joint_map.hpp"
+#include "walknet/actuator/joint_map.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace walknet;

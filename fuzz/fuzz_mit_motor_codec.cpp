@@ -14,7 +14,7 @@
 #include <cstring>
 
 #include "fuzz_check.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include <cstring>
 
 #include "fuzz_check.hpp"
-#include "walknet/hw_bridge/joint_map.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/motor_emulator.hpp"
+#include "walknet/actuator/joint_map.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/motor_emulator.hpp"
 
 namespace {
 

@@ -1,29 +1,13 @@
 # hw_bridge: the same leg agents on a real hexapod. Joint actuators over SocketCAN with
-# the MIT Mini-Cheetah protocol; see docs/hardware.md.
+# the MIT Mini-Cheetah protocol (walknet::actuator, actuator/); see docs/hardware.md.
 
-# CAN transport: the CanBus interface, SocketCAN, and an in-process fake for tests.
-add_library(walknet_can
-  src/can_frame.cpp
-  src/fake_can_bus.cpp
-  src/socket_can_bus.cpp)
-target_include_directories(walknet_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(walknet_can PRIVATE walknet::warnings)
-target_compile_features(walknet_can PUBLIC cxx_std_17)
-add_library(walknet::can ALIAS walknet_can)
-
-# Motor protocols behind MotorCodec; the MIT protocol.
-add_library(walknet_motor_codec src/mit_motor_codec.cpp)
-target_link_libraries(walknet_motor_codec PUBLIC walknet::can PRIVATE walknet::warnings)
-add_library(walknet::motor_codec ALIAS walknet_motor_codec)
-
-# The pure bridge core, the joint map and the motor emulator core (no LCM).
+# The pure bridge core and the CAN bus load (no LCM).
 add_library(walknet_hw_bridge_core
-  src/joint_map.cpp
   src/hardware_bridge.cpp
-  src/motor_emulator.cpp
   src/bus_load.cpp)
+target_include_directories(walknet_hw_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_hw_bridge_core
-  PUBLIC walknet::motor_codec walknet::kinematics walknet::legs walknet::message_bus
+  PUBLIC walknet::actuator walknet::kinematics walknet::legs walknet::message_bus
   PRIVATE walknet::config_file walknet::warnings)
 add_library(walknet::hw_bridge_core ALIAS walknet_hw_bridge_core)
 
@@ -46,7 +30,7 @@ target_link_libraries(hw_bridge PRIVATE walknet::hw_bridge_node walknet::lcm_bus
   spdlog::spdlog CLI11::CLI11 walknet::warnings)
 
 add_executable(motor_emulator apps/motor_emulator_main.cpp)
-target_link_libraries(motor_emulator PRIVATE walknet::hw_bridge_core walknet::config_file
+target_link_libraries(motor_emulator PRIVATE walknet::actuator walknet::message_bus walknet::config_file
   spdlog::spdlog CLI11::CLI11 walknet::warnings)
 
 # hw_bridge's node in one process (the waits on a fake clock, constant-velocity legs), for

@@ -25,10 +25,11 @@ target_link_libraries(walknet_sim_kinematic_node
 add_library(walknet::sim_kinematic_node ALIAS walknet_sim_kinematic_node)
 
 #   walknet::sim_kinematic_can  CAN mode: the world as the robot's motors for hw_bridge
-#   (WorldMotors, pure; CanMotorsNode on an injected MessageBus and Clock).
+#   (WorldMotors, the actuators' firmware model on the world's joints, pure; CanMotorsNode
+#   on an injected MessageBus and Clock).
 add_library(walknet_sim_kinematic_can src/can_motors.cpp src/can_motors_node.cpp)
 target_link_libraries(walknet_sim_kinematic_can
-  PUBLIC walknet::sim_kinematic_core walknet::hw_bridge_core walknet::message_bus
+  PUBLIC walknet::sim_kinematic_core walknet::actuator walknet::message_bus
   PRIVATE walknet::sim_kinematic_messages walknet::warnings)
 add_library(walknet::sim_kinematic_can ALIAS walknet_sim_kinematic_can)
 

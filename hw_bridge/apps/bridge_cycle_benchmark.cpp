@@ -8,11 +8,11 @@
 #include <memory>
 
 #include "bridge_rig.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/motor_emulator.hpp"
 #include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/bus_load.hpp"
-#include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/motor_emulator.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 
 namespace walknet {

@@ -9,10 +9,10 @@
 #include <memory>
 #include <thread>
 
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/socket_can_bus.hpp"
 #include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/bridge_node.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/socket_can_bus.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
 

@@ -8,10 +8,10 @@
 #include <memory>
 #include <optional>
 
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/motor_emulator.hpp"
+#include "walknet/actuator/socket_can_bus.hpp"
 #include "walknet/config_dir.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/motor_emulator.hpp"
-#include "walknet/hw_bridge/socket_can_bus.hpp"
 #include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/process_options.hpp"
 

@@ -5,13 +5,6 @@
 #include <stdexcept>
 
 namespace walknet {
-namespace {
-
-// The world's motors report this winding temperature: a cool motor, far from any
-// max_temperature_c [deg C].
-constexpr double kMotorTemperature = 30.0;
-
-}  // namespace
 
 double jointVelocity(const JointImpedance& c, double angle, double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("jointVelocity: dt must be > 0");
@@ -30,6 +23,7 @@ WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& 
     Motor& m = motors_[i];
     m.config = &map_.joints[i];
     m.bus = busOf(*m.config, buses_);
+    m.firmware.emplace(m.config->motor_id, m.config->model.ranges, true, m.config->model.reply_torque_scale);
     filters[m.config->bus].push_back({static_cast<std::uint32_t>(m.config->motor_id), 0x7FF});
   }
   for (auto& [name, bus] : buses_) bus->setFilters(filters[name]);
@@ -82,49 +76,35 @@ void WorldMotors::handle(CanBus& bus, const CanFrame& frame) {
   else
     m->armed = true;
   m->last_frame = frame;
-  const JointConfig& c = *m->config;
-  if (const auto special = codec_.decodeSpecial(frame)) {
-    ++counters_.special_frames;
-    switch (*special) {
-      case SpecialCommand::EnterMotorMode:
-        // As the firmware: motor mode starts with no torque until the first command.
-        m->motor_mode = true;
-        m->command = JointImpedance{};
-        break;
-      case SpecialCommand::ExitMotorMode: m->motor_mode = false; break;
-      case SpecialCommand::SetZero: break;  // the joint map's zero_offset is the world's zero
-    }
-  } else if (const auto command = codec_.decodeCommand(frame, c.model.ranges)) {
-    if (!m->motor_mode) {
-      ++counters_.ignored_commands;  // the firmware obeys commands only in motor mode
-    } else {
-      ++counters_.commands;
-      // Motor side -> joint side: the gains back through the gear (JointConfig::motorGain).
-      const double g2 = c.gear_ratio * c.gear_ratio;
-      m->command = JointImpedance{c.jointAngle(command->position), c.jointVelocity(command->velocity),
-                                  command->kp * g2, command->kd * g2};
-    }
-  } else {
-    ++counters_.unknown_frames;
-    return;
+  switch (m->firmware->receive(codec_, frame)) {
+    case FirmwareFrame::EnterMotorMode:
+    case FirmwareFrame::ExitMotorMode:
+    case FirmwareFrame::SetZero: ++counters_.special_frames; break;
+    case FirmwareFrame::Command: ++counters_.commands; break;
+    case FirmwareFrame::IgnoredCommand: ++counters_.ignored_commands; break;
+    case FirmwareFrame::Unknown: ++counters_.unknown_frames; return;
   }
-  if (bus.send(reply(*m)))
+  const auto reply = m->firmware->reply(codec_, shaft(*m));
+  if (!reply) return;  // a silent motor
+  if (bus.send(*reply))
     ++counters_.replies_sent;
   else
     ++counters_.send_failures;
 }
 
-CanFrame WorldMotors::reply(const Motor& m) const {
+ShaftState WorldMotors::shaft(const Motor& m) const {
   const JointConfig& c = *m.config;
   const LegOutput& leg = world_.leg(c.leg);
-  MotorReply r;
-  r.motor_id = c.motor_id;
-  r.position = c.motorPosition(leg.angles[c.joint]);
-  r.velocity = c.motorVelocity(leg.velocity[c.joint]);
-  r.torque = c.motorTorque(jointTorques(c.leg)[c.joint]) / c.model.reply_torque_scale;
-  r.temperature = kMotorTemperature;
-  r.error_code = 0;
-  return codec_.encodeReply(r, c.model.ranges, true);
+  return {c.motorPosition(leg.angles[c.joint]), c.motorVelocity(leg.velocity[c.joint]),
+          c.motorTorque(jointTorques(c.leg)[c.joint])};
+}
+
+JointImpedance WorldMotors::jointCommand(const Motor& m) const {
+  const JointConfig& c = *m.config;
+  const MotorCommand& command = m.firmware->command();
+  // Motor side -> joint side: the gains back through the gear (JointConfig::motorGain).
+  const double g2 = c.gear_ratio * c.gear_ratio;
+  return {c.jointAngle(command.position), c.jointVelocity(command.velocity), command.kp * g2, command.kd * g2};
 }
 
 Eigen::Vector3d WorldMotors::jointTorques(LegId id) const {
@@ -141,8 +121,8 @@ LegCommands WorldMotors::jointVelocities(double dt) const {
     LegCommandInput& in = commands[static_cast<std::size_t>(index(leg))];
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const Motor& m = motors_[slot(leg, j)];
-      if (!m.motor_mode) continue;  // a motor out of motor mode gives no torque: its joint stays
-      in.velocity[j] = jointVelocity(m.command, world_.leg(leg).angles[j], dt);
+      if (!m.firmware->motorMode()) continue;  // a motor out of motor mode gives no torque: its joint stays
+      in.velocity[j] = jointVelocity(jointCommand(m), world_.leg(leg).angles[j], dt);
       in.valid = true;
     }
   }
@@ -155,7 +135,8 @@ void WorldMotors::step(double dt) {
 }
 
 int WorldMotors::motorsInMotorMode() const {
-  return static_cast<int>(std::count_if(motors_.begin(), motors_.end(), [](const Motor& m) { return m.motor_mode; }));
+  return static_cast<int>(
+      std::count_if(motors_.begin(), motors_.end(), [](const Motor& m) { return m.firmware->motorMode(); }));
 }
 
 }  // namespace walknet

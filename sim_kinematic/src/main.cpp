@@ -8,12 +8,12 @@
 #include <exception>
 #include <memory>
 
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/socket_can_bus.hpp"
 #include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/socket_can_bus.hpp"
 #include "walknet/sim_kinematic/can_motors_node.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 

@@ -1,10 +1,13 @@
-# Tests of hw_bridge: the codec, the CAN fake, the joint map, the bridge core with fake CAN
+# Tests of hw_bridge and its actuators (actuator/): the codec, the CAN fake, the firmware
+# model, the joint map, the bridge core with fake CAN
 # buses and a fake clock, the converters, and (in user-mode Linux with vcan) the programs.
-walknet_add_test(mit_motor_codec_test.cpp LIBS walknet::motor_codec)
+walknet_add_test(mit_motor_codec_test.cpp LIBS walknet::actuator)
+# The one firmware model of a motor, which the emulator and the simulator's CAN mode run.
+walknet_add_test(motor_firmware_test.cpp LIBS walknet::actuator)
 walknet_add_test(hardware_bridge_test.cpp LIBS walknet::hw_bridge_core walknet::kinematics)
 walknet_add_test(joint_map_test.cpp LIBS walknet::hw_bridge_core walknet::config_file)
 walknet_add_test(bridge_messages_test.cpp LIBS walknet::hw_bridge_messages)
-walknet_add_test(fake_can_bus_test.cpp LIBS walknet::can)
+walknet_add_test(fake_can_bus_test.cpp LIBS walknet::actuator)
 # The process's cycle (BridgeNode) on memq://, fake CAN and a fake clock.
 walknet_add_test(bridge_node_test.cpp LIBS walknet::bridge_rig walknet::lcm_bus walknet::config_file)
 # Hostile frames at the codec, the bridge and the emulator (docs/fuzzing.md).

@@ -1,6 +1,6 @@
 #pragma once
 // The protocol ranges of a CubeMars AK80-9 style motor, for the codec and frame tests.
-#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/actuator/motor_codec.hpp"
 
 namespace walknet::test {
 

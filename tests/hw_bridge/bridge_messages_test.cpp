@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "walknet/actuator/socket_can_bus.hpp"
 #include "walknet/hw_bridge/bridge_messages.hpp"
-#include "walknet/hw_bridge/socket_can_bus.hpp"
 
 namespace walknet {
 namespace {

@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "bridge_rig.hpp"
-#include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/motor_emulator.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/motor_emulator.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 
 namespace walknet {
@@ -76,7 +76,7 @@ class BridgeNodeTest : public ::testing::Test {
     for (const auto& [endpoint, emulator] : motors_) n += emulator->motorsInMotorMode();
     return n;
   }
-  const EmulatedMotorState& motor(LegId leg, int joint) const {
+  EmulatedMotorState motor(LegId leg, int joint) const {
     const JointConfig& c = map_.joint(leg, joint);
     for (const auto& [endpoint, emulator] : motors_)
       if (endpoint->name() == c.bus) return emulator->state(c.motor_id);

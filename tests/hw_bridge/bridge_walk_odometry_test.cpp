@@ -16,10 +16,10 @@
 #include <memory>
 
 #include "bridge_rig.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/body_supervisor/supervisor_node.hpp"
 #include "walknet/hw_bridge/bridge_messages.hpp"
-#include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/sim_kinematic/can_motors.hpp"

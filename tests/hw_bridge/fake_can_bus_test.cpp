@@ -2,7 +2,7 @@
 // filters, error frames always delivered, failing sends.
 #include <gtest/gtest.h>
 
-#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
 
 namespace walknet {
 namespace {

@@ -11,10 +11,10 @@
 #include <limits>
 #include <memory>
 
-#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/motor_emulator.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/motor_emulator.hpp"
 
 namespace walknet {
 namespace {
@@ -85,7 +85,7 @@ class BridgeTest : public ::testing::Test {
     motorsRespond(0.0);
   }
 
-  const EmulatedMotorState& motorOf(LegId leg, int joint) {
+  EmulatedMotorState motorOf(LegId leg, int joint) {
     const JointConfig& c = map_.joint(leg, joint);
     return buses_.at(c.bus).motors->state(c.motor_id);
   }

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "walknet/hw_bridge/joint_map.hpp"
-#include "walknet/hw_bridge/motor_codec.hpp"
-#include "walknet/hw_bridge/socket_can_bus.hpp"
+#include "walknet/actuator/joint_map.hpp"
+#include "walknet/actuator/motor_codec.hpp"
+#include "walknet/actuator/socket_can_bus.hpp"
 
 namespace walknet::hil {
 

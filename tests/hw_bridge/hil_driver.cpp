@@ -16,9 +16,9 @@
 #include <set>
 #include <thread>
 
+#include "walknet/actuator/mit_motor_codec.hpp"
+#include "walknet/actuator/socket_can_bus.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
-#include "walknet/hw_bridge/socket_can_bus.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_options.hpp"
 #include "hil_checks.hpp"

@@ -18,11 +18,11 @@
 #include <set>
 
 #include "hil_checks.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/status_state.hpp"
 #include "walknet/message_bus/process_options.hpp"
+#include "walknet/message_bus/status_state.hpp"
 
 using namespace walknet;
 using walknet::hil::Checks;

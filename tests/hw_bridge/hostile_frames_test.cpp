@@ -8,11 +8,11 @@
 #include <cmath>
 #include <limits>
 
-#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
 #include "ak_ranges.hpp"
-#include "walknet/hw_bridge/motor_emulator.hpp"
+#include "walknet/actuator/motor_emulator.hpp"
 
 namespace walknet {
 namespace {

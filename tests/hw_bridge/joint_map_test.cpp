@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "walknet/actuator/joint_map.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/hw_bridge/bus_load.hpp"
-#include "walknet/hw_bridge/joint_map.hpp"
 
 namespace walknet {
 namespace {

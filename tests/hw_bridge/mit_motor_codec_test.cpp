@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 #include "ak_ranges.hpp"
 
 namespace walknet {

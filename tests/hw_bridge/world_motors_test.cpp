@@ -9,8 +9,8 @@
 #include <memory>
 
 #include "bridge_rig.hpp"
-#include "walknet/hw_bridge/fake_can_bus.hpp"
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/sim_kinematic/can_motors.hpp"
 #include "walknet/sim_kinematic/can_motors_node.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "walknet/hw_bridge/joint_map.hpp"
+#include "walknet/actuator/joint_map.hpp"
 
 namespace walknet {
 

@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "walknet/hw_bridge/can_bus.hpp"
-#include "walknet/hw_bridge/joint_map.hpp"
-#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/actuator/can_bus.hpp"
+#include "walknet/actuator/joint_map.hpp"
+#include "walknet/actuator/motor_codec.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
 #include "walknet/kinematics/leg_odometry.hpp"
 #include "walknet/message_bus/clock.hpp"

@@ -3,10 +3,11 @@
 // docs/simulator.md "CAN mode"): the full loop agents -> LCM -> hw_bridge -> CAN -> world
 // -> CAN -> hw_bridge -> LCM -> agents runs without hardware.
 //
-// Each motor of the joint map answers the frames addressed to it as a motor does (every
-// command or special frame gets one reply with the present angle, velocity and torque),
-// obeys impedance commands only in motor mode, and the world turns the commands into the
-// joint velocities it steps with. The world has no dynamics, so a motor is modelled
+// Each motor of the joint map runs the one firmware model (motor_firmware.hpp: every
+// command or special frame gets one reply with the present angle, velocity and torque,
+// impedance commands are obeyed only in motor mode), and the world turns the commands into
+// the joint velocities it steps with. Set zero changes nothing here: the joint map's
+// zero_offset is the world's zero. The world has no dynamics, so a motor is modelled
 // without inertia: its joint moves at the velocity at which the firmware's PD torque
 // tau = kp (p* - q) + kd (v* - q') would vanish, over the step (see jointVelocity()).
 //
@@ -20,9 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "walknet/hw_bridge/can_bus.hpp"
-#include "walknet/hw_bridge/joint_map.hpp"
-#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/actuator/can_bus.hpp"
+#include "walknet/actuator/joint_map.hpp"
+#include "walknet/actuator/motor_codec.hpp"
+#include "walknet/actuator/motor_firmware.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
 
 namespace walknet {
@@ -90,7 +92,7 @@ class WorldMotors {
   // foot-load estimate find ground contact.
   Eigen::Vector3d jointTorques(LegId leg) const;
 
-  bool inMotorMode(LegId leg, int joint) const { return motors_[slot(leg, joint)].motor_mode; }
+  bool inMotorMode(LegId leg, int joint) const { return motors_[slot(leg, joint)].firmware->motorMode(); }
   int motorsInMotorMode() const;
   const WorldMotorsCounters& counters() const { return counters_; }
   const JointMap& jointMap() const { return map_; }
@@ -99,15 +101,16 @@ class WorldMotors {
   struct Motor {
     const JointConfig* config = nullptr;
     CanBus* bus = nullptr;
-    bool motor_mode = false;
-    JointImpedance command;
+    std::optional<MotorFirmware> firmware;
     std::optional<CanFrame> last_frame;  // the frame this motor got last
     bool armed = false;                  // got a new frame (not a repeat) since disarm()
   };
   Motor* motorFor(const CanBus& bus, const CanFrame& frame);
   static std::size_t slot(LegId leg, int joint) { return static_cast<std::size_t>(index(leg) * kJointsPerLeg + joint); }
   void handle(CanBus& bus, const CanFrame& frame);
-  CanFrame reply(const Motor& motor) const;
+  // The command in force on the joint side.
+  JointImpedance jointCommand(const Motor& motor) const;
+  ShaftState shaft(const Motor& motor) const;
 
   KinematicWorld& world_;
   JointMap map_;

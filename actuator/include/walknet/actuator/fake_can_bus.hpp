@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "walknet/hw_bridge/can_bus.hpp"
+#include "walknet/actuator/can_bus.hpp"
 
 namespace walknet {
 

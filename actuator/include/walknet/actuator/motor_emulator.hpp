@@ -1,22 +1,19 @@
 #pragma once
 // Motors that speak a MotorCodec protocol, for hardware-in-the-loop tests without
-// hardware: each answers every frame addressed to it, follows the impedance command with
-// simple dynamics (PD torque into an inertia with viscous friction, torque, velocity and
-// position limits), and can be told to fail (no reply, an error code, over-temperature).
-// Pure: frames in, frames out, time as an argument; motor_emulator wires it to SocketCAN.
+// hardware: each runs the one firmware model (motor_firmware.hpp: it answers every frame
+// addressed to it, obeys impedance commands in motor mode, can be told to fail) on a shaft
+// with simple dynamics (the PD torque into an inertia with viscous friction, torque,
+// velocity and position limits). Pure: frames in, frames out, time as an argument;
+// motor_emulator wires it to SocketCAN.
 
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/actuator/motor_firmware.hpp"
 
 namespace walknet {
-
-enum class EmulatedFault { None, Silent, ErrorCode, OverTemperature };
-const char* toString(EmulatedFault fault);
-EmulatedFault parseEmulatedFault(const std::string& text);  // "silent", "error", "overtemp"; throws otherwise
 
 struct EmulatedMotorSpec {
   int id = 1;
@@ -26,21 +23,21 @@ struct EmulatedMotorSpec {
   double friction = 0.05;      // viscous [N m s/rad]
   double external_torque = 0.0;  // a constant load on the shaft, e.g. a leg's weight [N m]
   bool reply_with_status = true;  // 8-byte replies with temperature and error code
+  double reply_torque_scale = 1.0;  // MotorModel::reply_torque_scale
 };
 
+// One motor as the emulator has it: its firmware's part and its shaft's.
 struct EmulatedMotorState {
   bool motor_mode = false;
   double position = 0.0, velocity = 0.0, torque = 0.0;
-  double temperature = 30.0;
   EmulatedFault fault = EmulatedFault::None;
   MotorCommand command;
-  std::uint64_t commands = 0;
+  std::uint64_t commands = 0;  // commands obeyed
 };
 
 class MotorEmulator {
  public:
   MotorEmulator(const MotorCodec& codec, std::vector<EmulatedMotorSpec> motors);
-
   // A frame from the host; the reply, if the frame addresses one of these motors and the
   // motor is not silent.
   std::optional<CanFrame> handle(const CanFrame& frame);
@@ -50,8 +47,7 @@ class MotorEmulator {
   // Moves the shaft to `position` [rad, motor side] at rest, as an outside force would
   // (the body pushing a stance leg).
   void setPosition(int id, double position);
-
-  const EmulatedMotorState& state(int id) const;
+  EmulatedMotorState state(int id) const;
   bool has(int id) const { return motors_.count(id) != 0; }
   int motorsInMotorMode() const;
   std::size_t size() const { return motors_.size(); }
@@ -59,15 +55,19 @@ class MotorEmulator {
  private:
   struct Motor {
     EmulatedMotorSpec spec;
-    EmulatedMotorState state;
+    MotorFirmware firmware;
+    ShaftState shaft;
   };
+  Motor& motor(int id);
+  const Motor& motor(int id) const;
+
   const MotorCodec& codec_;
   std::map<int, Motor> motors_;
 };
 
 }  // namespace walknet
 
-#include "walknet/hw_bridge/joint_map.hpp"
+#include "walknet/actuator/joint_map.hpp"
 
 namespace walknet {
 // The motors of `map` on CAN interface `bus`, with the map's motor ranges and hard stops

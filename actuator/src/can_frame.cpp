@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <string>
 
-#include "walknet/hw_bridge/can_bus.hpp"
+#include "walknet/actuator/can_bus.hpp"
 
 namespace walknet {
 

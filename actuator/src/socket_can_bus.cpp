@@ -1,4 +1,4 @@
-#include "walknet/hw_bridge/socket_can_bus.hpp"
+#include "walknet/actuator/socket_can_bus.hpp"
 
 #include <linux/can.h>
 #include <linux/can/error.h>

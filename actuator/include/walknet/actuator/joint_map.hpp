@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/actuator/motor_codec.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/legs.hpp"
 

@@ -1,4 +1,4 @@
-#include "walknet/hw_bridge/mit_motor_codec.hpp"
+#include "walknet/actuator/mit_motor_codec.hpp"
 
 #include <algorithm>
 #include <cmath>

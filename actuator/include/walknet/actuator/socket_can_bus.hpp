@@ -2,7 +2,7 @@
 // CanBus over Linux SocketCAN: one CAN_RAW socket per interface, bound to it, non-blocking,
 // error frames enabled (CAN_RAW_ERR_FILTER), receive times from SO_TIMESTAMP.
 
-#include "walknet/hw_bridge/can_bus.hpp"
+#include "walknet/actuator/can_bus.hpp"
 
 namespace walknet {
 

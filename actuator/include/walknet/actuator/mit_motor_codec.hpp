@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "walknet/hw_bridge/motor_codec.hpp"
+#include "walknet/actuator/motor_codec.hpp"
 
 namespace walknet {
 

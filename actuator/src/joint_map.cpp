@@ -1,4 +1,4 @@
-#include "walknet/hw_bridge/joint_map.hpp"
+#include "walknet/actuator/joint_map.hpp"
 
 #include <algorithm>
 #include <cmath>

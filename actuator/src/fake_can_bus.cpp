@@ -1,4 +1,4 @@
-#include "walknet/hw_bridge/fake_can_bus.hpp"
+#include "walknet/actuator/fake_can_bus.hpp"
 
 #include <algorithm>
 

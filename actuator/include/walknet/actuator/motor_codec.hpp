@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "walknet/hw_bridge/can_bus.hpp"
+#include "walknet/actuator/can_bus.hpp"
 
 namespace walknet {
 
