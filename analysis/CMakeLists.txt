@@ -40,7 +40,7 @@ add_library(walknet::analysis_log_reader ALIAS walknet_analysis_log_reader)
 add_executable(walknet_analyse app/main.cpp)
 target_link_libraries(walknet_analyse PRIVATE
   walknet::analysis_log_reader walknet::analysis_core walknet::kinematics walknet::config_file
-  walknet::scenario walknet::message_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
+  walknet::scenario walknet::program CLI11::CLI11 spdlog::spdlog walknet::warnings)
 
 # walknet_behaviour: the behaviour scenarios' helper for scripts/walk and scripts/behaviour
 # (run defaults of a scenario, its expect: claims against summary.json, sweep tables and plots).
@@ -52,8 +52,9 @@ target_link_libraries(walknet_behaviour PRIVATE
 # live on any LCM URL (docs/performance.md).
 add_executable(walknet_latency app/latency_main.cpp)
 target_link_libraries(walknet_latency PRIVATE
-  walknet::analysis_core walknet::analysis_messages walknet::lcm_bus CLI11::CLI11 spdlog::spdlog walknet::warnings)
+  walknet::analysis_core walknet::analysis_messages walknet::lcm_bus walknet::program CLI11::CLI11 spdlog::spdlog
+  walknet::warnings)
 
 # walknet_record: a logger with a deep queue, for complete logs of lockstep runs.
 add_executable(walknet_record app/record_main.cpp)
-target_link_libraries(walknet_record PRIVATE walknet::lcm_bus PkgConfig::LCM CLI11::CLI11 walknet::warnings)
+target_link_libraries(walknet_record PRIVATE walknet::lcm_bus walknet::program PkgConfig::LCM CLI11::CLI11 walknet::warnings)

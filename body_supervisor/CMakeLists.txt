@@ -13,5 +13,5 @@ target_link_libraries(walknet_body_supervisor_node
 add_library(walknet::body_supervisor_node ALIAS walknet_body_supervisor_node)
 
 add_executable(body_supervisor app/body_supervisor_main.cpp)
-target_link_libraries(body_supervisor PRIVATE walknet::body_supervisor_node walknet::lcm_bus walknet::config_file
+target_link_libraries(body_supervisor PRIVATE walknet::body_supervisor_node walknet::lcm_bus walknet::program walknet::config_file
   CLI11::CLI11 spdlog::spdlog walknet::warnings)

@@ -15,7 +15,7 @@ install(TARGETS
 
 set(walknet_exported_libraries
   walknet_warnings walknet_legs walknet_lcmtypes walknet_config_file
-  walknet_status_state walknet_message_bus walknet_lcm_bus walknet_kinematics walknet_scenario
+  walknet_clock walknet_status_state walknet_message_bus walknet_program walknet_lcm_bus walknet_kinematics walknet_scenario
   walknet_leg_agent_core walknet_leg_agent_messages walknet_leg_agent_node
   walknet_body_supervisor_core walknet_body_supervisor_node
   walknet_sim_kinematic_core walknet_sim_kinematic_messages walknet_sim_kinematic_node walknet_sim_kinematic_can

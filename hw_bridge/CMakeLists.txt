@@ -7,7 +7,7 @@ add_library(walknet_hw_bridge_core
   src/bus_load.cpp)
 target_include_directories(walknet_hw_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_hw_bridge_core
-  PUBLIC walknet::actuator walknet::kinematics walknet::legs walknet::message_bus
+  PUBLIC walknet::actuator walknet::kinematics walknet::legs walknet::clock
   PRIVATE walknet::config_file walknet::warnings)
 add_library(walknet::hw_bridge_core ALIAS walknet_hw_bridge_core)
 
@@ -26,11 +26,11 @@ target_link_libraries(walknet_hw_bridge_node
 add_library(walknet::hw_bridge_node ALIAS walknet_hw_bridge_node)
 
 add_executable(hw_bridge apps/hw_bridge_main.cpp)
-target_link_libraries(hw_bridge PRIVATE walknet::hw_bridge_node walknet::lcm_bus walknet::config_file
+target_link_libraries(hw_bridge PRIVATE walknet::hw_bridge_node walknet::lcm_bus walknet::program walknet::config_file
   spdlog::spdlog CLI11::CLI11 walknet::warnings)
 
 add_executable(motor_emulator apps/motor_emulator_main.cpp)
-target_link_libraries(motor_emulator PRIVATE walknet::actuator walknet::message_bus walknet::config_file
+target_link_libraries(motor_emulator PRIVATE walknet::actuator walknet::program walknet::config_file
   spdlog::spdlog CLI11::CLI11 walknet::warnings)
 
 # hw_bridge's node in one process (the waits on a fake clock, constant-velocity legs), for

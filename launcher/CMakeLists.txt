@@ -13,5 +13,5 @@ target_link_libraries(walknet_launcher_processes
 add_library(walknet::launcher_processes ALIAS walknet_launcher_processes)
 
 add_executable(walknet_launch app/launcher_main.cpp)
-target_link_libraries(walknet_launch PRIVATE walknet::launcher_processes walknet::config_file walknet::message_bus
+target_link_libraries(walknet_launch PRIVATE walknet::launcher_processes walknet::config_file walknet::program
   CLI11::CLI11 walknet::warnings)

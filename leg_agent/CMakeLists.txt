@@ -37,5 +37,5 @@ target_link_libraries(walknet_leg_agent_node
 add_library(walknet::leg_agent_node ALIAS walknet_leg_agent_node)
 
 add_executable(leg_agent app/leg_agent_main.cpp)
-target_link_libraries(leg_agent PRIVATE walknet::leg_agent_node walknet::lcm_bus walknet::config_file
+target_link_libraries(leg_agent PRIVATE walknet::leg_agent_node walknet::lcm_bus walknet::program walknet::config_file
   CLI11::CLI11 spdlog::spdlog walknet::warnings)

@@ -34,7 +34,7 @@ target_link_libraries(walknet_sim_kinematic_can
 add_library(walknet::sim_kinematic_can ALIAS walknet_sim_kinematic_can)
 
 add_executable(sim_kinematic src/main.cpp)
-target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::sim_kinematic_can walknet::lcm_bus
+target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::sim_kinematic_can walknet::lcm_bus walknet::program
                                             CLI11::CLI11 spdlog::spdlog walknet::warnings)
 
 #   walknet::scripted_legs  an open-loop tripod gait on the bus, for tests and benchmarks.
@@ -46,7 +46,7 @@ target_link_libraries(walknet_scripted_legs
 add_library(walknet::scripted_legs ALIAS walknet_scripted_legs)
 
 add_executable(scripted_legs tools/scripted_legs_main.cpp)
-target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus walknet::config_file CLI11::CLI11
+target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11
                                             spdlog::spdlog walknet::warnings)
 
 if(WALKNET_BUILD_BENCHMARKS)

@@ -13,9 +13,9 @@
 #include "walknet/analysis/message_conversion.hpp"
 #include "walknet/analysis/output_file.hpp"
 #include "walknet/analysis/tick_latency.hpp"
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 int main(int argc, char** argv) {
   using namespace walknet;

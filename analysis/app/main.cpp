@@ -16,7 +16,7 @@
 #include "walknet/config_file.hpp"
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/message_bus/message_auth.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 #include "walknet/scenario/scenario.hpp"
 
 namespace {

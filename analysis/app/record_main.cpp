@@ -9,9 +9,9 @@
 #include <csignal>
 #include <iostream>
 
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 int main(int argc, char** argv) {
   std::string url, file, channel = ".*";

@@ -5,7 +5,7 @@
 #include "walknet/body_supervisor/supervisor_node.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 int main(int argc, char** argv) {
   double v_ref = 0.15, yaw_rate = 0.0, rate = 20.0;

@@ -14,7 +14,7 @@
 #include "walknet/config_dir.hpp"
 #include "walknet/hw_bridge/bridge_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 using namespace walknet;
 

@@ -11,9 +11,9 @@
 #include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/actuator/motor_emulator.hpp"
 #include "walknet/actuator/socket_can_bus.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/config_dir.hpp"
-#include "walknet/message_bus/clock.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 using namespace walknet;
 

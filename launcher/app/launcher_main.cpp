@@ -14,7 +14,7 @@
 #include "walknet/launcher/deployment.hpp"
 #include "walknet/launcher/process_group.hpp"
 #include "walknet/message_bus/message_auth.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 namespace fs = std::filesystem;
 

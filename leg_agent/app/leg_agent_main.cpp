@@ -7,7 +7,7 @@
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 int main(int argc, char** argv) {
   const std::string config_dir = walknet::configDir() + "/";

@@ -35,8 +35,8 @@
 
 #include "walknet/legs.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
 #include "walknet/message_bus/topics.hpp"
+#include "walknet/program/process_options.hpp"
 
 namespace walknet {
 namespace {

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 
 namespace walknet {
 namespace {

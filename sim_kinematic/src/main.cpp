@@ -13,7 +13,7 @@
 #include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 #include "walknet/sim_kinematic/can_motors_node.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 

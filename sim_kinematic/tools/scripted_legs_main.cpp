@@ -6,10 +6,10 @@
 #include <cstdio>
 
 #include "scripted_legs.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/config_dir.hpp"
-#include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 int main(int argc, char** argv) {
   using namespace walknet;

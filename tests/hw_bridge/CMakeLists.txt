@@ -15,14 +15,14 @@ walknet_add_test(hostile_frames_test.cpp LIBS walknet::hw_bridge_core walknet::k
 
 # The scripted agents and checks of the hardware-in-the-loop test.
 add_executable(hil_driver hil_driver.cpp)
-target_link_libraries(hil_driver PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::config_file CLI11::CLI11
+target_link_libraries(hil_driver PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11
   walknet::warnings)
 target_compile_definitions(hil_driver PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(hil_driver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
 # The checks of the full loop (agents -> hw_bridge -> CAN -> sim_kinematic --io can).
 add_executable(hil_loop_checker hil_loop_checker.cpp)
-target_link_libraries(hil_loop_checker PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::config_file CLI11::CLI11
+target_link_libraries(hil_loop_checker PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11
   walknet::warnings)
 target_compile_definitions(hil_loop_checker PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(hil_loop_checker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -20,7 +20,7 @@
 #include "walknet/actuator/socket_can_bus.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 #include "hil_checks.hpp"
 
 using namespace walknet;

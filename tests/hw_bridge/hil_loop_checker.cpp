@@ -21,8 +21,8 @@
 #include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
 #include "walknet/message_bus/status_state.hpp"
+#include "walknet/program/process_options.hpp"
 
 using namespace walknet;
 using walknet::hil::Checks;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../common/hostile_datagrams.hpp"
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 
 extern char** environ;

@@ -22,7 +22,7 @@
 #include <thread>
 
 #include "../common/hostile_datagrams.hpp"
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/message_auth.hpp"
 

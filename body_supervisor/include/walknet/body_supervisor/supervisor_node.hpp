@@ -14,7 +14,7 @@
 
 #include "walknet/body_supervisor/health_monitor.hpp"
 #include "walknet/body_supervisor/setpoint_profile.hpp"
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/message_bus.hpp"
 
 namespace walknet {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "walknet/clock.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
-#include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/message_bus.hpp"
 #include "walknet/message_bus/topics.hpp"
 

@@ -23,9 +23,9 @@
 #include "walknet/actuator/can_bus.hpp"
 #include "walknet/actuator/joint_map.hpp"
 #include "walknet/actuator/motor_codec.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
 #include "walknet/kinematics/leg_odometry.hpp"
-#include "walknet/message_bus/clock.hpp"
 
 namespace walknet {
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "walknet/clock.hpp"
 #include "walknet/leg_agent/leg_controller.hpp"
-#include "walknet/message_bus/clock.hpp"
 #include "walknet/message_bus/message_bus.hpp"
 
 namespace walknet {

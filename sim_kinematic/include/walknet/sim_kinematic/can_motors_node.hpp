@@ -10,7 +10,7 @@
 #include <functional>
 #include <string>
 
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/message_bus.hpp"
 #include "walknet/message_bus/topics.hpp"
 #include "walknet/sim_kinematic/can_motors.hpp"

@@ -1,4 +1,4 @@
-#include "walknet/message_bus/process_options.hpp"
+#include "walknet/program/process_options.hpp"
 
 #include <spdlog/spdlog.h>
 
