@@ -1,12 +1,12 @@
 # sim_kinematic: the kinematic world (docs/simulator.md).
-#   walknet::sim_kinematic_core  KinematicWorld + scenario files; plain C++/Eigen, no LCM.
+#   walknet::sim_kinematic_core  KinematicWorld and its terrain, in the world a scenario
+#   describes (walknet::scenario); plain C++/Eigen, no LCM.
 add_library(walknet_sim_kinematic_core
-  src/world_config.cpp
   src/terrain.cpp
   src/kinematic_world.cpp)
 target_include_directories(walknet_sim_kinematic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_sim_kinematic_core
-  PUBLIC walknet::kinematics walknet::legs walknet::config_file Eigen3::Eigen
+  PUBLIC walknet::scenario walknet::kinematics walknet::legs walknet::config_file Eigen3::Eigen
   PRIVATE walknet::warnings)
 add_library(walknet::sim_kinematic_core ALIAS walknet_sim_kinematic_core)
 
@@ -25,15 +25,16 @@ target_link_libraries(walknet_sim_kinematic_node
 add_library(walknet::sim_kinematic_node ALIAS walknet_sim_kinematic_node)
 
 #   walknet::sim_kinematic_can  CAN mode: the world as the robot's motors for hw_bridge
-#   (WorldMotors, pure; CanMotorsNode on an injected MessageBus and Clock).
+#   (WorldMotors, the actuators' firmware model on the world's joints, pure; CanMotorsNode
+#   on an injected MessageBus and Clock).
 add_library(walknet_sim_kinematic_can src/can_motors.cpp src/can_motors_node.cpp)
 target_link_libraries(walknet_sim_kinematic_can
-  PUBLIC walknet::sim_kinematic_core walknet::hw_bridge_core walknet::message_bus
+  PUBLIC walknet::sim_kinematic_core walknet::actuator walknet::message_bus
   PRIVATE walknet::sim_kinematic_messages walknet::warnings)
 add_library(walknet::sim_kinematic_can ALIAS walknet_sim_kinematic_can)
 
 add_executable(sim_kinematic src/main.cpp)
-target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::sim_kinematic_can walknet::lcm_bus
+target_link_libraries(sim_kinematic PRIVATE walknet::sim_kinematic_node walknet::sim_kinematic_can walknet::lcm_bus walknet::program
                                             CLI11::CLI11 spdlog::spdlog walknet::warnings)
 
 #   walknet::scripted_legs  an open-loop tripod gait on the bus, for tests and benchmarks.
@@ -45,7 +46,7 @@ target_link_libraries(walknet_scripted_legs
 add_library(walknet::scripted_legs ALIAS walknet_scripted_legs)
 
 add_executable(scripted_legs tools/scripted_legs_main.cpp)
-target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus walknet::config_file CLI11::CLI11
+target_link_libraries(scripted_legs PRIVATE walknet::scripted_legs walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11
                                             spdlog::spdlog walknet::warnings)
 
 if(WALKNET_BUILD_BENCHMARKS)

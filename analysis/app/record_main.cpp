@@ -9,10 +9,10 @@
 #include <csignal>
 #include <iostream>
 
-#include "walknet/message_bus/clock.hpp"
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
-#include "walknet/message_bus/realtime.hpp"
+#include "walknet/program/process_options.hpp"
+#include "walknet/program/realtime.hpp"
 
 int main(int argc, char** argv) {
   std::string url, file, channel = ".*";

@@ -7,8 +7,8 @@
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
-#include "walknet/message_bus/realtime.hpp"
+#include "walknet/program/process_options.hpp"
+#include "walknet/program/realtime.hpp"
 
 int main(int argc, char** argv) {
   const std::string config_dir = walknet::configDir() + "/";

@@ -35,9 +35,9 @@
 
 #include "walknet/legs.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
-#include "walknet/message_bus/process_options.hpp"
-#include "walknet/message_bus/realtime.hpp"
 #include "walknet/message_bus/topics.hpp"
+#include "walknet/program/process_options.hpp"
+#include "walknet/program/realtime.hpp"
 
 namespace walknet {
 namespace {

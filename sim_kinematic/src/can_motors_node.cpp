@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "walknet/kinematics/angles.hpp"
+#include "walknet/message_bus/process_status.hpp"
 #include "walknet/sim_kinematic/sim_messages.hpp"
 
 namespace walknet {
@@ -93,7 +95,7 @@ std::string CanMotorsNode::statusLine() const {
   std::snprintf(line, sizeof line,
                 "t=%.2f s  body x=%.3f y=%.3f m yaw=%.1f deg  stance=%d  %.0f steps/s  motors in motor mode %d/%d  "
                 "rx %llu tx %llu%s",
-                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * 57.29577951308232,
+                world_.time(), b.pose.translation.x(), b.pose.translation.y(), b.roll_pitch_yaw.z() * kRadToDeg,
                 b.legs_in_stance, step_rate_, motors_.motorsInMotorMode(), kJointCount,
                 static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.replies_sent),
                 b.fallen ? "  FALLEN" : "");
@@ -124,17 +126,14 @@ void CanMotorsNode::maybeReportStatus(bool force) {
   if (elapsed > 0) step_rate_ = static_cast<double>(steps - steps_at_last_status_) / elapsed;
   steps_at_last_status_ = steps;
   last_status_ = now;
-  process_status_t status{};
-  status.utime = options_.wall_utime();
-  status.source = kProcessName;
-  status.state = world_.body().fallen ? 3 : 2;
+  ProcessStatus status;
+  status.state = world_.body().fallen ? StatusState::Degraded : StatusState::Running;
   status.tick = world_.tick();
   status.rate_hz = step_rate_;
   status.messages_received = static_cast<int64_t>(motors_.counters().frames_received);
   status.messages_dropped = static_cast<int64_t>(motors_.counters().unknown_frames);
-  status.controller_state = -1;
   status.detail = statusLine();
-  bus_.publish(channels_.status(kProcessName), status);
+  publishProcessStatus(bus_, channels_, kProcessName, status, options_.wall_utime());
   if (options_.print_status && !force) std::fprintf(stderr, "%s\n", status.detail.c_str());
 }
 

@@ -1,23 +1,28 @@
-# Tests of hw_bridge: the codec, the CAN fake, the joint map, the bridge core with fake CAN
+# Tests of hw_bridge and its actuators (actuator/): the codec, the CAN fake, the firmware
+# model, the joint map, the bridge core with fake CAN
 # buses and a fake clock, the converters, and (in user-mode Linux with vcan) the programs.
-walknet_add_test(mit_motor_codec_test.cpp LIBS walknet::motor_codec)
+walknet_add_test(mit_motor_codec_test.cpp LIBS walknet::actuator)
+# The one firmware model of a motor, which the emulator and the simulator's CAN mode run.
+walknet_add_test(motor_firmware_test.cpp LIBS walknet::actuator)
 walknet_add_test(hardware_bridge_test.cpp LIBS walknet::hw_bridge_core walknet::kinematics)
 walknet_add_test(joint_map_test.cpp LIBS walknet::hw_bridge_core walknet::config_file)
 walknet_add_test(bridge_messages_test.cpp LIBS walknet::hw_bridge_messages)
-walknet_add_test(fake_can_bus_test.cpp LIBS walknet::can)
+walknet_add_test(fake_can_bus_test.cpp LIBS walknet::actuator)
+# The process's cycle (BridgeNode) on memq://, fake CAN and a fake clock.
+walknet_add_test(bridge_node_test.cpp LIBS walknet::bridge_rig walknet::lcm_bus walknet::config_file)
 # Hostile frames at the codec, the bridge and the emulator (docs/fuzzing.md).
 walknet_add_test(hostile_frames_test.cpp LIBS walknet::hw_bridge_core walknet::kinematics walknet::config_file)
 
 # The scripted agents and checks of the hardware-in-the-loop test.
 add_executable(hil_driver hil_driver.cpp)
-target_link_libraries(hil_driver PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::config_file CLI11::CLI11
+target_link_libraries(hil_driver PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11
   walknet::warnings)
 target_compile_definitions(hil_driver PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(hil_driver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
 # The checks of the full loop (agents -> hw_bridge -> CAN -> sim_kinematic --io can).
 add_executable(hil_loop_checker hil_loop_checker.cpp)
-target_link_libraries(hil_loop_checker PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::config_file CLI11::CLI11
+target_link_libraries(hil_loop_checker PRIVATE walknet::hw_bridge_core walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11
   walknet::warnings)
 target_compile_definitions(hil_loop_checker PRIVATE WALKNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(hil_loop_checker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
@@ -38,9 +43,9 @@ add_test(NAME HwBridge.UmlFullLoop
 set_tests_properties(HwBridge.UmlFullLoop PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
 
 # sim_kinematic's CAN mode (the world as the robot's motors) and the bridge through it.
-walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::lcm_bus)
+walknet_add_test(world_motors_test.cpp LIBS walknet::sim_kinematic_can walknet::bridge_rig walknet::lcm_bus)
 
 # Walking through the bridge in one process (fake CAN, fake clock): the six agents on the
 # bridge's sensors, its leg odometry against the world's true body motion.
 walknet_add_test(bridge_walk_odometry_test.cpp
-  LIBS walknet::sim_kinematic_can walknet::hw_bridge_core walknet::hw_bridge_messages walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
+  LIBS walknet::sim_kinematic_can walknet::bridge_rig walknet::hw_bridge_messages walknet::leg_agent_node walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)

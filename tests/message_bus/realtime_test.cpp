@@ -10,7 +10,7 @@
 
 #include <functional>
 
-#include "walknet/message_bus/realtime.hpp"
+#include "walknet/program/realtime.hpp"
 
 namespace walknet {
 namespace {

@@ -1,4 +1,4 @@
-#include "walknet/message_bus/realtime.hpp"
+#include "walknet/program/realtime.hpp"
 
 #include <sched.h>
 #include <spdlog/spdlog.h>
