@@ -21,7 +21,7 @@ add_library(walknet::hw_bridge_messages ALIAS walknet_hw_bridge_messages)
 # The process's cycle on an injected MessageBus, Clock and CAN wait (BridgeNode).
 add_library(walknet_hw_bridge_node src/bridge_node.cpp)
 target_link_libraries(walknet_hw_bridge_node
-  PUBLIC walknet::hw_bridge_core walknet::message_bus
+  PUBLIC walknet::hw_bridge_core walknet::message_bus walknet::analysis_core
   PRIVATE walknet::hw_bridge_messages spdlog::spdlog walknet::warnings)
 add_library(walknet::hw_bridge_node ALIAS walknet_hw_bridge_node)
 

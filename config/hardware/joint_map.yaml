@@ -33,6 +33,7 @@ bridge:
   contact_load_n: 10       # ground contact above this foot load [N]; half of 12 kg g / 6 feet
   max_tracking_error: 0.3  # the integrated target stays within this of the measured angle
   fault_policy: leg        # leg: a motor fault makes its leg safe; robot: every leg
+  bus_bitrate_bps: 1000000 # every bus's bitrate (ip link set canN type can bitrate ...): the bridge's load figures and start-up check
 
 joint_defaults:
   direction: 1

@@ -23,8 +23,8 @@ const std::string kJointMap = configFile("hardware/joint_map.yaml");
 // The cycle hw_bridge runs (BridgeNode::cycle) on a memq:// bus and a fake clock, with
 // constant-velocity legs answering every tick: sample(), the motors answer, sense(), the
 // body state and six leg sensors published, the six answers dispatched, actuate() (two
-// exchanges per motor). The motors' work is not timed.
-void BM_BridgeCycle(benchmark::State& state) {
+// exchanges per motor). The motors' work is not timed. One period of the clock per cycle.
+void runCycles(benchmark::State& state, BridgeNodeOptions options) {
   const JointMap map = loadJointMap(kJointMap);
   const RobotGeometry geometry = loadRobotGeometry(configFile("robots/stick_insect.yaml"));
   const MitMotorCodec codec(map.host_id);
@@ -52,7 +52,7 @@ void BM_BridgeCycle(benchmark::State& state) {
   LcmBus bus("memq://");
   const Channels channels("BENCH_");
   FakeClock clock;
-  BridgeNodeOptions options;
+  const Duration period = fromSeconds(1.0 / (options.can_rate_hz > 0 ? options.can_rate_hz : options.rate_hz));
   options.auto_activate = true;
   options.insecure = true;  // memq:// in this process only
   options.rest_height = geometry.body.rest_height;
@@ -66,7 +66,7 @@ void BM_BridgeCycle(benchmark::State& state) {
                   }));
   respond();
   for (auto _ : state) {
-    clock.advance(std::chrono::milliseconds(10));
+    clock.advance(period);
     benchmark::DoNotOptimize(node.cycle());
     state.PauseTiming();
     respond();
@@ -74,9 +74,21 @@ void BM_BridgeCycle(benchmark::State& state) {
   }
   state.counters["frames_per_cycle"] = double(bridge.counters().frames_sent) / double(bridge.counters().cycles);
   if (bridge.legMode(LegId::L1) != LegMode::Commanded) state.SkipWithError("the bridge left the commanded mode");
-  if (node.lateCycles() > 0) state.SkipWithError("a cycle went out without every answer");
+  if (node.lateTicks() > 0) state.SkipWithError("a tick went without every answer");
 }
+
+void BM_BridgeCycle(benchmark::State& state) { runCycles(state, {}); }
 BENCHMARK(BM_BridgeCycle);
+
+// The CAN cycle ten times faster than the ticks (--rate 100 --can-rate 1000): per CAN
+// cycle one exchange per motor (the replies to the last commands read, the latest answers
+// sent), every tenth publishes a tick and dispatches six answers.
+void BM_BridgeCanCycleAt10xTheTickRate(benchmark::State& state) {
+  BridgeNodeOptions options;
+  options.can_rate_hz = 10 * options.rate_hz;
+  runCycles(state, options);
+}
+BENCHMARK(BM_BridgeCanCycleAt10xTheTickRate);
 
 void printBusLoad() {
   const JointMap map = loadJointMap(kJointMap);

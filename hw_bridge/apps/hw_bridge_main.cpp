@@ -33,7 +33,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--robot", robot_file, "robot geometry YAML, for the foot loads and the leg odometry")
       ->capture_default_str();
-  app.add_option("--rate", options.rate_hz, "control cycles per second [Hz]")->check(CLI::Range(1.0, 2000.0))->capture_default_str();
+  app.add_option("--rate", options.rate_hz, "ticks per second: BODY_STATE and LEG_SENSOR_<leg> to the agents [Hz]")
+      ->check(CLI::Range(1.0, 2000.0))
+      ->capture_default_str();
+  app.add_option("--can-rate", options.can_rate_hz,
+                 "CAN cycles per second, a whole multiple of --rate (e.g. 1000 with --rate 100): the motors get the "
+                 "agents' latest commands every CAN cycle and every n-th cycle's state is a tick; 0: one CAN cycle "
+                 "per tick, which asks the motors for their state and waits for the agents' answers [Hz]")
+      ->check(CLI::Range(0.0, 5000.0))
+      ->capture_default_str();
   app.add_flag("--auto-activate", options.auto_activate,
                "enter motor mode at start; otherwise activation needs a LIFECYCLE_COMMAND (target hw_bridge, transition 1)");
   app.add_flag("--insecure", options.insecure,

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "walknet/hw_bridge/bus_load.hpp"
+
 namespace walknet {
 namespace {
 
@@ -76,6 +78,7 @@ HardwareBridge::HardwareBridge(JointMap map, const RobotGeometry& geometry, cons
     m.config = &map_.joints[i];
     m.bus = busOf(*m.config, buses_);
   }
+  for (const auto& [name, bus] : buses_) traffic_[name] = {};
 }
 
 double HardwareBridge::target(LegId leg, int joint) const {
@@ -170,6 +173,9 @@ void HardwareBridge::send(Motor& m, const CanFrame& frame) {
   m.last_frame = frame;
   if (m.bus->send(frame)) {
     ++counters_.frames_sent;
+    BusTraffic& t = traffic_[m.config->bus];
+    ++t.frames_sent;
+    t.bits += static_cast<std::uint64_t>(canFrameBits(frame.length, false));
     ++m.in_flight;
   } else
     ++counters_.send_failures;  // a motor that hears nothing stops replying: caught as a missing reply
@@ -186,6 +192,9 @@ void HardwareBridge::readBuses(TimePoint now) {
     bus->receive(rx_);
     for (const CanFrame& f : rx_) {
       if (!f.error) {
+        BusTraffic& t = traffic_[name];
+        ++t.frames_received;
+        t.bits += static_cast<std::uint64_t>(canFrameBits(std::min<int>(f.length, 8), false));
         handleReply(bus, f, now);
         continue;
       }

@@ -14,6 +14,13 @@ void LegOdometry::reset() {
   started_ = false;
 }
 
+PlanarMotion planarMotion(const Pose& from, const Pose& to, double dt) {
+  if (!(dt > 0)) return {};
+  const Eigen::Vector3d moved = from.rotation.transpose() * (to.translation - from.translation);
+  const double dyaw = to.rollPitchYaw().z() - from.rollPitchYaw().z();
+  return {moved.x() / dt, std::atan2(std::sin(dyaw), std::cos(dyaw)) / dt};
+}
+
 OdometryEstimate LegOdometry::update(const std::array<JointAngles, kLegCount>& angles,
                                      const std::array<bool, kLegCount>& contact, double dt) {
   std::array<Eigen::Vector3d, kLegCount> body_feet;
@@ -59,12 +66,9 @@ OdometryEstimate LegOdometry::update(const std::array<JointAngles, kLegCount>& a
 
   out.pose = pose_;
   out.feet_in_contact = down;
-  if (dt > 0) {
-    const Eigen::Vector3d moved = previous.rotation.transpose() * (pose_.translation - previous.translation);
-    out.forward_speed = moved.x() / dt;
-    const double dyaw = pose_.rollPitchYaw().z() - previous.rollPitchYaw().z();
-    out.yaw_rate = std::atan2(std::sin(dyaw), std::cos(dyaw)) / dt;
-  }
+  const PlanarMotion motion = planarMotion(previous, pose_, dt);
+  out.forward_speed = motion.forward_speed;
+  out.yaw_rate = motion.yaw_rate;
   std::vector<Eigen::Vector2d> polygon;
   double ground_z = 0.0;
   for (std::size_t i = 0; i < kLegCount; ++i)

@@ -23,6 +23,12 @@ constexpr double kSlipCounted = 1e-6;
 // give) carries no load and leaves the body fit [m]; it loses ground contact only at
 // lift_off_height, which acts as the contact sensor's hysteresis.
 constexpr double kUnloadTolerance = 1e-3;
+// A stance foot its leg lifts faster than this (its commanded position above its ground
+// point under the present pose, the spring as it is) leaves the fit at once: 1 mm in a
+// 10 ms step. A rate, not a distance: per step a foot rises by speed × dt, so a distance
+// would keep a lifting foot in the fit at short steps (at 1 kHz below 1 m/s), where it
+// drags the body down as the other feet's springs give, and the robot never lifts a leg.
+constexpr double kUnloadSpeed = 0.1;  // [m/s]
 
 }  // namespace
 
@@ -196,7 +202,7 @@ void KinematicWorld::holdFrozenFeetUnderTheBody(const std::array<Eigen::Vector3d
 // Step 3: Kabsch fit of the commanded body-frame feet (at their tarsus springs' present
 // deflection) to their world points. Contact is unilateral: a foot cannot pull the body
 // down. First the feet the legs lift (above their ground points under the present pose,
-// the springs as they are; a held leg lifts nothing) leave the fit; then, iteratively, the
+// the springs as they are, faster than kUnloadSpeed; a held leg lifts nothing) leave the fit; then, iteratively, the
 // foot highest above its ground point under the pose the other feet give — with its spring
 // fully extended (`reach`): a spring lets a foot follow the ground the body rises away from by
 // leg_compliance — if by more than kUnloadTolerance, is unloaded and the rest are fitted
@@ -208,14 +214,15 @@ KinematicWorld::LiftOffFit KinematicWorld::fitWithLiftOff(const std::array<Eigen
                                                           std::array<bool, kLegCount> in_fit,
                                                           const std::array<bool, kLegCount>& may_lift,
                                                           const std::array<bool, kLegCount>& frozen,
-                                                          const Pose& fallback) const {
+                                                          const Pose& fallback, double dt) const {
   std::vector<Eigen::Vector3d> body, world;
   LiftOffFit out;
-  // Feet the legs actively lift (above their ground points under the present pose)
-  // leave the fit first, highest first, as long as the others still hold the body.
+  // Feet the legs actively lift (above their ground points under the present pose, by
+  // more than kUnloadSpeed × dt) leave the fit first, highest first, as long as the others
+  // still hold the body.
   for (;;) {
     int highest = -1;
-    double highest_lift = kUnloadTolerance;
+    double highest_lift = kUnloadSpeed * dt;
     for (int i = 0; i < kLegCount; ++i) {
       if (!in_fit[i] || !may_lift[i] || frozen[i]) continue;
       const double lift = fallback.toWorld(body_feet[i]).z() - ground_point_[i].z();
@@ -358,7 +365,7 @@ void KinematicWorld::step(const LegCommands& commands, double dt) {
   holdFrozenFeetUnderTheBody(sprung_feet, frozen, in_fit);
 
   // Step 3: the body pose from the loaded feet on the ground.
-  const LiftOffFit fit = fitWithLiftOff(sprung_feet, reach, in_fit, may_lift, frozen, pose_);
+  const LiftOffFit fit = fitWithLiftOff(sprung_feet, reach, in_fit, may_lift, frozen, pose_, dt);
   Pose pose = pose_;
   std::array<bool, kLegCount> unloaded{}, lifted{};
   body_.strain = 0.0;

@@ -4,6 +4,7 @@
 // emergency stop, the status, and lockstep's robot time and waits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "bridge_rig.hpp"
@@ -35,21 +36,22 @@ class BridgeNodeTest : public ::testing::Test {
   }
   ~BridgeNodeTest() override { bus_.unsubscribe(record_); }
 
-  BridgeNode& start(BridgeNodeOptions options) {
+  // `meanwhile`: what runs while the node waits for messages (as inProcessWaits).
+  BridgeNode& start(BridgeNodeOptions options, std::function<bool()> meanwhile = {}) {
     options.rate_hz = kRate;
     options.rest_height = geometry_.body.rest_height;
     options.wall_utime = [this] {
       return std::chrono::duration_cast<std::chrono::microseconds>(clock_.now().time_since_epoch()).count();
     };
     node_ = std::make_unique<BridgeNode>(bus_, clock_, *bridge_, channels_, options,
-                                         inProcessWaits(bus_, clock_, [this] { return motorsAnswer(0.0); }));
+                                         inProcessWaits(bus_, clock_, [this] { return motorsAnswer(0.0); }, std::move(meanwhile)));
     motorsAnswer(0.0);  // the replies to the enter-motor-mode frames
     return *node_;
   }
-  BridgeNode& startActive(BridgeNodeOptions options = {}) {
+  BridgeNode& startActive(BridgeNodeOptions options = {}, std::function<bool()> meanwhile = {}) {
     options.auto_activate = true;
     options.insecure = true;
-    return start(options);
+    return start(options, std::move(meanwhile));
   }
   // The motors answer what reached them, then move for `dt`. True if any answered.
   bool motorsAnswer(double dt) {
@@ -64,11 +66,11 @@ class BridgeNodeTest : public ::testing::Test {
     return answered;
   }
   // A period of the clock, then one cycle of the node; the motors take the commands.
-  CycleOutput cycle() {
-    clock_.advance(fromSeconds(1.0 / kRate));
+  CycleOutput cycle(double period = 1.0 / kRate) {
+    clock_.advance(fromSeconds(period));
     channels_seen_.clear();
     const CycleOutput out = node_->cycle();
-    motorsAnswer(1.0 / kRate);
+    motorsAnswer(period);
     return out;
   }
   int motorsInMotorMode() const {
@@ -110,7 +112,7 @@ TEST_F(BridgeNodeTest, ACyclePublishesTheBodyStateThenTheSixSensorsAndSendsTheir
       "LEG_COMMAND_R1",   "LEG_COMMAND_R2",   "LEG_COMMAND_R3"};
   EXPECT_EQ(channels_seen_, expected);
   EXPECT_EQ(node.tick(), 2);
-  EXPECT_EQ(node.lateCycles(), 0u);
+  EXPECT_EQ(node.lateTicks(), 0u);
   // The answers to this cycle's sensors went out in this cycle: the beta motors were told
   // to move at 0.3 rad/s (12 bits over the velocity range) after this cycle, not the next.
   for (LegId leg : kAllLegs) {
@@ -199,7 +201,94 @@ TEST_F(BridgeNodeTest, LockstepStampsTheRobotsTimeAndStopsWaitingForASilentLeg) 
   ASSERT_EQ(utimes.size(), 4u);
   for (std::size_t i = 1; i < utimes.size(); ++i) EXPECT_EQ(utimes[i] - utimes[i - 1], 10000) << i;
   // R2 was waited for at tick 0 (up to the timeout), then no more: it missed that tick.
-  EXPECT_EQ(node_->lateCycles(), 1u);
+  EXPECT_EQ(node_->lateTicks(), 1u);
+}
+
+// A CAN cycle ten times faster than the ticks (the servo loop of a legged robot, agents at
+// 100 Hz): every CAN cycle commands every motor once with the agents' latest answer, every
+// tenth publishes a tick, and the state a tick carries is the latest CAN cycle's.
+TEST_F(BridgeNodeTest, AFasterCanCycleCommandsEveryMotorEveryCycleAndPublishesEveryTenthFromTheLatestState) {
+  BridgeNodeOptions options;
+  options.can_rate_hz = 10 * kRate;
+  const double can_period = 1.0 / options.can_rate_hz;
+  std::vector<double> published_beta, true_beta;
+  auto sub = bus_.subscribe<leg_sensor_t>(channels_.legSensor(LegId::L1), [&](const leg_sensor_t& s) {
+    published_beta.push_back(s.angle[1]);
+    true_beta.push_back(map_.joint(LegId::L1, 1).jointAngle(motor(LegId::L1, 1).position));
+  });
+  BridgeNode& node = startActive(options);
+  constexpr double kBetaSpeed = 2.0;  // [rad/s]: 0.02 rad per tick, 0.002 per CAN cycle
+  legs_.setAll({0.0, kBetaSpeed, 0.0});
+  const std::uint64_t sent_before = bridge_->counters().frames_sent;
+  int body_states = 0;
+  for (int i = 0; i < 100; ++i) {
+    cycle(can_period);
+    body_states += static_cast<int>(std::count(channels_seen_.begin(), channels_seen_.end(), "BODY_STATE"));
+  }
+  bus_.handle(std::chrono::milliseconds(0));
+  EXPECT_EQ(node.canCycles(), 100u);
+  EXPECT_EQ(node.tick(), 10);
+  EXPECT_EQ(body_states, 10);
+  EXPECT_EQ(bridge_->counters().frames_sent - sent_before, 100u * kJointCount) << "one exchange per motor and CAN cycle";
+  EXPECT_EQ(node.lateTicks(), 0u) << "every answer came before the next tick";
+  // The tick's state is at most one CAN cycle old (the replies to the last commands): the
+  // joint moves 0.002 rad in one, 0.02 rad in a tick; 0.0004 rad is the protocol's step.
+  ASSERT_EQ(published_beta.size(), 10u);
+  for (std::size_t k = 2; k < published_beta.size(); ++k)
+    EXPECT_NEAR(published_beta[k], true_beta[k], kBetaSpeed * can_period + 0.0008) << "tick " << k;
+  EXPECT_GT(true_beta.back() - true_beta[1], 0.8 * kBetaSpeed * 0.08) << "the legs' command moved the joint";
+}
+
+// Run on its clock, the node reports the CAN cycle's rate, its lateness and each bus's
+// frames and load in its status: 6 motors per bus, each a command and a reply of 111 bits
+// per CAN cycle at 1 kHz, is 133.2 % of 1 Mbit/s (a real bus could not carry it: the
+// bridge warns at start; vcan and these fake buses have no bitrate).
+TEST_F(BridgeNodeTest, TheStatusGivesTheCanCyclesTheirLatenessAndEachBusLoad) {
+  std::vector<process_status_t> status;
+  auto sub = bus_.subscribe<process_status_t>(channels_.status(BridgeNode::kProcessName),
+                                              [&](const process_status_t& s) { status.push_back(s); });
+  BridgeNodeOptions options;
+  options.can_rate_hz = 10 * kRate;
+  BridgeNode& node = startActive(options, [this] { return motorsAnswer(0.0); });
+  const TimePoint end = clock_.now() + std::chrono::milliseconds(1500);
+  node.run([&] { return clock_.now() >= end; });
+  bus_.handle(std::chrono::milliseconds(0));
+  ASSERT_EQ(status.size(), 1u);
+  EXPECT_NEAR(status[0].rate_hz, kRate, 1.0);
+  const std::string& d = status[0].detail;
+  EXPECT_NE(d.find("CAN cycles 1000/s, started late p50 0 us, p99 0 us, max 0 us, busiest bus 133.2 % (can0)"),
+            std::string::npos)
+      << d;
+  // Per bus: enter motor mode, one command per motor and CAN cycle, exit motor mode at the
+  // stop; a reply to each but the last cycle's commands and the exits.
+  ASSERT_EQ(node.canCycles(), 1500u);
+  for (const auto& [bus, traffic] : bridge_->busTraffic()) {
+    EXPECT_EQ(traffic.frames_sent, 6u * (1 + 1500 + 1)) << bus;
+    EXPECT_EQ(traffic.frames_received, 6u * (1 + 1499)) << bus;
+    EXPECT_EQ(traffic.bits, 111u * (traffic.frames_sent + traffic.frames_received)) << bus;
+  }
+  EXPECT_EQ(node.cycleStartLateness().count(), node.canCycles());
+  EXPECT_EQ(node.cycleStartLateness().max(), Duration::zero()) << "a fake clock is never late";
+}
+
+TEST_F(BridgeNodeTest, ACanRateThatIsNoWholeMultipleOfTheRateOrFasterInLockstepIsRefusedNamingTheOption) {
+  BridgeNodeOptions options;
+  options.can_rate_hz = 250;
+  try {
+    startActive(options);
+    ADD_FAILURE() << "250 Hz is no whole multiple of 100 Hz";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--can-rate 250 must be a whole multiple of --rate 100"), std::string::npos)
+        << e.what();
+  }
+  options.can_rate_hz = 1000;
+  options.lockstep = true;
+  try {
+    startActive(options);
+    ADD_FAILURE() << "lockstep steps the world once per state request";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--can-rate above --rate needs real time"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -177,7 +177,10 @@ class BridgeWalk {
 // the world's truth), their LEG_COMMAND_<leg> into the node (or the world).
 class AgentBridgeWalk : public BridgeWalk {
  public:
-  AgentBridgeWalk(double world_dt, int bridge_every, double v_ref, Path path = Path::Sampled)
+  // `can_cycles_per_tick` > 1: the bridge's CAN cycle every `bridge_every` world steps, its
+  // ticks that many CAN cycles apart (BridgeNodeOptions::can_rate_hz).
+  AgentBridgeWalk(double world_dt, int bridge_every, double v_ref, Path path = Path::Sampled,
+                  int can_cycles_per_tick = 1)
       : BridgeWalk(world_dt, bridge_every, path), bus_("memq://"), channels_("BWALK_"),
         parameters_(loadControllerParameters(kConfig + "controller.yaml")),
         nets_(loadTargetNets(kConfig + "target_net.yaml")),
@@ -195,7 +198,8 @@ class AgentBridgeWalk : public BridgeWalk {
       return;
     }
     BridgeNodeOptions options;
-    options.rate_hz = 1.0 / (world_dt * bridge_every);
+    options.rate_hz = 1.0 / (world_dt * bridge_every * can_cycles_per_tick);
+    if (can_cycles_per_tick > 1) options.can_rate_hz = 1.0 / (world_dt * bridge_every);
     options.auto_activate = true;
     options.insecure = true;  // memq:// in this process only
     options.rest_height = geometry_.body.rest_height;
@@ -272,6 +276,36 @@ TEST(BridgeWalkOdometry, WalknetAgentsAt100Hz) {
   expectOdometryFollowsTruth(r, 1.0);
   EXPECT_FALSE(r.fell);
   EXPECT_EQ(r.undetermined, 0);
+}
+
+// ... at 100 Hz on a 1 kHz CAN cycle (the motors commanded ten times per tick with the
+// agents' latest answer, the ticks from the latest replies, the world stepping at 1 kHz),
+// as far as at 100 Hz with one CAN cycle per tick (within a tenth) ...
+TEST(BridgeWalkOdometry, WalknetAgentsAt100HzOnA1kHzCanCycle) {
+  AgentBridgeWalk fast_can(0.001, 1, 0.15, Path::Sampled, 10);
+  AgentBridgeWalk one_cycle_per_tick(0.01, 1, 0.15);
+  const WalkRecord r = fast_can.walk(12.0), reference = one_cycle_per_tick.walk(12.0);
+  std::cout << "one CAN cycle per tick: " << describe(reference) << "\n";
+  expectOdometryFollowsTruth(r, 1.0);
+  EXPECT_FALSE(r.fell);
+  EXPECT_EQ(r.undetermined, 0);
+  EXPECT_NEAR(r.true_distance, reference.true_distance, 0.1 * reference.true_distance);
+}
+
+// The reference path at 1 kHz: the agents straight on a world stepping every millisecond,
+// at 100 Hz (each command held for ten steps) and at 1 kHz, walk as at 100 Hz. (Before the
+// world's lift-off became a rate, neither lifted a leg: kinematic_world_test's
+// ALiftingLegLeavesTheGroundAtAnyTickRate.)
+TEST(BridgeWalkOdometry, TheAgentsWalkOnAWorldSteppingAt1kHzAsAt100Hz) {
+  AgentBridgeWalk at_100_hz(0.01, 1, 0.15, Path::Direct), agents_at_100_hz(0.001, 10, 0.15, Path::Direct),
+      agents_at_1_khz(0.001, 1, 0.15, Path::Direct);
+  const WalkRecord reference = at_100_hz.walk(12.0);
+  for (AgentBridgeWalk* walk : {&agents_at_100_hz, &agents_at_1_khz}) {
+    const WalkRecord r = walk->walk(12.0);
+    SCOPED_TRACE(describe(r));
+    EXPECT_FALSE(r.fell);
+    EXPECT_NEAR(r.true_distance, reference.true_distance, 0.05 * reference.true_distance);
+  }
 }
 
 // ... and at the 10 Hz of HwBridge.UmlFullLoop (world and bridge at one rate, as there).

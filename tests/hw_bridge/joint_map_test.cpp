@@ -105,6 +105,17 @@ TEST(JointMap, CompliantStanceIsOptionalAndABadValueNamesTheField) {
   EXPECT_NE(typo.find("compliant_stances"), std::string::npos) << typo;
 }
 
+TEST(JointMap, TheBusBitrateIsOptionalAndMustBePositive) {
+  EXPECT_EQ(parseJointMap(shippedText(), "map.yaml").settings.bus_bitrate, 1e6) << "the shipped map's";
+  EXPECT_EQ(parseJointMap(replaced("  bus_bitrate_bps: 1000000", "  bus_bitrate_bps: 500000"), "map.yaml")
+                .settings.bus_bitrate,
+            5e5);
+  EXPECT_EQ(parseJointMap(replaced("  bus_bitrate_bps: 1000000", ""), "map.yaml").settings.bus_bitrate, 1e6)
+      << "the default";
+  const std::string bad = errorOf(replaced("  bus_bitrate_bps: 1000000", "  bus_bitrate_bps: -1"));
+  EXPECT_NE(bad.find("bridge.bus_bitrate_bps"), std::string::npos) << bad;
+}
+
 TEST(BusLoad, FrameBitsAndTheShippedMapAt100Hz) {
   EXPECT_EQ(canFrameBits(8, false), 111);  // 44 + 64 + 3
   EXPECT_EQ(canFrameBits(8, true), 135);   // + floor(97 / 4) stuff bits

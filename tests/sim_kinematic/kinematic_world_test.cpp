@@ -154,6 +154,24 @@ TEST(KinematicWorld, LiftingALegLiftsItsFootOffTheGroundAndLoadsTheOthers) {
   EXPECT_NEAR(world.body().height, 0.20, 1e-9) << "the lifted leg does not drag the body down";
 }
 
+// The same lift at 100 Hz, 1 kHz and 2 kHz steps: the foot leaves the ground and the body
+// stays where it was. (When "lifted" meant 1 mm above the ground in one step, a foot rising
+// slower than 1 m/s at 1 kHz stayed in the body fit, the other feet's springs gave, the
+// body sank with it, and no leg ever lifted: the robot stood at 1 kHz.)
+TEST(KinematicWorld, ALiftingLegLeavesTheGroundAtAnyTickRate) {
+  for (double dt : {0.01, 0.001, 0.0005}) {
+    WorldConfig config;
+    config.dt = dt;
+    KinematicWorld world = makeWorld(config);
+    LegCommands c = still();
+    command(c, LegId::L2, 0.0, 2.0, 0.0);
+    for (int k = 0; k < static_cast<int>(std::lround(0.05 / dt)); ++k) world.step(c);
+    EXPECT_FALSE(world.leg(LegId::L2).ground_contact) << dt << " s steps";
+    EXPECT_EQ(world.body().legs_in_stance, 5) << dt << " s steps";
+    EXPECT_NEAR(world.body().height, 0.20, 1e-6) << dt << " s steps: the lifted leg does not drag the body down";
+  }
+}
+
 TEST(KinematicWorld, JointSpeedIsCappedAndAnglesStayWithinLimits) {
   KinematicWorld world = makeWorld();
   LegCommands c = still();

@@ -71,6 +71,9 @@ struct BridgeSettings {
   // instead of fighting each other through it (docs/hardware.md, "The cycle").
   bool compliant_stance = true;
   FaultPolicy fault_policy = FaultPolicy::Leg;
+  // Every bus's bitrate [bit/s]: the bridge reports its load against it and warns at start
+  // when its cycle would not fit (docs/hardware.md, "Bus load").
+  double bus_bitrate = 1e6;
 };
 
 struct JointMap {

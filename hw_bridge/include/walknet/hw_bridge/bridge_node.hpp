@@ -4,16 +4,21 @@
 // Each cycle k asks the motors for their state, publishes BODY_STATE(k), then the six
 // LEG_SENSOR_<leg>(k), waits (briefly) for the six LEG_COMMAND_<leg>(k) and sends them to
 // the motors. In lockstep (a simulated robot only) the robot's time advances one period
-// per cycle and the cycle waits for the agents. The bus, the clock and both waits are
-// injected: main blocks on the CAN sockets and the bus on the wall clock, tests run the
-// same cycle on memq:// with fake CAN buses and a fake clock.
+// per cycle and the cycle waits for the agents. With a CAN cycle faster than the ticks
+// (can_rate_hz, the servo loop of legged robots) the motors get the agents' latest
+// commands every CAN cycle and every n-th cycle publishes a tick. The bus, the clock and
+// both waits are injected: main blocks on the CAN sockets and the bus on the wall clock,
+// tests run the same cycle on memq:// with fake CAN buses and a fake clock.
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "walknet/analysis/tick_latency.hpp"
 #include "walknet/clock.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
 #include "walknet/message_bus/message_bus.hpp"
@@ -22,7 +27,14 @@
 namespace walknet {
 
 struct BridgeNodeOptions {
-  double rate_hz = 100.0;       // control cycles per second of the clock
+  double rate_hz = 100.0;       // ticks (BODY_STATE and LEG_SENSOR_<leg> to the agents) per second of the clock
+  // CAN cycles per second; 0: one per tick. Faster (an integer multiple of rate_hz, real
+  // time only), each CAN cycle reads the motors' replies to the last cycle's commands —
+  // their state at most one CAN period old —, integrates and sends the agents' latest
+  // commands, and every (can_rate_hz / rate_hz)-th cycle publishes that state as a tick:
+  // one exchange per motor and CAN cycle instead of two per tick, the agents' answers not
+  // waited for.
+  double can_rate_hz = 0.0;
   // For a simulated robot only (sim_kinematic --io can --mode lockstep): the robot's time is
   // the cycle count times the period, the cycle waits for every live agent's answer and for
   // the replies (each at most answer_timeout), BODY_STATE.lockstep is true.
@@ -50,22 +62,30 @@ class BridgeNode {
 
   // Configures `bridge` (opening its buses is the configuration; lifecycle messages can
   // still clean up and configure again), subscribes, and with auto_activate activates it.
+  // Throws std::invalid_argument, naming the option, for a can_rate_hz that is not a
+  // multiple of rate_hz or that is faster in lockstep.
   BridgeNode(MessageBus& bus, const Clock& clock, HardwareBridge& bridge, const Channels& channels,
              BridgeNodeOptions options, BridgeWaits waits);
 
   // Until `stop()`: one cycle per period of the clock, the messages dispatched in between;
   // then motor mode is left.
   void run(const std::function<bool()>& stop);
-  // One cycle, now: sample, the replies (waited for), sense, BODY_STATE and the six
+  // One CAN cycle, now: sample, the replies (waited for), sense, BODY_STATE and the six
   // LEG_SENSOR_<leg> of tick k when every leg is measured, the faults, the answers to tick
-  // k (waited for), actuate, and about once a second the status. Returns what was sensed.
+  // k (waited for), actuate, and about once a second the status. With a faster CAN cycle:
+  // sense (the replies to the last commands), tick k only every n-th cycle, actuate.
+  // Returns what was sensed.
   CycleOutput cycle();
 
   // The next tick to publish (ticks published so far).
   std::int64_t tick() const { return tick_; }
+  std::uint64_t canCycles() const { return can_cycles_; }
   std::uint64_t messagesReceived() const { return received_; }
-  // Cycles whose commands went out without every leg's answer.
-  std::uint64_t lateCycles() const { return late_cycles_; }
+  // Ticks without every leg's answer in time: before the tick's commands went out, or with
+  // a faster CAN cycle, before the next tick.
+  std::uint64_t lateTicks() const { return late_ticks_; }
+  // How late run() started each CAN cycle after its due time [ns], over the whole run.
+  const analysis::LatencyHistogram& cycleStartLateness() const { return start_late_total_; }
 
  private:
   void subscribe();
@@ -76,6 +96,18 @@ class BridgeNode {
   std::int64_t cycleUtime() const;
   void waitForReplies(TimePoint since);
   void waitForAnswers();
+  // Counts the legs whose latest answer is older than `tick`.
+  void countLateAnswers(std::int64_t tick, const std::array<bool, kLegCount>& waited);
+  void warnIfTheBusesCannotCarryTheCycle() const;
+  // Of `cycles` cycles in `over` seconds, the traffic counted since `since`: CAN cycles per
+  // second, how late they started and the busiest bus (short enough for the status), and
+  // per bus the frames and the load (for the log).
+  struct Timing {
+    std::string cycles;
+    std::string buses;
+  };
+  Timing timing(const analysis::LatencyHistogram& late, std::uint64_t cycles,
+                     const std::map<std::string, BusTraffic>& since, double over) const;
   void publishStatus(TimePoint now);
 
   MessageBus& bus_;
@@ -84,7 +116,8 @@ class BridgeNode {
   Channels channels_;
   BridgeNodeOptions options_;
   BridgeWaits waits_;
-  Duration period_;
+  int cycles_per_tick_ = 1;  // CAN cycles per tick
+  Duration period_;          // of the CAN cycle
   // The cycle's deadlines: replies to the state request, then the agents' answers. In
   // lockstep the robot waits for both, up to answer_timeout each.
   Duration reply_wait_;
@@ -94,17 +127,26 @@ class BridgeNode {
   TimePoint robot_start_{};
   std::int64_t utime_start_ = 0;
 
+  TimePoint started_{};  // run()'s start
   std::int64_t tick_ = 0;
+  std::uint64_t can_cycles_ = 0;
   std::uint64_t received_ = 0;
   std::array<std::int64_t, kLegCount> answered_tick_{};  // the tick of each leg's latest command
-  std::uint64_t late_cycles_ = 0;
+  std::uint64_t late_ticks_ = 0;
   std::array<std::uint64_t, kLegCount> late_by_leg_{};
   // Per cycle, for the trace (--log-level debug): when each leg's answers came, relative to
   // the cycle's publication, and which tick they answered.
   TimePoint published_at_{};
+  // A faster CAN cycle: the body's pose at the last tick, and when.
+  std::optional<Pose> last_tick_pose_;
+  TimePoint last_tick_at_{};
   std::array<std::string, kLegCount> answers_seen_;
   TimePoint next_status_{};
-  std::uint64_t cycles_since_status_ = 0;
+  std::uint64_t ticks_since_status_ = 0;
+  std::uint64_t can_cycles_since_status_ = 0;
+  analysis::LatencyHistogram start_late_;        // since the last status
+  analysis::LatencyHistogram start_late_total_;  // the whole run
+  std::map<std::string, BusTraffic> traffic_at_status_;
   std::vector<Subscription> subscriptions_;
 };
 

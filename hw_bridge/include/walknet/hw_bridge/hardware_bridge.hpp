@@ -94,6 +94,14 @@ struct BridgeCounters {
   std::uint64_t clamped_positions = 0;
 };
 
+// The frames of one bus, both ways, and their length on the wire (bus_load.hpp's bits:
+// no stuffing, interframe space included), counted since the bridge was made.
+struct BusTraffic {
+  std::uint64_t frames_sent = 0;
+  std::uint64_t frames_received = 0;  // data frames, of the motors or not
+  std::uint64_t bits = 0;
+};
+
 struct TransitionResult {
   bool ok = false;
   std::string message;
@@ -135,6 +143,8 @@ class HardwareBridge {
   LegMode legMode(LegId leg) const { return legs_[static_cast<std::size_t>(index(leg))].mode; }
   bool emergencyStopEngaged() const { return estop_; }
   const BridgeCounters& counters() const { return counters_; }
+  // Per bus of the joint map, by interface name.
+  const std::map<std::string, BusTraffic>& busTraffic() const { return traffic_; }
   const JointMap& jointMap() const { return map_; }
   // The integrated position target of a joint [rad], for tests and the status line.
   double target(LegId leg, int joint) const;
@@ -192,6 +202,7 @@ class HardwareBridge {
   std::vector<BridgeFault> pending_faults_;
   std::vector<CanFrame> rx_;
   BridgeCounters counters_;
+  std::map<std::string, BusTraffic> traffic_;
 };
 
 }  // namespace walknet

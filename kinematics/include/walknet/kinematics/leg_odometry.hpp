@@ -27,6 +27,14 @@ struct OdometryEstimate {
   double slip = 0.0;             // largest stance-foot residual of the fit [m]
 };
 
+// The body's forward speed [m/s] (along its heading at `from`) and yaw rate [rad/s] from
+// pose `from` to pose `to`, `dt` [s] apart (0 for dt <= 0).
+struct PlanarMotion {
+  double forward_speed = 0.0;
+  double yaw_rate = 0.0;
+};
+PlanarMotion planarMotion(const Pose& from, const Pose& to, double dt);
+
 class LegOdometry {
  public:
   explicit LegOdometry(const RobotGeometry& geometry);

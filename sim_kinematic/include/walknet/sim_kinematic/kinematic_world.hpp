@@ -126,7 +126,7 @@ class KinematicWorld {
   LiftOffFit fitWithLiftOff(const std::array<Eigen::Vector3d, kLegCount>& body_feet,
                             const std::array<Eigen::Vector3d, kLegCount>& reach, std::array<bool, kLegCount> in_fit,
                             const std::array<bool, kLegCount>& may_lift, const std::array<bool, kLegCount>& frozen,
-                            const Pose& fallback) const;
+                            const Pose& fallback, double dt) const;
   double supportMargin(const Pose& pose, const std::array<bool, kLegCount>& feet) const;
   double heightAboveSurface(const Pose& pose) const;
   Pose fallenPose(const Pose& from) const;
