@@ -80,8 +80,7 @@ int main(int argc, char** argv) {
     // Both waits to the microsecond: a cycle at hundreds of hertz must not round them up to
     // a millisecond.
     waits.can = [&](Duration timeout) {
-      const auto us = std::max<std::int64_t>(0, std::chrono::ceil<std::chrono::microseconds>(timeout).count());
-      const timespec t{static_cast<time_t>(us / 1000000), static_cast<long>(us % 1000000) * 1000};
+      const timespec t = timespecOf(timeout);
       ::ppoll(fds.data(), fds.size(), &t, nullptr);
     };
     waits.messages = [&](Duration timeout) {

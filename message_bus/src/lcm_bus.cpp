@@ -21,6 +21,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_packet.hpp"
 #include <spdlog/spdlog.h>
 
@@ -103,8 +104,7 @@ class UdpmSocket {
   // Waits at most `timeout` for a datagram; false on timeout or a signal.
   bool wait(std::chrono::microseconds timeout) {
     pollfd p{recv_fd_, POLLIN, 0};
-    const auto us = std::max<std::int64_t>(0, timeout.count());
-    const timespec t{static_cast<time_t>(us / 1000000), static_cast<long>(us % 1000000) * 1000};
+    const timespec t = timespecOf(timeout);
     return ppoll(&p, 1, &t, nullptr) > 0;
   }
   // The kernel stamps every datagram it queues; receive() then returns the stamp.

@@ -1,7 +1,8 @@
-// The status states by name keep their wire values, and publishProcessStatus fills every
-// field of process_status_t.
+// The status states by name keep their wire values, publishProcessStatus fills every
+// field of process_status_t (a detail cut to what the wire carries), and a wait's timespec.
 #include <gtest/gtest.h>
 
+#include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_status.hpp"
 
@@ -59,6 +60,39 @@ TEST(ProcessStatus, IsPublishedOnTheSendersStatusChannel) {
   EXPECT_EQ(seen[1].state, 2);
   EXPECT_EQ(seen[1].tick, -1);
   EXPECT_EQ(seen[1].controller_state, -1);
+}
+
+// A detail longer than the wire's 255 bytes per string would be dropped by every receiver
+// as malformed: it arrives cut, at a character's start, and marked.
+TEST(ProcessStatus, ALongDetailArrivesCutToTheWiresLimitAtACharacter) {
+  LcmBus bus("memq://");
+  const Channels channels("PS_");
+  std::vector<process_status_t> seen;
+  auto sub = bus.subscribe<process_status_t>(channels.status("hw_bridge"),
+                                             [&](const process_status_t& s) { seen.push_back(s); });
+  ProcessStatus status;
+  status.detail = std::string(251, 'x') + "\u00b5s and more";  // µ's two bytes: 251 and 252, where the cut falls
+  publishProcessStatus(bus, channels, "hw_bridge", status, 0);
+  status.detail = std::string(255, 'y');
+  publishProcessStatus(bus, channels, "hw_bridge", status, 0);
+  bus.handle(std::chrono::milliseconds(0));
+  bus.handle(std::chrono::milliseconds(0));
+  ASSERT_EQ(seen.size(), 2u) << "neither was dropped";
+  EXPECT_EQ(seen[0].detail, std::string(251, 'x') + "...") << "not half a character";
+  EXPECT_EQ(seen[1].detail, std::string(255, 'y')) << "255 bytes fit";
+}
+
+// Waits rounded up to the microsecond, never negative.
+TEST(Clock, ATimeoutBecomesATimespecRoundedUpToTheMicrosecond) {
+  const std::timespec a = timespecOf(std::chrono::nanoseconds(1500));
+  EXPECT_EQ(a.tv_sec, 0);
+  EXPECT_EQ(a.tv_nsec, 2000);
+  const std::timespec b = timespecOf(std::chrono::microseconds(2345678));
+  EXPECT_EQ(b.tv_sec, 2);
+  EXPECT_EQ(b.tv_nsec, 345678000);
+  const std::timespec c = timespecOf(std::chrono::microseconds(-5));
+  EXPECT_EQ(c.tv_sec, 0);
+  EXPECT_EQ(c.tv_nsec, 0);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #pragma once
 // Time is injected: cores and watchdogs read a Clock, only a main() picks the real one.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 
 namespace walknet {
 
@@ -42,6 +44,13 @@ inline int64_t wallClockUtime() {
 inline double seconds(Duration d) { return std::chrono::duration<double>(d).count(); }
 inline Duration fromSeconds(double s) {
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
+}
+
+// A wait's timeout for ppoll() and the like, rounded up to the microsecond (a wait of a
+// few hundred microseconds must not become zero or a millisecond); negative: zero.
+inline std::timespec timespecOf(Duration timeout) {
+  const auto us = std::max<std::int64_t>(0, std::chrono::ceil<std::chrono::microseconds>(timeout).count());
+  return {static_cast<std::time_t>(us / 1000000), static_cast<long>(us % 1000000) * 1000};
 }
 
 }  // namespace walknet
