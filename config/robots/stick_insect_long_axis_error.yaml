@@ -2,7 +2,7 @@
 # in stick_insect.yaml, and every joint axis is tilted by a small fixed error (up to 2 deg
 # about each axis, drawn once with seed 1998 and written down here, so runs are
 # reproducible). The controller is not told (Cruse et al. 1998: the same controller walks
-# with a changed geometry; walknet-model.md "Geometry": a grown insect is a config change).
+# with a changed geometry; docs/model.md "Geometry": a grown insect is a config change).
 # Body frame: x forward, y left, z up, origin at the height of the leg insertions.
 name: stick_insect_long_axis_error
 body:

@@ -1,4 +1,4 @@
-# One leg stopped briefly during stance (walknet-model.md, behaviour targets: normal
+# One leg stopped briefly during stance (docs/model.md, "Behaviour targets": normal
 # coordination is back within about two steps). Its joints are frozen; the foot leaves
 # the body fit and is dragged along the ground.
 name: block_stance

@@ -1,4 +1,4 @@
-// The behaviours Cruse et al. (1998) claim emerge from Walknet (docs/walknet-model.md,
+// The behaviours Cruse et al. (1998) claim emerge from Walknet (docs/model.md,
 // "Behaviour targets"; docs/behaviour.md), each asserted on a run of the real programs:
 // scripts/walk --no-build --scenario config/scenarios/behaviour/<name>.yaml over udpm on a
 // private port, the claims of the scenario's expect: section checked against the
@@ -78,8 +78,8 @@ TEST(Behaviour, SpeedSweepTetrapodToTripodStanceShortensSwingConstant) {
   std::vector<ScenarioRun> runs;
   for (std::size_t i = 0; i < speeds.size(); ++i) runs.push_back(runScenario("speed_" + speeds[i], 7960 + int(i)));
   for (const ScenarioRun& r : runs) ASSERT_FALSE(r.summary.is_null()) << r.name;
-  // Walknet-model.md: "Period shortens with speed mainly through a shorter stance; swing
-  // duration stays about constant."
+  // A faster walk shortens mainly the stance; the swing takes about the same time at every
+  // speed (docs/model.md, "Behaviour targets").
   std::vector<double> stance, swing, period, four_down;
   for (const ScenarioRun& r : runs) {
     stance.push_back(numberAt(r, "leg_means.stance_duration_s"));

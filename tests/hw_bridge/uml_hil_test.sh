@@ -1,6 +1,7 @@
 #!/bin/sh
-# Hardware-in-the-loop test of hw_bridge on a real kernel CAN stack. This host's kernel has
-# no SocketCAN (docs/platform-notes.md), so it boots user-mode Linux with the host
+# Hardware-in-the-loop test of hw_bridge on a real kernel CAN stack. The kernels of this
+# project's machines have no CAN support (socket(AF_CAN) fails and there is no vcan module;
+# docs/hardware.md, "Testing without hardware"), so it boots user-mode Linux with the host
 # filesystem as root (read-only), loads the CAN modules, creates can0..can2 as vcan buses
 # and runs the init script <init> of this directory as PID 1 in it: uml_hil_init.sh
 # (motor_emulator, hw_bridge, scripted agents, candump) or uml_loop_init.sh (the whole

@@ -39,7 +39,8 @@ class NamespaceHosts {
             sh("ip -n " + sw() + " link set p" + a + " master br0 up") == 0 &&
             sh("ip -n " + h + " addr add 10.213.0." + a + "/24 dev eth0") == 0 &&
             sh("ip -n " + h + " link set eth0 up") == 0 &&
-            // LCM multicast leaves through eth0 (platform notes).
+            // LCM multicast leaves through eth0: a namespace has no default route to send it by
+            // (docs/operations.md, "Multicast and TTL").
             sh("ip -n " + h + " route add 224.0.0.0/4 dev eth0") == 0;
     }
     hosts_ = hosts;

@@ -1,4 +1,4 @@
-// The kinematic world: the loop through the environment (walknet-model.md, steps 1-5).
+// The kinematic world: the loop through the environment (docs/model.md, steps 1-6).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 # The pull of Cruse et al. 1998, p. 634: with the positive feedback on, a body pulled
 # backwards would go on walking backwards after the pull, which animals never do; the
-# supervisor's "walking on" keeps the direction (docs/walknet-model.md, stance net). So
+# supervisor's "walking on" keeps the direction (docs/model.md, "Stance net"). So
 # walking_on stays on here, where every stance alpha joint feeds back the movement the
 # pull imposes. Pulled twice: walking at v_ref 0.2 m/s (a 9 cm tug at 0.3 m/s, faster
 # than it walks), and after v_ref is set to 0 (the reference "stand"; walking_on still

@@ -1,5 +1,5 @@
 # Speed sweep, v_ref = 0.3 m/s on flat ground (Cruse et al. 1998, p. 634 and Fig. 1;
-# walknet-model.md "Behaviour targets": tetrapod, back-to-front wave at low speed,
+# docs/model.md "Behaviour targets": tetrapod, back-to-front wave at low speed,
 # tripod-like at high speed; the period shortens mainly through a shorter stance).
 # scripts/behaviour tabulates step period, stance and swing of the whole sweep.
 name: speed_0.3

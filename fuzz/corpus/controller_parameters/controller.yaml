@@ -1,6 +1,6 @@
 # Leg-controller parameters, shared by all six leg agents (leg_agent --config). Every
-# field is required; units in brackets. Values from the model notes
-# (docs/walknet-model.md in shared/, reaCog numbers scaled to this robot) unless marked
+# field is required; units in brackets. Values from later Walknet work
+# (the reaCog code of Schilling et al. 2013, scaled to this robot; docs/model.md) unless marked
 # "tuned", which means chosen here so that the behaviour targets hold (docs/controller.md).
 
 step:

@@ -44,7 +44,7 @@ joint_defaults:
   direction: 1
   zero_offset: 0.0
   gear_ratio: 1.0
-  max_velocity: 6.2        # the swing net's cap (docs/walknet-model.md)
+  max_velocity: 6.2        # the swing net's cap (docs/model.md, "Swing net")
   model: ak80_9
   kp: 40.0
   kd: 1.0

@@ -1,5 +1,5 @@
 # A stick-insect-proportioned hexapod at robot scale (the HECTOR numbers of later Walknet
-# work; docs/walknet-model.md "Geometry"). Body frame: x forward, y left, z up, origin at
+# work; docs/model.md "Geometry"). Body frame: x forward, y left, z up, origin at
 # the height of the leg insertions, between the middle legs.
 name: stick_insect
 body:

@@ -1,5 +1,5 @@
 # Perturbation: R2's stance movement is blocked for 0.5 s while walking (Cruse et al. 1998,
-# p. 635; walknet-model.md "Behaviour targets": normal coordination is back within about
+# p. 635; docs/model.md "Behaviour targets": normal coordination is back within about
 # two steps). The analyser (walknet_analyse --scenario, which scripts/walk passes) compares
 # R2's phase against R1, R3 and L2 after the block with the phases before it.
 name: block_stance

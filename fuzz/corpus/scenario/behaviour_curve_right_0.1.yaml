@@ -1,5 +1,5 @@
 # Curve walking, yaw_rate_ref = -0.1 rad/s at v_ref = 0.2 m/s (Cruse et al. 1998, p. 634;
-# walknet-model.md "Behaviour targets": the turning direction and tightness follow
+# docs/model.md "Behaviour targets": the turning direction and tightness follow
 # yaw_rate_ref, the walk is straight at zero). scripts/behaviour compares the radii of the
 # curve_* runs: a larger reference turns tighter.
 name: curve_right_0.1

@@ -1,5 +1,5 @@
 # Soft ground from x = -1 to 3 m: stance feet sink up to 2 cm and wander, so leg speeds
-# vary unpredictably (walknet-model.md, "compliant ground"). Seeded: reproducible.
+# vary unpredictably (docs/model.md, "Compliant ground"). Seeded: reproducible.
 name: compliant
 description: Compliant substrate under the whole walk; feet sink 2 cm and drift.
 robot: ../robots/stick_insect.yaml

@@ -1,7 +1,7 @@
 #pragma once
 // How the legs step relative to each other: phases between neighbours, the direction of
 // the metachronal wave, and the gait name derived from them (Cruse et al. 1998, Fig. 1;
-// docs/walknet-model.md, "Behaviour targets"; definitions in docs/analysis.md).
+// docs/model.md, "Behaviour targets"; definitions in docs/analysis.md).
 
 #include <array>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The body pose that best fits the feet on the ground (walknet-model.md, "The loop through
+// The body pose that best fits the feet on the ground (docs/model.md, "The loop through
 // the environment", step 3): find R, t minimising sum_i |R q_i + t - p_i|^2 for body-frame
 // feet q_i and world feet p_i (Kabsch, by SVD). Shared by the simulator and by the
 // hardware bridge's leg odometry.

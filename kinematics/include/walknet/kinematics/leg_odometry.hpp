@@ -1,7 +1,7 @@
 #pragma once
 // Leg odometry: the body's pose from joint angles and ground contacts alone. Each foot
 // that touches down is pinned at its world position; while it stays down the body pose is
-// the stance-foot fit (fitBodyPose, the same fit the simulator uses, walknet-model.md "The
+// the stance-foot fit (fitBodyPose, the same fit the simulator uses, docs/model.md "The
 // loop through the environment", step 3) of the pinned world feet to the feet the joint
 // angles put in the body frame. Used by the hardware bridge for its body state.
 

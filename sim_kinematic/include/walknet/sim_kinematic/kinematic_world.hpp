@@ -1,6 +1,6 @@
 #pragma once
 // The kinematic world that closes Walknet's loop through the environment
-// (walknet-model.md, "The loop through the environment", steps 1-5): legs move by their
+// (docs/model.md, "The loop through the environment", steps 1-6): legs move by their
 // commanded joint velocities, the body pose is fitted to the feet on the ground, and the
 // stance legs' joint angles are then set so that their feet stay put. The difference
 // between commanded and resulting angles is the passive movement the sensors report,
@@ -31,7 +31,7 @@ struct LegCommandInput {
 };
 using LegCommands = std::array<LegCommandInput, kLegCount>;
 
-// Obstacle inputs of the swing net's avoidance reflex (walknet-model.md, "Avoidance reflex").
+// Obstacle inputs of the swing net's avoidance reflex (docs/model.md, "Avoidance reflex").
 enum ObstacleInput : int {
   kFootBlockedForward = 0,  // r1: the foot presses against a face in front of it (normal back along the body axis), or a top
   kTibiaInBlock = 1,        // r2: the tibia segment passes through a block
