@@ -1,9 +1,9 @@
 # The robustness benchmark (docs/robustness.md): its parts in one process, the programs
 # against the in-process loop for a sample of episodes, and the CI-sized run.
-walknet_add_test(robustness_test.cpp LIBS walknet::robustness_core walknet::config_file)
+walknet_add_test(robustness_test.cpp LABELS unit LIBS walknet::robustness_core walknet::config_file)
 # Nine processes per episode: one at a time.
-walknet_add_test(robustness_programs_test.cpp LIBS walknet::robustness_core walknet::analysis_core
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS integration)
+walknet_add_test(robustness_programs_test.cpp LABELS integration LIBS walknet::robustness_core walknet::analysis_core
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 add_dependencies(robustness_programs_test sim_kinematic leg_agent body_supervisor walknet_analyse walknet_record walknet_keygen)
 # The CI-sized benchmark: a regression guard at today's figures, and the issue's targets,
 # which do not hold yet (label robustness_pending: left out of ./scripts/test, run with
@@ -14,14 +14,14 @@ target_compile_definitions(robustness_ci_test PRIVATE WALKNET_SOURCE_DIR="${PROJ
 set_target_properties(robustness_ci_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_test(NAME robustness.ci_regression_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.RegressionGuard)
 add_test(NAME robustness.ci_terrain_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.TerrainRegressionGuard)
-set_tests_properties(robustness.ci_terrain_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(robustness.ci_terrain_guard PROPERTIES LABELS "behaviour;robustness" RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_held_gait_guard COMMAND robustness_ci_test --gtest_filter=RobustnessCi.HeldReferenceGaitGuard)
-set_tests_properties(robustness.ci_held_gait_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(robustness.ci_held_gait_guard PROPERTIES LABELS "behaviour;robustness" RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_held_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.HeldReferenceIssueTargets)
-set_tests_properties(robustness.ci_held_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(robustness.ci_held_issue_targets PROPERTIES LABELS "behaviour;robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME robustness.ci_issue_targets COMMAND robustness_ci_test --gtest_filter=RobustnessCi.IssueTargets)
-set_tests_properties(robustness.ci_regression_guard PROPERTIES LABELS robustness RUN_SERIAL TRUE TIMEOUT 600)
-set_tests_properties(robustness.ci_issue_targets PROPERTIES LABELS "robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(robustness.ci_regression_guard PROPERTIES LABELS "behaviour;robustness" RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(robustness.ci_issue_targets PROPERTIES LABELS "behaviour;robustness;robustness_pending" RUN_SERIAL TRUE TIMEOUT 600)
 # The terrain scenarios of config/scenarios/ in the closed loop (issue #13), one test per
 # scenario and way of walking it; those whose claim does not hold yet are pending.
 add_executable(terrain_scenarios_test terrain_scenarios_test.cpp)
@@ -40,7 +40,7 @@ set(walknet_terrain_scenarios_pending StepUpOf15cmStraight PlatformOf10cmStraigh
   StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning)
 foreach(name ${walknet_terrain_scenarios})
   add_test(NAME terrain.${name} COMMAND terrain_scenarios_test --gtest_filter=TerrainScenarios.${name})
-  set(labels robustness)
+  set(labels behaviour robustness)
   if(name IN_LIST walknet_terrain_scenarios_pending)
     list(APPEND labels robustness_pending)
   endif()
