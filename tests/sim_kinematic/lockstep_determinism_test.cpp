@@ -73,7 +73,7 @@ Log runOnce(const std::string& scenario, double duration) {
 }
 
 TEST(LockstepDeterminism, TwoRunsOfOneScenarioGiveIdenticalLogs) {
-  const std::string scenario = std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/compliant.yaml";
+  const std::string scenario = std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/behaviour/compliant.yaml";
   const double duration = 3.0;
   const Log a = runOnce(scenario, duration);
   const Log b = runOnce(scenario, duration);

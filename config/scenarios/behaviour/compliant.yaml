@@ -1,5 +1,6 @@
 # Compliant substrate under the whole walk (Cruse et al. 1998, p. 635): stance feet sink
-# up to 3 cm and wander, so the leg speeds vary unpredictably. Seeded: reproducible.
+# up to 3 cm and wander, so the leg speeds vary unpredictably. Seeded: reproducible
+# (tests/sim_kinematic/lockstep_determinism_test.cpp runs it twice for identical logs).
 name: compliant
 description: Soft ground everywhere; stance feet sink 3 cm and drift.
 robot: ../../robots/stick_insect.yaml
