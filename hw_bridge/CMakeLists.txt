@@ -43,6 +43,6 @@ add_library(walknet::bridge_rig ALIAS walknet_bridge_rig)
 if(WALKNET_BUILD_BENCHMARKS)
   add_executable(bridge_cycle_benchmark apps/bridge_cycle_benchmark.cpp)
   target_link_libraries(bridge_cycle_benchmark PRIVATE walknet::bridge_rig walknet::lcm_bus walknet::kinematics
-    walknet::config_file benchmark::benchmark walknet::warnings)
+    walknet::config_file benchmark::benchmark spdlog::spdlog walknet::warnings)
 endif()
 

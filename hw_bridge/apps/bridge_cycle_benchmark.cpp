@@ -3,6 +3,7 @@
 // six answers, integrate, encode and send 18 commands) against emulated motors on
 // in-process buses, and the CAN bus load that cycle makes at several rates and bitrates.
 #include <benchmark/benchmark.h>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <memory>
@@ -108,6 +109,9 @@ void printBusLoad() {
 }  // namespace walknet
 
 int main(int argc, char** argv) {
+  // The node logs its status once a simulated second and warns that a 1 kHz cycle would not
+  // fit a real bus of 6 motors: neither is the benchmark's output.
+  spdlog::set_level(spdlog::level::err);
   walknet::printBusLoad();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
