@@ -177,7 +177,7 @@ void BridgeNode::run(const std::function<bool()>& stop) {
 CycleOutput BridgeNode::cycle() {
   const TimePoint now = clock_.now();
   const bool fast_can = cycles_per_tick_ > 1;
-  const bool tick_due = can_cycles_ % static_cast<std::uint64_t>(cycles_per_tick_) == 0;
+  const bool tick_due = !fast_can || tickDue(now);
   ++can_cycles_;
   ++can_cycles_since_status_;
   if (options_.lockstep) robot_clock_.advance(period_);
@@ -251,6 +251,18 @@ CycleOutput BridgeNode::cycle() {
   bridge_.actuate(bridgeNow());
   if (now >= next_status_) publishStatus(now);
   return out;
+}
+
+// A faster CAN cycle publishes a tick from the first CAN cycle at or after the tick's time
+// (half a CAN period early counts: the two schedules are the same clock's), so the agents
+// get their rate even when CAN cycles are late or dropped; after a stall of more than a
+// tick no burst of ticks follows.
+bool BridgeNode::tickDue(TimePoint now) {
+  const Duration tick_period = period_ * cycles_per_tick_;
+  if (!next_tick_) next_tick_ = now;
+  if (now < *next_tick_ - period_ / 2) return false;
+  *next_tick_ = now - *next_tick_ > tick_period ? now + tick_period : *next_tick_ + tick_period;
+  return true;
 }
 
 void BridgeNode::waitForReplies(TimePoint since) {

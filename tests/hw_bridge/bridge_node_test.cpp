@@ -271,6 +271,22 @@ TEST_F(BridgeNodeTest, TheStatusGivesTheCanCyclesTheirLatenessAndEachBusLoad) {
   EXPECT_EQ(node.cycleStartLateness().max(), Duration::zero()) << "a fake clock is never late";
 }
 
+// Ticks keep the clock, not a count of CAN cycles: with every CAN cycle 2.5 ms instead of
+// 1 ms apart (a loaded machine), 100 ms still give 10 ticks, each from the first cycle of
+// its period; after a 55 ms stall one tick follows, not five.
+TEST_F(BridgeNodeTest, AFasterCanCycleThatFallsBehindStillTicksAtTheRate) {
+  BridgeNodeOptions options;
+  options.can_rate_hz = 10 * kRate;
+  BridgeNode& node = startActive(options);
+  for (int i = 0; i < 40; ++i) cycle(0.0025);
+  EXPECT_EQ(node.canCycles(), 40u);
+  EXPECT_EQ(node.tick(), 10) << "100 ms at 100 Hz";
+  cycle(0.055);
+  EXPECT_EQ(node.tick(), 11);
+  for (int i = 0; i < 4; ++i) cycle(0.0025);
+  EXPECT_EQ(node.tick(), 12) << "the tick after the stall is due a period after it";
+}
+
 TEST_F(BridgeNodeTest, ACanRateThatIsNoWholeMultipleOfTheRateOrFasterInLockstepIsRefusedNamingTheOption) {
   BridgeNodeOptions options;
   options.can_rate_hz = 250;

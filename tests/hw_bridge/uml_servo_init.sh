@@ -26,5 +26,6 @@ echo "$SERVO_RATES" | tr ',' '\n' | while read -r RATE CAN_RATE; do
   FRAMES=$(wc -l < candump.log)
   echo "SERVO rate $RATE can_rate $CAN_RATE: $(grep "CAN cycles, .* ticks:" bridge.log | sed 's/.*\] //')"
   echo "SERVO rate $RATE can_rate $CAN_RATE: candump $FRAMES frames in about $SECONDS_PER_RUN s"
+  echo "SERVO rate $RATE can_rate $CAN_RATE: $(grep -c "fault 60" bridge.log) faults raised or cleared; first: $(grep -m1 "fault 60" bridge.log | sed 's/.*\] //')"
 done
 finish

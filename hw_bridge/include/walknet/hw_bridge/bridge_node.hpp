@@ -6,7 +6,7 @@
 // the motors. In lockstep (a simulated robot only) the robot's time advances one period
 // per cycle and the cycle waits for the agents. With a CAN cycle faster than the ticks
 // (can_rate_hz, the servo loop of legged robots) the motors get the agents' latest
-// commands every CAN cycle and every n-th cycle publishes a tick. The bus, the clock and
+// commands every CAN cycle and the first cycle of each tick period publishes it. The bus, the clock and
 // both waits are injected: main blocks on the CAN sockets and the bus on the wall clock,
 // tests run the same cycle on memq:// with fake CAN buses and a fake clock.
 
@@ -31,9 +31,9 @@ struct BridgeNodeOptions {
   // CAN cycles per second; 0: one per tick. Faster (an integer multiple of rate_hz, real
   // time only), each CAN cycle reads the motors' replies to the last cycle's commands —
   // their state at most one CAN period old —, integrates and sends the agents' latest
-  // commands, and every (can_rate_hz / rate_hz)-th cycle publishes that state as a tick:
-  // one exchange per motor and CAN cycle instead of two per tick, the agents' answers not
-  // waited for.
+  // commands, and the first CAN cycle at or after each tick's time (every 1/rate_hz of
+  // the clock) publishes its state as the tick: one exchange per motor and CAN cycle
+  // instead of two per tick, the agents' answers not waited for.
   double can_rate_hz = 0.0;
   // For a simulated robot only (sim_kinematic --io can --mode lockstep): the robot's time is
   // the cycle count times the period, the cycle waits for every live agent's answer and for
@@ -73,7 +73,7 @@ class BridgeNode {
   // One CAN cycle, now: sample, the replies (waited for), sense, BODY_STATE and the six
   // LEG_SENSOR_<leg> of tick k when every leg is measured, the faults, the answers to tick
   // k (waited for), actuate, and about once a second the status. With a faster CAN cycle:
-  // sense (the replies to the last commands), tick k only every n-th cycle, actuate.
+  // sense (the replies to the last commands), tick k in the first cycle of its period, actuate.
   // Returns what was sensed.
   CycleOutput cycle();
 
@@ -94,6 +94,7 @@ class BridgeNode {
   // time, one period per cycle.
   TimePoint bridgeNow() const { return options_.lockstep ? robot_clock_.now() : clock_.now(); }
   std::int64_t cycleUtime() const;
+  bool tickDue(TimePoint now);
   void waitForReplies(TimePoint since);
   void waitForAnswers();
   // Counts the legs whose latest answer is older than `tick`.
@@ -137,7 +138,9 @@ class BridgeNode {
   // Per cycle, for the trace (--log-level debug): when each leg's answers came, relative to
   // the cycle's publication, and which tick they answered.
   TimePoint published_at_{};
-  // A faster CAN cycle: the body's pose at the last tick, and when.
+  // A faster CAN cycle: when the next tick is due (none before the first cycle), the
+  // body's pose at the last tick, and when.
+  std::optional<TimePoint> next_tick_;
   std::optional<Pose> last_tick_pose_;
   TimePoint last_tick_at_{};
   std::array<std::string, kLegCount> answers_seen_;
