@@ -13,13 +13,18 @@
 int main(int argc, char** argv) {
   std::string robot_file = walknet::configFile("robots/stick_insect.yaml");
   std::string controller_file = walknet::configFile("controller.yaml");
-  std::string out_file = walknet::configFile("target_net.yaml");
+  // In the working directory, not over the shipped config/target_net.yaml (installed, that
+  // is the package's /usr/share/walknet/config): a trained set replaces it only when asked.
+  std::string out_file = "target_net.yaml";
   int samples = 800, iterations = 20000;
   unsigned seed = 1;
   CLI::App app{"Train the rule-4 target nets (3-3-3, logistic hidden units) from the leg kinematics."};
   app.add_option("--robot", robot_file, "robot geometry YAML")->capture_default_str();
   app.add_option("--controller", controller_file, "controller parameters YAML (step geometry)")->capture_default_str();
-  app.add_option("--out", out_file, "where to write the weights")->capture_default_str();
+  app.add_option("--out", out_file,
+                 "where to write the weights; leg_agent --target-nets FILE runs with them (--out config/target_net.yaml "
+                 "replaces the source tree's set)")
+      ->capture_default_str();
   app.add_option("--samples", samples, "training samples per leg")->capture_default_str()->check(CLI::Range(50, 100000));
   app.add_option("--iterations", iterations, "gradient steps")->capture_default_str()->check(CLI::Range(1, 1000000));
   app.add_option("--seed", seed, "random seed")->capture_default_str();
