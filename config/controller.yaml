@@ -42,7 +42,7 @@ stance:
   speed_gain: 1.0            # speed factor = clamp(1 + speed_gain * e + integral), e: relative speed error of the ground under the foot (leg_agent/include/walknet/leg_agent/speed_control.hpp) [-] tuned (robustness benchmark)
   speed_integral_gain: 5.0   # the integral grows by this per unit error and second [1/s] tuned (robustness benchmark)
   speed_reference_floor: 0.05  # e = (v_ref_foot - v_foot) / max(v_ref_foot, this) [m/s]
-  speed_factor_min: 0.8      # [-] tuned
+  speed_factor_min: 0.7      # [-] tuned (robustness benchmark, docs/controller.md "Ninth tuning")
   speed_factor_max: 2.2      # [-] tuned (robustness benchmark)
   yaw_gain: 0.0              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned

@@ -12,6 +12,7 @@ step:
   min_stance_travel: 0.085   # rules 2/3 never move the PEP closer than this to the AEP [m] tuned (robustness benchmark, docs/controller.md "Sixth tuning")
   max_height_calibration: 0.2  # a leg's height reading at its first ground contact (standing start) is its zero, up to this offset; 0 = off [m] (added here: injured leg, docs/controller.md)
   min_height_to_step: 0.12   # a stance leg reading less height than this does not lift off: a body that just stood up after a fall is raised first [m] (added here, docs/controller.md)
+  curve_stance_shortening: 0.5  # in a curve an inner leg's stance (and its posterior limit) is shortened by this share of what gives it the outer legs' step period [-] (added here) tuned (robustness benchmark, docs/controller.md "Eighth tuning")
 
 selector:
   swing_starter: 0.2         # ground contact is ignored this long after lift-off [s]
@@ -41,7 +42,7 @@ stance:
   speed_gain: 1.0            # speed factor = clamp(1 + speed_gain * e + integral), e: relative speed error of the ground under the foot (leg_agent/include/walknet/leg_agent/speed_control.hpp) [-] tuned (robustness benchmark)
   speed_integral_gain: 5.0   # the integral grows by this per unit error and second [1/s] tuned (robustness benchmark)
   speed_reference_floor: 0.05  # e = (v_ref_foot - v_foot) / max(v_ref_foot, this) [m/s]
-  speed_factor_min: 0.8      # [-] tuned
+  speed_factor_min: 0.7      # [-] tuned (robustness benchmark, docs/controller.md "Ninth tuning")
   speed_factor_max: 2.2      # [-] tuned (robustness benchmark)
   yaw_gain: 0.0              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
