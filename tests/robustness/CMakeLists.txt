@@ -32,11 +32,12 @@ set(walknet_terrain_scenarios StepUpOf10cmStraight StepDownOf10cmStraight StepUp
   PlatformOf10cmStraight GapOf10cmStraight TilesOf5cmStraight RampUpOf15DegreesStraight RampDownOf15DegreesStraight
   AcrossASlopeOf15DegreesStraight StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning
   RampUpOf15DegreesTurning)
-# StepUpOf15cmStraight (stops before the edge at 0.1 and 0.2 m/s) and PlatformOf10cmStraight
-# (falls once at 0.3 m/s): from their start posture, since a leg that carries little no
-# longer lowers the body (docs/controller.md), which was taken on the randomised benchmarks
-# (on random steps of up to 15 cm it falls in 17 % of the episodes instead of 28 %).
-set(walknet_terrain_scenarios_pending StepUpOf15cmStraight PlatformOf10cmStraight StepDownOf15cmStraight AcrossASlopeOf15DegreesStraight RampUpOf15DegreesTurning
+# StepUpOf15cmStraight (stops before the edge at 0.1 and 0.2 m/s): from its start posture,
+# since a leg that carries little no longer lowers the body (docs/controller.md), which was
+# taken on the randomised benchmarks (on random steps of up to 15 cm it falls in 17 % of the
+# episodes instead of 28 %). PlatformOf10cmStraight, pending since then (it fell once at
+# 0.3 m/s), holds since the ninth tuning and the world's lift-off by rate (2026-12-20).
+set(walknet_terrain_scenarios_pending StepUpOf15cmStraight StepDownOf15cmStraight AcrossASlopeOf15DegreesStraight RampUpOf15DegreesTurning
   StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning)
 foreach(name ${walknet_terrain_scenarios})
   add_test(NAME terrain.${name} COMMAND terrain_scenarios_test --gtest_filter=TerrainScenarios.${name})
