@@ -84,7 +84,10 @@ int main(int argc, char** argv) {
     for (auto& b : buses) fds.push_back({b.socket->fd(), POLLIN, 0});
     std::vector<CanFrame> frames;
     while (!stopRequested()) {
-      ::poll(fds.data(), fds.size(), 1);
+      // Woken by frames; the shafts are integrated over the time since the last wake-up
+      // (in sub-steps) before any request is answered, so waiting longer loses nothing.
+      // 10 ms only bounds the status line's and the fault injection's lateness.
+      ::poll(fds.data(), fds.size(), 10);
       const TimePoint now = clock.now();
       if (faulty && !fault_injected && first_motor_mode && seconds(now - *first_motor_mode) >= fault_after) {
         faulty->injectFault(fail_id, fault);

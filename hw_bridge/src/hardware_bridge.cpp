@@ -79,6 +79,7 @@ HardwareBridge::HardwareBridge(JointMap map, const RobotGeometry& geometry, cons
     m.bus = busOf(*m.config, buses_);
   }
   for (const auto& [name, bus] : buses_) traffic_[name] = {};
+  for (Motor& m : motors_) m.traffic = &traffic_.at(m.config->bus);  // map nodes do not move
 }
 
 double HardwareBridge::target(LegId leg, int joint) const {
@@ -97,6 +98,7 @@ TransitionResult HardwareBridge::transition(LifecycleTransition t, TimePoint now
         Motor fresh;
         fresh.config = m.config;
         fresh.bus = m.bus;
+        fresh.traffic = m.traffic;
         m = fresh;
       }
       for (Leg& leg : legs_) leg = Leg{};
@@ -173,9 +175,8 @@ void HardwareBridge::send(Motor& m, const CanFrame& frame) {
   m.last_frame = frame;
   if (m.bus->send(frame)) {
     ++counters_.frames_sent;
-    BusTraffic& t = traffic_[m.config->bus];
-    ++t.frames_sent;
-    t.bits += static_cast<std::uint64_t>(canFrameBits(frame.length, false));
+    ++m.traffic->frames_sent;
+    m.traffic->bits += static_cast<std::uint64_t>(canFrameBits(frame.length, false));
     ++m.in_flight;
   } else
     ++counters_.send_failures;  // a motor that hears nothing stops replying: caught as a missing reply
@@ -190,9 +191,9 @@ void HardwareBridge::readBuses(TimePoint now) {
   for (auto& [name, bus] : buses_) {
     rx_.clear();
     bus->receive(rx_);
+    BusTraffic& t = traffic_.at(name);
     for (const CanFrame& f : rx_) {
       if (!f.error) {
-        BusTraffic& t = traffic_[name];
         ++t.frames_received;
         t.bits += static_cast<std::uint64_t>(canFrameBits(std::min<int>(f.length, 8), false));
         handleReply(bus, f, now);

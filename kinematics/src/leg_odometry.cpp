@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "walknet/kinematics/angles.hpp"
+
 namespace walknet {
 
 LegOdometry::LegOdometry(const RobotGeometry& geometry) : geometry_(geometry) {
@@ -18,7 +20,7 @@ PlanarMotion planarMotion(const Pose& from, const Pose& to, double dt) {
   if (!(dt > 0)) return {};
   const Eigen::Vector3d moved = from.rotation.transpose() * (to.translation - from.translation);
   const double dyaw = to.rollPitchYaw().z() - from.rollPitchYaw().z();
-  return {moved.x() / dt, std::atan2(std::sin(dyaw), std::cos(dyaw)) / dt};
+  return {moved.x() / dt, wrapAngle(dyaw) / dt};
 }
 
 OdometryEstimate LegOdometry::update(const std::array<JointAngles, kLegCount>& angles,

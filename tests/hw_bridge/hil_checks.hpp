@@ -39,6 +39,12 @@ class CanWatch {
   explicit CanWatch(const JointMap& map) {
     for (const auto& name : map.buses()) {
       sockets_.push_back(std::make_unique<SocketCanBus>(name));
+      // The frames to the motors only: the checks read commands, and the motors' replies
+      // would double what this process reads in the VM.
+      std::vector<CanFilter> to_motors;
+      for (const JointConfig& j : map.joints)
+        if (j.bus == name) to_motors.push_back({static_cast<std::uint32_t>(j.motor_id), 0x7FF});
+      sockets_.back()->setFilters(to_motors);
       // This process may be starved for a while in the VM; the kernel must keep the frames.
       const int bytes = 8 << 20;
       setsockopt(sockets_.back()->fd(), SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes);

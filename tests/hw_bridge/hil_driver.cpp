@@ -3,11 +3,12 @@
 // --checks drives the scenario and checks what the bridge and the CAN buses do:
 //   activate (repeated until the first body state arrives: t = 0, "HIL_ACTIVE");
 //   0.2-1.2 s L1 alpha at +0.2 rad/s; 1.7 s sensor sanity and frame rate;
-//   (the script kills the agent of L3 at ~2 s) L3 holds, then goes passive;
+//   2 s: SIGTERM to the process of --kill (the agent of L3): L3 holds, then goes passive;
 //   (the emulator fails R2.alpha with an error code 3 s after activation) a fault for R2;
 //   4.5 s emergency stop: every motor gets "exit motor mode" within one cycle.
 // Prints "HIL_CHECK <name> PASS|FAIL <detail>" per check and "HIL_RESULT PASS|FAIL".
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   std::string joint_map_file = std::string(WALKNET_SOURCE_DIR) + "/config/hardware/joint_map.yaml";
   bool checks_enabled = false;
   double duration = 5.0;
+  int kill_pid = 0;
 
   app.add_option("--lcm-url", url, "LCM URL")->required();
   BusOptions key;
@@ -44,6 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--joint-map", joint_map_file, "joint map of the bridge");
   app.add_flag("--checks", checks_enabled, "drive the scenario and check it");
   app.add_option("--duration", duration, "seconds to run [s]");
+  // Killed from here, on the scenario's clock: a shell's sleep in the VM can come a second
+  // or more late, and the checks of the stale commands need the time after the kill.
+  app.add_option("--kill", kill_pid, "with --checks: process (another leg's agent) to stop with SIGTERM at 2 s");
 
   CLI11_PARSE(app, argc, argv);
   installStopHandlers();
@@ -77,6 +82,9 @@ int main(int argc, char** argv) {
   std::vector<Subscription> subs;
   for (LegId leg : kAllLegs) {
     const bool mine = std::find(legs.begin(), legs.end(), leg) != legs.end();
+    // A plain agent hears only its own legs: in the VM every process woken costs the
+    // bridge's cycle time (the kernel filter passes only subscribed channels).
+    if (!mine && !checks_enabled) continue;
     subs.push_back(bus.subscribe<leg_sensor_t>(channels.legSensor(leg), [&, leg, mine](const leg_sensor_t& s) {
       const int i = index(leg);
       if (s.tick != last_body_tick) ++tick_order_errors;  // body_state(k) comes before leg_sensor(k)
@@ -99,7 +107,7 @@ int main(int argc, char** argv) {
   }
   std::vector<std::int64_t> body_utimes;
   std::vector<std::int64_t> body_ticks;
-  subs.push_back(bus.subscribe<body_state_t>(channels.bodyState(), [&](const body_state_t& b) {
+  if (checks_enabled) subs.push_back(bus.subscribe<body_state_t>(channels.bodyState(), [&](const body_state_t& b) {
     body_utimes.push_back(b.utime);
     body_ticks.push_back(b.tick);
     if (!start) {
@@ -130,6 +138,7 @@ int main(int argc, char** argv) {
 
   Checks checks;
   bool sanity_done = false, estop_sent = false;
+  double killed_at = 1e9;  // scenario time of the kill: none yet
   TimePoint last_activate{};
   const TimePoint launched = clock.now();
   // Publication times of the numbered e-stop requests; the bridge's fault 608 names the one it acted on.
@@ -137,7 +146,9 @@ int main(int argc, char** argv) {
   std::int64_t last_estop_utime = 0;
   double angle_before = 0.0;
   while (!stopRequested() && elapsed() < duration && seconds(clock.now() - launched) < duration + 20) {
-    bus.handle(std::chrono::milliseconds(2));
+    // Woken by every message; the CAN watch's 8 MiB socket buffers keep the frames
+    // between two reads, which carry the kernel's receive times.
+    bus.handle(std::chrono::milliseconds(checks_enabled ? 10 : 100));
     readCan();
     if (!checks_enabled) continue;
     const double t = elapsed();
@@ -151,6 +162,12 @@ int main(int argc, char** argv) {
       last_activate = clock.now();
     }
     if (angle_before == 0.0 && t > 0.15 && sensors_seen[0] > 0) angle_before = last_sensor[0].angle[0] + 1e-12;
+    if (kill_pid > 0 && t > 2.0) {
+      ::kill(kill_pid, SIGTERM);
+      killed_at = t;
+      std::printf("hil: killed the agent (process %d) at %.2f s\n", kill_pid, t);
+      kill_pid = 0;
+    }
     if (!sanity_done && t > 1.7) {
       sanity_done = true;
       // Rates are checked relative to the bridge's own cycle count: user-mode Linux on a
@@ -166,20 +183,12 @@ int main(int argc, char** argv) {
       const double moved = last_sensor[0].angle[0] - angle_before;
       checks.check("l1_alpha_follows", moved > 0.05 && moved < 0.3,
                    "moved " + std::to_string(moved) + " rad for 0.2 rad/s over 1 s");
-      // Two frames to can0 id 1 (L1.alpha) per bridge cycle over the last second (the
+      // Two frames to can0 id 1 (L1.alpha) per bridge cycle since the first body state (the
       // state request and the command); the cycles are counted by the numbered ticks, so a
-      // dropped message does not matter.
-      const std::int64_t now_us = wallClockUtime();
-      std::int64_t first_tick = -1, last_tick = -1, from_us = 0, to_us = 0;
-      for (std::size_t i = 0; i < body_ticks.size(); ++i) {
-        if (body_utimes[i] < now_us - 1000000) continue;
-        if (first_tick < 0) {
-          first_tick = body_ticks[i];
-          from_us = body_utimes[i];
-        }
-        last_tick = body_ticks[i];
-        to_us = body_utimes[i];
-      }
+      // dropped message does not matter. Not over the last second alone: a starved VM may
+      // make fewer than ten cycles in one.
+      const std::int64_t first_tick = body_ticks.front(), last_tick = body_ticks.back();
+      const std::int64_t from_us = body_utimes.front(), to_us = body_utimes.back();
       int frames = 0;
       for (const auto& seen_frame : seen)
         if (seen_frame.bus == "can0" && seen_frame.frame.id == 1 && !codec.decodeSpecial(seen_frame.frame) &&
@@ -214,14 +223,16 @@ int main(int argc, char** argv) {
   if (!checks_enabled) return 0;
   readCan();
 
-  auto faultFor = [&](int code, int leg) -> const fault_t* {
-    for (const auto& f : faults)
-      if (f.code == code && f.leg == leg && f.active) return &f;
+  // The first active fault `code` of `leg` raised at or after `after` s of the scenario.
+  auto faultFor = [&](int code, int leg, double after = 0.0) -> const fault_t* {
+    for (std::size_t i = 0; i < faults.size(); ++i)
+      if (faults[i].code == code && faults[i].leg == leg && faults[i].active && fault_times[i] >= after) return &faults[i];
     return nullptr;
   };
   const int l3 = index(LegId::L3), r2 = index(LegId::R2);
-  const fault_t* hold = faultFor(bridge_fault::kCommandStaleHold, l3);
-  const fault_t* passive = faultFor(bridge_fault::kCommandStalePassive, l3);
+  // Those of the kill: a starved VM can make an agent late for 0.3 s before it.
+  const fault_t* hold = faultFor(bridge_fault::kCommandStaleHold, l3, killed_at);
+  const fault_t* passive = faultFor(bridge_fault::kCommandStalePassive, l3, killed_at);
   checks.check("killed_agent_holds", hold != nullptr, hold ? hold->reason : "no fault 606 for L3");
   checks.check("killed_agent_goes_passive", passive != nullptr && hold != nullptr && passive->utime > hold->utime,
                passive ? passive->reason : "no fault 607 for L3");

@@ -26,12 +26,27 @@ TEST(StatusState, NamesTheWireValuesOfProcessStatus) {
   EXPECT_FALSE(readyOrRunning(StatusState::Degraded));
 }
 
-TEST(ProcessStatus, IsPublishedOnTheSendersStatusChannel) {
-  LcmBus bus("memq://");
-  const Channels channels("PS_");
-  std::vector<process_status_t> seen;
-  auto sub = bus.subscribe<process_status_t>(channels.status("leg_agent_L2"),
-                                             [&](const process_status_t& s) { seen.push_back(s); });
+// One memq:// bus and what arrives on one sender's status channel.
+class ProcessStatusTest : public ::testing::Test {
+ protected:
+  void listenTo(const std::string& source) {
+    sub_ = bus_.subscribe<process_status_t>(channels_.status(source), [this](const process_status_t& s) {
+      seen_.push_back(s);
+    });
+  }
+  // Publishes `status` as `source` and hands it over.
+  void publish(const std::string& source, const ProcessStatus& status, std::int64_t utime) {
+    publishProcessStatus(bus_, channels_, source, status, utime);
+    bus_.handle(std::chrono::milliseconds(0));
+  }
+  LcmBus bus_{"memq://"};
+  const Channels channels_{"PS_"};
+  Subscription sub_;
+  std::vector<process_status_t> seen_;
+};
+
+TEST_F(ProcessStatusTest, IsPublishedOnTheSendersStatusChannel) {
+  listenTo("leg_agent_L2");
   ProcessStatus status;
   status.state = StatusState::Degraded;
   status.tick = 41;
@@ -40,10 +55,9 @@ TEST(ProcessStatus, IsPublishedOnTheSendersStatusChannel) {
   status.messages_dropped = 2;
   status.controller_state = 1;
   status.detail = "swing, silent: L1";
-  publishProcessStatus(bus, channels, "leg_agent_L2", status, 1234);
-  bus.handle(std::chrono::milliseconds(0));
-  ASSERT_EQ(seen.size(), 1u);
-  const process_status_t& m = seen[0];
+  publish("leg_agent_L2", status, 1234);
+  ASSERT_EQ(seen_.size(), 1u);
+  const process_status_t& m = seen_[0];
   EXPECT_EQ(m.utime, 1234);
   EXPECT_EQ(m.source, "leg_agent_L2");
   EXPECT_EQ(m.state, 3);
@@ -54,32 +68,25 @@ TEST(ProcessStatus, IsPublishedOnTheSendersStatusChannel) {
   EXPECT_EQ(m.controller_state, 1);
   EXPECT_EQ(m.detail, "swing, silent: L1");
   // The defaults: no tick yet, no controller state.
-  publishProcessStatus(bus, channels, "leg_agent_L2", ProcessStatus{}, 0);
-  bus.handle(std::chrono::milliseconds(0));
-  ASSERT_EQ(seen.size(), 2u);
-  EXPECT_EQ(seen[1].state, 2);
-  EXPECT_EQ(seen[1].tick, -1);
-  EXPECT_EQ(seen[1].controller_state, -1);
+  publish("leg_agent_L2", ProcessStatus{}, 0);
+  ASSERT_EQ(seen_.size(), 2u);
+  EXPECT_EQ(seen_[1].state, 2);
+  EXPECT_EQ(seen_[1].tick, -1);
+  EXPECT_EQ(seen_[1].controller_state, -1);
 }
 
 // A detail longer than the wire's 255 bytes per string would be dropped by every receiver
 // as malformed: it arrives cut, at a character's start, and marked.
-TEST(ProcessStatus, ALongDetailArrivesCutToTheWiresLimitAtACharacter) {
-  LcmBus bus("memq://");
-  const Channels channels("PS_");
-  std::vector<process_status_t> seen;
-  auto sub = bus.subscribe<process_status_t>(channels.status("hw_bridge"),
-                                             [&](const process_status_t& s) { seen.push_back(s); });
+TEST_F(ProcessStatusTest, ALongDetailArrivesCutToTheWiresLimitAtACharacter) {
+  listenTo("hw_bridge");
   ProcessStatus status;
   status.detail = std::string(251, 'x') + "\u00b5s and more";  // µ's two bytes: 251 and 252, where the cut falls
-  publishProcessStatus(bus, channels, "hw_bridge", status, 0);
+  publish("hw_bridge", status, 0);
   status.detail = std::string(255, 'y');
-  publishProcessStatus(bus, channels, "hw_bridge", status, 0);
-  bus.handle(std::chrono::milliseconds(0));
-  bus.handle(std::chrono::milliseconds(0));
-  ASSERT_EQ(seen.size(), 2u) << "neither was dropped";
-  EXPECT_EQ(seen[0].detail, std::string(251, 'x') + "...") << "not half a character";
-  EXPECT_EQ(seen[1].detail, std::string(255, 'y')) << "255 bytes fit";
+  publish("hw_bridge", status, 0);
+  ASSERT_EQ(seen_.size(), 2u) << "neither was dropped";
+  EXPECT_EQ(seen_[0].detail, std::string(251, 'x') + "...") << "not half a character";
+  EXPECT_EQ(seen_[1].detail, std::string(255, 'y')) << "255 bytes fit";
 }
 
 // Waits rounded up to the microsecond, never negative.

@@ -155,6 +155,7 @@ class HardwareBridge {
   struct Motor {
     const JointConfig* config = nullptr;
     CanBus* bus = nullptr;
+    BusTraffic* traffic = nullptr;  // its bus's entry in traffic_
     bool in_motor_mode = false;
     bool replied = false;
     TimePoint last_reply{};
