@@ -6,7 +6,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <array>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <iostream>
 #include <optional>
 
@@ -16,6 +19,24 @@
 #include "walknet/clock.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/program/process_options.hpp"
+
+namespace {
+
+// The CPUs' time and the part of it the hypervisor took (steal), in jiffies, from the
+// first line of /proc/stat; none where there is no such file or line.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> cpuTimeAndSteal() {
+  std::ifstream stat("/proc/stat");
+  std::string cpu;
+  std::array<std::uint64_t, 8> t{};  // user nice system idle iowait irq softirq steal
+  if (!(stat >> cpu) || cpu != "cpu") return std::nullopt;
+  for (auto& v : t)
+    if (!(stat >> v)) return std::nullopt;
+  std::uint64_t total = 0;
+  for (auto v : t) total += v;
+  return std::make_pair(total, t[7]);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace walknet;
@@ -40,7 +61,10 @@ int main(int argc, char** argv) {
                  "stop once no BODY_STATE came for this many wall seconds after the first; 0: never")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--out", out_dir, "directory for latency.txt and latency.svg (created if missing); default: none");
+  app.add_option("--out", out_dir,
+                 "directory for latency.txt, latency.svg and latency_seconds.csv (the run second by second: ticks, "
+                 "late commands, the world's longest wait between two ticks, the hypervisor's steal %; created if "
+                 "missing); default: none");
   app.add_option("--title", title, "first line of the report and the picture; default: the prefix and URL");
   CLI11_PARSE(app, argc, argv);
   setUpLogging("walknet_latency", bus_options.log_level);
@@ -83,8 +107,20 @@ int main(int argc, char** argv) {
     if (title.empty()) title = "walknet tick latency, prefix '" + bus_options.prefix + "' on " + where;
     installStopHandlers();
     spdlog::info("listening on {} for {} and LEG_COMMAND_*", where, channels.bodyState().channel);
+    // Steal per Unix second, beside the ticks' seconds (their kernel stamps are Unix time).
+    std::map<std::int64_t, double> steal_percent;
+    std::optional<std::pair<std::int64_t, std::pair<std::uint64_t, std::uint64_t>>> steal_mark;
     for (;;) {
       if (stopRequested()) break;
+      const std::int64_t second = wallClockUtime() / 1000000;
+      if (!steal_mark || second != steal_mark->first) {
+        if (const auto cpu = cpuTimeAndSteal()) {
+          if (steal_mark && cpu->first > steal_mark->second.first && second == steal_mark->first + 1)
+            steal_percent[steal_mark->first] = 100.0 * double(cpu->second - steal_mark->second.second) /
+                                               double(cpu->first - steal_mark->second.first);
+          steal_mark = std::make_pair(second, *cpu);
+        }
+      }
       const TimePoint now = clock.now();
       if (duration_s > 0 && now - started >= fromSeconds(duration_s)) break;
       if (idle_exit_s > 0 && last_body && now - *last_body >= fromSeconds(idle_exit_s)) break;
@@ -99,6 +135,8 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(out_dir);
       writeOutputFile(std::filesystem::path(out_dir) / "latency.txt", text);
       writeOutputFile(std::filesystem::path(out_dir) / "latency.svg", latencyHistogramSvg(report, title));
+      writeOutputFile(std::filesystem::path(out_dir) / "latency_seconds.csv",
+                      runSecondsCsv(report, {{"steal_percent", steal_percent}}));
     }
     if (report.ticks == 0) {
       spdlog::error("no tick seen on {} at {}: is the world running, with this --prefix, --lcm-url and --key-file?",

@@ -23,6 +23,8 @@ int highestBit(std::uint64_t v) { return 63 - __builtin_clzll(v); }
 
 double milliseconds(nanoseconds d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
+std::int64_t secondOf(EventTime t) { return std::chrono::floor<std::chrono::seconds>(t).count(); }
+
 std::string binLabel(nanoseconds edge) {
   const auto us = std::chrono::duration_cast<std::chrono::microseconds>(edge).count();
   if (us < 1000) return std::to_string(us) + " us";
@@ -123,6 +125,10 @@ void TickLatencyRecorder::tickPublished(std::int64_t tick, EventTime at, std::op
   PendingTick& p = pending_[tick];
   p.published = at;
   p.period = period;
+  RunSecond& second = judged_.seconds[secondOf(at)];
+  ++second.ticks;
+  if (last_new_tick_) second.longest_gap = std::max(second.longest_gap, at - *last_new_tick_);
+  last_new_tick_ = at;
   if (!seen_a_tick_) {
     seen_a_tick_ = true;
     judged_.first_tick = judged_.last_tick = tick;
@@ -175,7 +181,10 @@ void TickLatencyRecorder::judge(std::map<std::int64_t, PendingTick>::const_itera
     const nanoseconds delay = *tick.answered[i] - tick.published;
     ++agent.answered;
     agent.delays.add(delay);
-    if (deadline && *tick.answered[i] > *deadline) ++agent.late;
+    if (deadline && *tick.answered[i] > *deadline) {
+      ++agent.late;
+      ++into.seconds[secondOf(tick.published)].late;
+    }
   }
 }
 
@@ -218,6 +227,18 @@ std::string latencyReportText(const TickLatencyReport& report, const std::string
   for (LegId leg : kAllLegs) row(std::string(name(leg)), report.agents[static_cast<std::size_t>(index(leg))]);
   const AgentLatency all = report.allAgents();
   row("all", all);
+  if (report.period) {
+    // A world that kept no tick for five periods was itself held: its FIFO thread by the
+    // kernel or the hypervisor, its normal one by anything.
+    const LateByStall split = lateByStall(report, *report.period * 5);
+    std::snprintf(line, sizeof line,
+                  "world stalls (a tick >= 5 periods after the one before) in %llu of %llu seconds; "
+                  "late commands in those seconds: %llu of %llu\n",
+                  static_cast<unsigned long long>(split.stalled_seconds), static_cast<unsigned long long>(split.seconds),
+                  static_cast<unsigned long long>(split.late_in_stalled_seconds),
+                  static_cast<unsigned long long>(split.late));
+    out << line;
+  }
   const auto edges = latencyBinEdges();
   out << "histogram, commands by delay from the tick's publication:\n";
   out << "delay                 L1      L2      L3      R1      R2      R3     all\n";
@@ -231,6 +252,43 @@ std::string latencyReportText(const TickLatencyReport& report, const std::string
     }
     std::snprintf(line, sizeof line, " %7llu\n", static_cast<unsigned long long>(binCount(all.delays, edges, i)));
     out << line;
+  }
+  return out.str();
+}
+
+LateByStall lateByStall(const TickLatencyReport& report, nanoseconds stall) {
+  LateByStall r;
+  for (const auto& [second, s] : report.seconds) {
+    const bool stalled = s.longest_gap >= stall;
+    ++r.seconds;
+    r.late += s.late;
+    if (!stalled) continue;
+    ++r.stalled_seconds;
+    r.late_in_stalled_seconds += s.late;
+  }
+  return r;
+}
+
+std::string runSecondsCsv(const TickLatencyReport& report,
+                          const std::vector<std::pair<std::string, std::map<std::int64_t, double>>>& extra) {
+  std::ostringstream out;
+  out << "second,ticks,late,longest_gap_ms";
+  for (const auto& [name, values] : extra) out << "," << name;
+  out << "\n";
+  char field[64];
+  for (const auto& [second, s] : report.seconds) {
+    std::snprintf(field, sizeof field, "%lld,%llu,%llu,%.3f", static_cast<long long>(second),
+                  static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.late),
+                  milliseconds(s.longest_gap));
+    out << field;
+    for (const auto& [name, values] : extra) {
+      out << ",";
+      if (const auto v = values.find(second); v != values.end()) {
+        std::snprintf(field, sizeof field, "%.3f", v->second);
+        out << field;
+      }
+    }
+    out << "\n";
   }
   return out.str();
 }

@@ -211,6 +211,53 @@ TEST(TickLatency, ReportTextAndPictureShowEveryAgent) {
   EXPECT_NE(svg.find("title line"), std::string::npos);
 }
 
+// Three seconds at 500 Hz. In second 1 the world publishes nothing for 40 ms (a stall of
+// the machine: ticks 700-719 are not published) and the next tick's commands come late; in
+// second 2 one agent is late on its own, the world on time.
+TEST(TickLatency, LateCommandsAreToldBySecondBesideTheWorldsLongestWait) {
+  TickLatencyRecorder recorder;
+  for (std::int64_t k = 0; k < 1500; ++k) {
+    if (k >= 700 && k < 720) continue;
+    recorder.tickPublished(k, milliseconds(2 * k), milliseconds(2));
+    for (LegId leg : kAllLegs) {
+      const bool late = (k == 720) || (k == 1200 && leg == LegId::R2);
+      recorder.commandArrived(leg, k, milliseconds(2 * k) + microseconds(late ? 2500 : 400));
+    }
+  }
+  const TickLatencyReport r = recorder.report();
+  ASSERT_EQ(r.seconds.size(), 3u);
+  const RunSecond& s0 = r.seconds.at(0);
+  const RunSecond& s1 = r.seconds.at(1);
+  const RunSecond& s2 = r.seconds.at(2);
+  EXPECT_EQ(s0.ticks, 500u);
+  EXPECT_EQ(s1.ticks, 480u);
+  EXPECT_EQ(s2.ticks, 500u);
+  EXPECT_EQ(s0.longest_gap, milliseconds(2));
+  EXPECT_EQ(s1.longest_gap, milliseconds(42)) << "tick 699 at 1.398 s, tick 720 at 1.440 s";
+  EXPECT_EQ(s2.longest_gap, milliseconds(2));
+  EXPECT_EQ(s0.late, 0u);
+  EXPECT_EQ(s1.late, 6u);
+  EXPECT_EQ(s2.late, 1u);
+
+  const LateByStall split = lateByStall(r, milliseconds(10));
+  EXPECT_EQ(split.seconds, 3u);
+  EXPECT_EQ(split.stalled_seconds, 1u);
+  EXPECT_EQ(split.late, 7u);
+  EXPECT_EQ(split.late_in_stalled_seconds, 6u);
+  const std::string text = latencyReportText(r, "t");
+  EXPECT_NE(text.find("world stalls (a tick >= 5 periods after the one before) in 1 of 3 seconds; late commands in "
+                      "those seconds: 6 of 7"),
+            std::string::npos)
+      << text;
+
+  const std::string csv = runSecondsCsv(r, {{"steal_percent", {{1, 12.5}, {2, 0.25}}}});
+  EXPECT_EQ(csv,
+            "second,ticks,late,longest_gap_ms,steal_percent\n"
+            "0,500,0,2.000,\n"
+            "1,480,6,42.000,12.500\n"
+            "2,500,1,2.000,0.250\n");
+}
+
 TEST(TickLatencyMessages, BodyStateGivesTheTickAndInRealTimeItsPeriod) {
   body_state_t first{}, second{};
   first.tick = 7;

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -106,6 +107,24 @@ TEST(LatencyTool, SeesEveryAgentsCommandForEveryTickOfALockstepRunOfTheRealProgr
   EXPECT_GT(tableRow(report, "all").at(1), 0.0) << "a median delay was measured";
   EXPECT_NE(report.find("messages dropped (malformed, not authentic or inconsistent): 0"), std::string::npos) << report;
   EXPECT_NE(test::slurp(dir.path() / "latency.svg").find("</svg>"), std::string::npos);
+  // Second by second: every tick in one row, none late (lockstep), each row with its
+  // steal column (empty where the second was not sampled whole).
+  std::istringstream csv(test::slurp(dir.path() / "latency_seconds.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "second,ticks,late,longest_gap_ms,steal_percent");
+  long ticks = 0;
+  while (std::getline(csv, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 4) << line;
+    std::istringstream fields(line);
+    std::string second, n, late;
+    std::getline(fields, second, ',');
+    std::getline(fields, n, ',');
+    std::getline(fields, late, ',');
+    ticks += std::stol(n);
+    EXPECT_EQ(late, "0") << line;
+  }
+  EXPECT_EQ(ticks, 201);
 }
 
 class LatencyToolOnTheBaseline : public ::testing::TestWithParam<const char*> {};

@@ -61,6 +61,16 @@ struct AgentLatency {
   LatencyHistogram delays;       // from the tick's publication to the first command
 };
 
+// One second of the run on the clock of the event times (whole seconds of it, e.g. Unix
+// seconds for the kernel's arrival stamps): where in time the late commands fall, beside
+// the world's own pace, so that a stall of the whole machine (no tick published for many
+// periods) is told from an agent that was slow on its own.
+struct RunSecond {
+  std::uint64_t ticks = 0;                 // new ticks published in this second
+  std::uint64_t late = 0;                  // late commands for those ticks, all agents
+  std::chrono::nanoseconds longest_gap{0};  // the longest wait for a tick published in it, since the one before
+};
+
 struct TickLatencyReport {
   std::uint64_t ticks = 0;                  // distinct ticks seen
   std::uint64_t resent_ticks = 0;           // publications of a tick already seen (lockstep re-sends)
@@ -70,6 +80,7 @@ struct TickLatencyReport {
   EventTime first_published{0}, last_published{0};
   std::optional<std::chrono::nanoseconds> period;  // of the last tick that carried one
   std::array<AgentLatency, kLegCount> agents;
+  std::map<std::int64_t, RunSecond> seconds;  // by whole second of the event clock
 
   AgentLatency allAgents() const;
   // Ticks per second between the first and the last tick seen; 0 with fewer than two.
@@ -106,6 +117,7 @@ class TickLatencyRecorder {
   std::size_t window_ticks_;
   std::map<std::int64_t, PendingTick> pending_;
   bool seen_a_tick_ = false;
+  std::optional<EventTime> last_new_tick_;  // publication of the newest tick seen
   std::int64_t judged_up_to_ = -1;  // ticks at or below were judged and left the window
   TickLatencyReport judged_;        // the ticks that left the window
 };
@@ -117,6 +129,22 @@ std::vector<std::chrono::nanoseconds> latencyBinEdges();
 // A few lines: the ticks, then a table per agent (answered, p50, p99, p99.9, max in ms,
 // late, missed) with a row for all agents, then the histogram's counts per bin.
 std::string latencyReportText(const TickLatencyReport& report, const std::string& title);
+
+// Late commands split by whether the world itself stalled: those of ticks published in a
+// second whose longest wait between two ticks was at least `stall` (for a world at
+// 500 Hz with a FIFO priority, nothing of walknet's holds it 10 ms: the whole machine or
+// the hypervisor did).
+struct LateByStall {
+  std::uint64_t late = 0, late_in_stalled_seconds = 0;
+  std::uint64_t seconds = 0, stalled_seconds = 0;
+};
+LateByStall lateByStall(const TickLatencyReport& report, std::chrono::nanoseconds stall);
+
+// The run second by second as CSV: second, ticks, late commands, the longest wait between
+// two ticks [ms], then one column per extra series given (e.g. the hypervisor's steal time
+// sampled by the caller), empty where it has no value for that second.
+std::string runSecondsCsv(const TickLatencyReport& report,
+                          const std::vector<std::pair<std::string, std::map<std::int64_t, double>>>& extra = {});
 
 // The histogram as grouped bars per bin, one colour per agent, counts on a log scale.
 std::string latencyHistogramSvg(const TickLatencyReport& report, const std::string& title);
