@@ -147,6 +147,11 @@ EpisodeResult evaluateEpisode(const Episode& episode, const RunRecord& record) {
     }
     seg.back_to_front_left = gait.coordination.back_to_front_left;
     seg.back_to_front_right = gait.coordination.back_to_front_right;
+    for (std::size_t i = 0; i < seg.ipsilateral_phase.size(); ++i) {
+      const analysis::PhaseEstimate& p = gait.coordination.evidence.ipsilateral[i];
+      seg.ipsilateral_phase[i] = p.phase;
+      if (p.samples > 0) seg.ipsilateral_consistency[i] = p.consistency;
+    }
     r.segments.push_back(seg);
   }
   return r;

@@ -87,6 +87,12 @@ nlohmann::ordered_json resultsJson(const std::vector<EpisodeRun>& runs) {
       j["duty_factor"] = optional(s.mean_duty_factor);
       j["contralateral_phase"] = {optional(s.contralateral_phase_min), optional(s.contralateral_phase_max)};
       j["back_to_front"] = {s.back_to_front_left, s.back_to_front_right};
+      j["ipsilateral_phase"] = nlohmann::ordered_json::array();
+      j["ipsilateral_consistency"] = nlohmann::ordered_json::array();
+      for (std::size_t i = 0; i < s.ipsilateral_phase.size(); ++i) {
+        j["ipsilateral_phase"].push_back(optional(s.ipsilateral_phase[i]));
+        j["ipsilateral_consistency"].push_back(optional(s.ipsilateral_consistency[i]));
+      }
       segments.push_back(j);
     }
     e["segments"] = segments;

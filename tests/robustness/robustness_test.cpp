@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "walknet/analysis/coordination_metrics.hpp"
 #include "walknet/analysis/gait_timeline.hpp"
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/report.hpp"
@@ -248,6 +249,21 @@ TEST(RobustnessResult, AHeldEpisodesGaitIsJudgedFromEveryLegsFifthStep) {
     at_fifth += steps.lift_offs.size() == 5 && steps.lift_offs.back() == seg.gait_from_s;
   }
   EXPECT_GE(at_fifth, 1);  // and the last of them made its fifth just then
+  // The waves are judged by the four ipsilateral phases, which the results carry.
+  auto wave = [&](std::size_t rostral_pair) {
+    const auto lags = [&](std::size_t i) {
+      return seg.ipsilateral_phase[i] && *seg.ipsilateral_phase[i] >= analysis::kWaveLagMin &&
+             *seg.ipsilateral_phase[i] <= analysis::kWaveLagMax && seg.ipsilateral_consistency[i] &&
+             *seg.ipsilateral_consistency[i] >= analysis::kWaveMinConsistency;
+    };
+    return lags(rostral_pair) && lags(rostral_pair + 1);
+  };
+  EXPECT_EQ(seg.back_to_front_left, wave(0));
+  EXPECT_EQ(seg.back_to_front_right, wave(2));
+  const nlohmann::ordered_json json = resultsJson({EpisodeRun{e, evaluateEpisode(e, record)}});
+  const auto& phases = json.at(0).at("segments").at(0).at("ipsilateral_phase");
+  ASSERT_EQ(phases.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(phases.at(i).get<double>(), *seg.ipsilateral_phase[i]) << i;
   // The same run judged as a reference of a changing profile: from 2 s on.
   Episode changing = e;
   changing.held_reference = false;

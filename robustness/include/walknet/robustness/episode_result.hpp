@@ -2,6 +2,7 @@
 // What one episode of the robustness benchmark did, computed from its RunRecord with the
 // analyser's metrics (docs/robustness.md, "Per episode").
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ struct SegmentResult {
   std::optional<double> mean_duty_factor;
   std::optional<double> contralateral_phase_min, contralateral_phase_max;
   bool back_to_front_left = false, back_to_front_right = false;
+  // The ipsilateral phases the waves are judged by (L1-L2, L2-L3, R1-R2, R2-R3: when the
+  // rostral leg lifts off in its caudal neighbour's cycle) and their consistency.
+  std::array<std::optional<double>, 4> ipsilateral_phase{}, ipsilateral_consistency{};
 };
 
 struct EpisodeResult {
