@@ -5,7 +5,8 @@ add_library(walknet_robustness_core
   src/closed_loop.cpp
   src/episode_result.cpp
   src/benchmark.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/leg_trace.cpp)
 target_include_directories(walknet_robustness_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_robustness_core
   PUBLIC walknet::leg_agent_core walknet::sim_kinematic_core walknet::body_supervisor_core walknet::analysis_core

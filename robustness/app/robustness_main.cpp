@@ -18,6 +18,7 @@
 #include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
 #include "walknet/robustness/benchmark.hpp"
+#include "walknet/robustness/leg_trace.hpp"
 #include "walknet/robustness/report.hpp"
 
 namespace {
@@ -127,6 +128,12 @@ int main(int argc, char** argv) {
   app.add_option("--yaw-rate-max", envelope.yaw_rate_max,
                  "the largest |yaw_rate_ref| drawn (0: straight only; the turning radius stays >= 0.5 m) [rad/s]")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  std::string trace_leg;
+  app.add_option("--trace", trace_leg,
+                 "also write, for every episode run, trace_<episode>_<LEG>.csv: that leg step by step (the controller's "
+                 "state, contact, load, joint angles, the foot's position and the ground under it, the obstacle inputs, "
+                 "the body's height); e.g. -n 1 --first 10 --trace L2 for one episode")
+      ->check(CLI::IsMember({"L1", "L2", "L3", "R1", "R2", "R3"}));
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   CLI11_PARSE(app, argc, argv);
 
@@ -190,6 +197,12 @@ int main(int argc, char** argv) {
       writeFile(out / file, walknet::analysis::gaitDiagramSvg(walknet::analysis::buildGaitTimeline(record), options));
       context.worst.emplace_back(run->episode.id, file);
     }
+    if (!trace_leg.empty())
+      for (const EpisodeRun& run : runs) {
+        const std::string file = "trace_" + run.episode.id + "_" + trace_leg + ".csv";
+        writeFile(out / file, legTraceCsv(closedLoopSetup(setup, run.episode), *walknet::parseLeg(trace_leg)));
+        std::cout << "trace: " << (out / file).string() << "\n";
+      }
     const BenchmarkFigures figures = benchmarkFigures(runs);
     writeFile(out / "report.md", reportMarkdown(runs, figures, context));
     if (!report_file.empty()) {

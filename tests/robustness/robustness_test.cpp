@@ -7,10 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "walknet/analysis/coordination_metrics.hpp"
 #include "walknet/analysis/gait_timeline.hpp"
 #include "walknet/robustness/benchmark.hpp"
+#include "walknet/robustness/leg_trace.hpp"
 #include "walknet/robustness/report.hpp"
 #include "walknet/scenario/scenario.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
@@ -282,6 +284,45 @@ TEST(RobustnessClosedLoop, IsDeterministicAndWalks) {
   // It walks: the default start at 0.2 m/s covers about 1.6 m in 8 s.
   EXPECT_GT(a.body.back().position.x(), 1.0);
   EXPECT_LT(a.body.back().position.x(), 1.8);
+}
+
+// A leg's trace is one row per world step of the very run the benchmark judges: on flat
+// ground a foot in contact stands on the ground, and the leg steps (both states appear).
+TEST(RobustnessTrace, OneRowPerStepWithTheFootOnTheGroundWhileInContact) {
+  ClosedLoopSetup loop = closedLoopSetup(setup(), draw("trace", 0));
+  loop.profile = SetpointProfile::constant(true, 0.2, 0.0);
+  loop.world = WorldConfig{};
+  loop.duration_s = 4.0;
+  std::istringstream csv(legTraceCsv(loop, LegId::L2));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,state,contact,load_n,alpha,beta,gamma,foot_x,foot_y,foot_z,ground_z,r1,r2,r3,r4,body_z");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    ASSERT_EQ(f.size(), 16u) << line;
+    rows.push_back(f);
+  }
+  ASSERT_EQ(rows.size(), 400u) << "4 s of 10 ms steps";
+  int swings = 0, stances = 0, stances_grounded = 0, grounded_in_flight = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    EXPECT_NEAR(std::stod(f[0]), 0.01 * double(i + 1), 1e-9);
+    const bool swing = f[1] == "swing", contact = f[2] == "1";
+    const bool first_of_swing = swing && (i == 0 || rows[i - 1][1] != "swing");
+    const bool touch_down = swing && i + 1 < rows.size() && rows[i + 1][1] == "stance";
+    swings += first_of_swing;
+    stances += f[1] == "stance";
+    stances_grounded += f[1] == "stance" && contact;
+    // The lift-off step only announces the swing, and the last one lands the foot.
+    grounded_in_flight += swing && contact && !first_of_swing && !touch_down;
+    if (contact) EXPECT_NEAR(std::stod(f[9]), std::stod(f[10]), 0.005) << "a foot in contact is on the ground, t " << f[0];
+  }
+  EXPECT_GE(swings, 2) << "at 0.2 m/s a middle leg steps every second or so";
+  EXPECT_EQ(stances_grounded, stances) << "on flat ground every stance step is in contact";
+  EXPECT_EQ(grounded_in_flight, 0) << "between lift-off and touch-down the foot is in the air";
 }
 
 TEST(RobustnessBenchmark, ResultsDoNotDependOnTheThreadCount) {
