@@ -318,7 +318,9 @@ TEST(RobustnessTrace, OneRowPerStepWithTheFootOnTheGroundWhileInContact) {
     stances_grounded += f[1] == "stance" && contact;
     // The lift-off step only announces the swing, and the last one lands the foot.
     grounded_in_flight += swing && contact && !first_of_swing && !touch_down;
-    if (contact) EXPECT_NEAR(std::stod(f[9]), std::stod(f[10]), 0.005) << "a foot in contact is on the ground, t " << f[0];
+    if (contact) {
+      EXPECT_NEAR(std::stod(f[9]), std::stod(f[10]), 0.005) << "a foot in contact is on the ground, t " << f[0];
+    }
   }
   EXPECT_GE(swings, 2) << "at 0.2 m/s a middle leg steps every second or so";
   EXPECT_EQ(stances_grounded, stances) << "on flat ground every stance step is in contact";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "walknet/analysis/coordination_metrics.hpp"
 #include "walknet/analysis/run_record.hpp"
 #include "walknet/robustness/episode.hpp"
 
@@ -46,7 +47,7 @@ struct SegmentResult {
   bool back_to_front_left = false, back_to_front_right = false;
   // The ipsilateral phases the waves are judged by (L1-L2, L2-L3, R1-R2, R2-R3: when the
   // rostral leg lifts off in its caudal neighbour's cycle) and their consistency.
-  std::array<std::optional<double>, 4> ipsilateral_phase{}, ipsilateral_consistency{};
+  std::array<std::optional<double>, analysis::kIpsilateralPairs.size()> ipsilateral_phase{}, ipsilateral_consistency{};
 };
 
 struct EpisodeResult {
