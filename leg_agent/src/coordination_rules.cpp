@@ -33,18 +33,24 @@ PepShift CoordinationRules::pepShift(const Neighbours& n) const {
   auto rule1 = [&](const std::optional<CoordinationSignal>& s, bool silent) {
     return s ? rule1Activity(*s) : silent ? 1.0 : 0.0;
   };
-  shift.rule1 = p_.rule1_ipsilateral * rule1(n.caudal, n.caudal_silent) +
-                p_.rule1_rostral * rule1(n.rostral, n.rostral_silent) +
+  const double caudal_rule1 = rule1(n.caudal, n.caudal_silent), rostral_rule1 = rule1(n.rostral, n.rostral_silent);
+  shift.rule1 = p_.rule1_ipsilateral * caudal_rule1 + p_.rule1_rostral * rostral_rule1 +
                 p_.rule1_contralateral * rule1(n.contralateral, n.contralateral_silent);
   // Rule 2 comes from the caudal leg; rule 3 from the rostral leg; both from the other leg
-  // of the segment.
-  if (n.caudal) shift.rule2 += p_.rule2_ipsilateral * rule2Activity(*n.caudal);
-  if (n.rostral)
-    shift.rule3 += p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral, p_.rule3_window_start, p_.rule3_window_end);
-  if (n.contralateral) {
-    shift.rule2 += p_.rule2_contralateral * rule2Activity(*n.contralateral);
-    shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral, p_.rule3_contralateral_window_start,
-                                                                p_.rule3_contralateral_window_end);
+  // of the segment. Neither acts while the leg in front or behind carries nothing (rule 1
+  // at full activity): on tiles rule 2 from two touch-downs and rule 3 together outweighed
+  // the rule 1 of a swinging rostral leg, and the leg lifted with it (docs/controller.md).
+  const bool ipsilateral_neighbour_carries_nothing = caudal_rule1 >= 1.0 || rostral_rule1 >= 1.0;
+  if (!ipsilateral_neighbour_carries_nothing) {
+    if (n.caudal) shift.rule2 += p_.rule2_ipsilateral * rule2Activity(*n.caudal);
+    if (n.rostral)
+      shift.rule3 +=
+          p_.rule3_ipsilateral[seg] * rule3Activity(*n.rostral, p_.rule3_window_start, p_.rule3_window_end);
+    if (n.contralateral) {
+      shift.rule2 += p_.rule2_contralateral * rule2Activity(*n.contralateral);
+      shift.rule3 += p_.rule3_contralateral[seg] * rule3Activity(*n.contralateral, p_.rule3_contralateral_window_start,
+                                                                  p_.rule3_contralateral_window_end);
+    }
   }
   shift.rule1 *= scale_;
   shift.rule2 *= scale_;

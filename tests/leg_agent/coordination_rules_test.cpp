@@ -69,6 +69,43 @@ TEST(CoordinationRules, Rule1ActsBetweenTheLegsOfASegmentAndFromTheRostralLeg) {
   EXPECT_NEAR(CoordinationRules(LegId::L3, params(), 0.16).pepShift(r).rule1, params().rule1_rostral, 1e-12);
 }
 
+// On tiles, the touch-downs of the caudal and the contralateral leg (rule 2) and rule 3
+// together outweighed the rule 1 of a swinging rostral leg, and two legs of one side were
+// in the air at once (docs/controller.md): while the leg in front or behind carries
+// nothing, rules 2 and 3 do not act. A swinging contralateral leg does not silence them.
+TEST(CoordinationRules, Rules2And3DoNotActWhileTheLegInFrontOrBehindCarriesNothing) {
+  const CoordinationParameters p = params();
+  const CoordinationRules rules(LegId::L2, p, 0.16);
+  const double inside = 0.5 * (p.rule2_start + p.rule2_end);
+  Neighbours n;
+  n.caudal = signal(LegId::L3, LegState::Stance, inside, 0.95);         // just touched down: rule 2
+  n.contralateral = signal(LegId::R2, LegState::Stance, inside, 0.95);  // the same
+  n.rostral = signal(LegId::L1, LegState::Stance, 1.0, 0.9);
+  const PepShift standing = rules.pepShift(n);
+  EXPECT_NEAR(standing.rule2, p.rule2_ipsilateral + p.rule2_contralateral, 1e-12);
+  EXPECT_DOUBLE_EQ(standing.rule1, 0.0);
+
+  n.rostral = signal(LegId::L1, LegState::Swing, 0.1, 0.5);
+  const PepShift swinging = rules.pepShift(n);
+  EXPECT_NEAR(swinging.rule1, p.rule1_rostral, 1e-12);
+  EXPECT_DOUBLE_EQ(swinging.rule2, 0.0);
+  EXPECT_DOUBLE_EQ(swinging.rule3, 0.0);
+
+  n.rostral = signal(LegId::L1, LegState::Stance, 1.0, 0.9);
+  n.rostral->ground_contact = false;  // lost the ground: carries nothing, as a swing
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule2, 0.0);
+
+  n.rostral = signal(LegId::L1, LegState::Stance, 1.0, 0.9);
+  n.caudal = std::nullopt;
+  n.caudal_silent = true;  // silent: its foot may be in the air
+  EXPECT_DOUBLE_EQ(rules.pepShift(n).rule2, 0.0);
+
+  n.caudal_silent = false;
+  n.caudal = signal(LegId::L3, LegState::Stance, inside, 0.95);
+  n.contralateral = signal(LegId::R2, LegState::Swing, 0.1, 0.5);
+  EXPECT_NEAR(rules.pepShift(n).rule2, p.rule2_ipsilateral, 1e-12) << "the contralateral swing alone does not silence rule 2";
+}
+
 TEST(CoordinationRules, Rule2AdvancesShortlyAfterTheCaudalTouchDown) {
   CoordinationRules rules(LegId::R1, params(), 0.16);
   Neighbours n;

@@ -12,6 +12,10 @@
 //  3: the rostral (and contralateral) neighbour being in a window of its stance advances it;
 //     the contralateral window lies earlier in the sender's stance, where the receiver's
 //     swing puts the two legs of a segment half a cycle apart.
+// While the leg in front or the leg behind carries nothing (it swings, has lost the ground,
+// or fell silent), rules 2 and 3 do not act: their excitation would cancel that neighbour's
+// rule 1 and lift this leg with it, two neighbours of one side in the air (added here:
+// uneven ground, docs/controller.md).
 // A neighbour that is absent exerts no influence; one that fell silent counts for rule 1 as
 // swinging (types.hpp, Neighbours).
 
