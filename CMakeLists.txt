@@ -73,12 +73,17 @@ add_subdirectory(hw_bridge)
 add_subdirectory(analysis)
 add_subdirectory(robustness)
 add_subdirectory(launcher)
+add_subdirectory(viewer)
 
 # What ./scripts/walk starts (and so builds, with what they link): the first walk of a fresh
 # clone does not wait for the tests.
 add_custom_target(walknet_walk)
 add_dependencies(walknet_walk
   walknet_keygen walknet_record body_supervisor leg_agent sim_kinematic walknet_analyse walknet_behaviour)
+# ./scripts/walk --view (viewer/ builds it only where its packages are).
+if(TARGET walknet_view)
+  add_dependencies(walknet_walk walknet_view)
+endif()
 
 include(cmake/walknet_install.cmake)
 include(cmake/walknet_package.cmake)

@@ -60,14 +60,16 @@ BodyFit fitBodyPose(const std::vector<Eigen::Vector3d>& body_feet, const std::ve
   return fit;
 }
 
-double stabilityMargin(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point) {
-  if (polygon.size() < 3) return -std::numeric_limits<double>::infinity();
-  // Convex hull (Andrew's monotone chain), counter-clockwise.
-  std::vector<Eigen::Vector2d> pts = polygon;
+namespace {
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+}  // namespace
+
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
+  if (pts.size() < 3) return pts;
+  // Andrew's monotone chain.
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
   std::vector<Eigen::Vector2d> hull(2 * pts.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -79,6 +81,12 @@ double stabilityMargin(const std::vector<Eigen::Vector2d>& polygon, const Eigen:
     hull[k++] = pts[i - 1];
   }
   hull.resize(k - 1);
+  return hull;
+}
+
+double stabilityMargin(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point) {
+  if (polygon.size() < 3) return -std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::Vector2d> hull = convexHull(polygon);
   if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
   // Inside a convex CCW polygon every edge has the point on its left; the margin is the
   // smallest such signed distance (negative when outside any edge).

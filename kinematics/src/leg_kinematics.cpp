@@ -40,20 +40,27 @@ LegKinematics::LegKinematics(LegGeometry geometry) : geometry_(std::move(geometr
 
 // Chain: insertion, azimuth, alpha about z (mirrored per side so + is always forward),
 // coxa, beta about -y (+ lifts), femur, gamma about -y (0 = tibia normal to femur), tibia.
-Eigen::Vector3d LegKinematics::footPosition(const JointAngles& q) const {
+std::array<Eigen::Vector3d, 4> LegKinematics::jointPositions(const JointAngles& q) const {
   const LegGeometry& g = geometry_;
   const double s = sideSign(g.leg);
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  std::array<Eigen::Vector3d, 4> points;
   Eigen::Matrix3d r = Eigen::AngleAxisd(g.azimuth, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Eigen::Vector3d p = g.insertion;
+  points[0] = p;
   r = r * rotationFromError(g.axis_error[0]) * Eigen::AngleAxisd(-s * q[0], Eigen::Vector3d::UnitZ());
   p += r * (g.coxa * x);
+  points[1] = p;
   r = r * rotationFromError(g.axis_error[1]) * Eigen::AngleAxisd(-q[1], Eigen::Vector3d::UnitY());
   p += r * (g.femur * x);
+  points[2] = p;
   r = r * rotationFromError(g.axis_error[2]) * Eigen::AngleAxisd(kHalfPi - q[2], Eigen::Vector3d::UnitY());
   p += r * (g.tibia * x);
-  return p;
+  points[3] = p;
+  return points;
 }
+
+Eigen::Vector3d LegKinematics::footPosition(const JointAngles& q) const { return jointPositions(q)[3]; }
 
 Eigen::Matrix3d LegKinematics::jacobian(const JointAngles& q) const {
   constexpr double h = 1e-6;

@@ -13,7 +13,12 @@ WALKNET_BUILD_PACKAGES=(
   liblcm-dev liblcm-bin libglib2.0-dev
   libsodium-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libwebsocketpp-dev libasio-dev nodejs
 )
+# npm installs three.js for walknet_view's page and the tests' browser driver and protocol
+# clients (from the committed package-lock.json files). Asked for only without an npm: a
+# Node.js from another source that ships its own npm conflicts with Debian's package.
+command -v npm >/dev/null 2>&1 || WALKNET_BUILD_PACKAGES+=(npm)
 # And what the tests, the fuzz stage and lcm-spy need besides: the Java types jar and its
 # decoding test, the CAN VM, network namespaces, ssh, clang with libFuzzer.
 WALKNET_PACKAGES=(
@@ -21,6 +26,7 @@ WALKNET_PACKAGES=(
   liblcm-java default-jdk-headless default-jre libjchart2d-java
   can-utils user-mode-linux busybox-static iproute2 nftables jq openssh-client openssh-server
   clang libclang-rt-14-dev
+  chromium
 )
 # Set once walknet_install_packages has installed something: the next build configures again,
 # so that what the configure step found missing before (the JDK) is found now.

@@ -40,6 +40,10 @@ struct BodyFit {
 BodyFit fitBodyPose(const std::vector<Eigen::Vector3d>& body_feet, const std::vector<Eigen::Vector3d>& world_feet,
                     const Pose& fallback);
 
+// The convex hull of `points` counter-clockwise (x, y), collinear points left out; fewer
+// than three points are returned as they are.
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+
 // Signed distance of `point` from the boundary of the convex hull of `polygon` (x, y):
 // positive inside, negative outside. Fewer than three points: -infinity.
 double stabilityMargin(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point);

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 #include "walknet/kinematics/geometry.hpp"
 
 namespace walknet {
@@ -23,6 +25,10 @@ class LegKinematics {
 
   // Foot position in the body frame, including any axis errors.
   Eigen::Vector3d footPosition(const JointAngles& q) const;
+  // The chain's points in the body frame: the alpha joint (insertion), the beta joint
+  // (end of the coxa), the gamma joint (end of the femur) and the foot; the last is
+  // footPosition(q). For drawing the leg's three segments.
+  std::array<Eigen::Vector3d, 4> jointPositions(const JointAngles& q) const;
   // d foot / d q, 3x3, by central differences of footPosition.
   Eigen::Matrix3d jacobian(const JointAngles& q) const;
 

@@ -1,0 +1,59 @@
+#pragma once
+// The view's message converter: every channel of each robot prefix, through the bus's
+// checked and authenticated subscriptions (MessageBus::subscribe: a datagram that is not a
+// well-formed, genuine walknet message never reaches this code), into the robots' views
+// and to the hub as JSON; and each robot's frame and scene at most at the hub's rate.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/message_bus/message_bus.hpp"
+#include "walknet/viewer/foxglove_hub.hpp"
+#include "walknet/viewer/robot_view.hpp"
+#include "walknet/viewer/terrain_view.hpp"
+
+namespace walknet::viewer {
+
+// Nanoseconds since the Unix epoch: the receive time of the messages sent on.
+using WallClockNs = std::function<std::uint64_t()>;
+
+// The view's own channels (the robot's keep their LCM names).
+std::string frameTopic(const std::string& prefix);
+std::string sceneTopic(const std::string& prefix);
+inline constexpr const char* kTerrainTopic = "walknet_view/terrain";
+inline constexpr const char* kTerrainSceneTopic = "walknet_view/terrain_scene";
+
+class ViewNode {
+ public:
+  // Throws std::invalid_argument for a prefix Channels refuses.
+  ViewNode(MessageBus& bus, FoxgloveHub& hub, const RobotGeometry& geometry, const std::vector<std::string>& prefixes,
+           const std::optional<TerrainView>& terrain, WallClockNs wall_clock);
+  ~ViewNode();
+  ViewNode(const ViewNode&) = delete;
+  ViewNode& operator=(const ViewNode&) = delete;
+
+  // Publishes the frames and scenes that changed and are due.
+  void flush();
+
+  // The robot messages seen on the robot's channels (after the bus's checks).
+  std::uint64_t messagesSeen() const { return messages_seen_; }
+
+ private:
+  struct Robot;
+  template <class Msg>
+  void forward(Robot& robot, const Topic<Msg>& topic, std::function<void(const Msg&)> use);
+
+  MessageBus& bus_;
+  FoxgloveHub& hub_;
+  RobotGeometry geometry_;
+  WallClockNs wall_clock_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::uint64_t messages_seen_ = 0;
+};
+
+}  // namespace walknet::viewer
