@@ -56,3 +56,7 @@ add_subdirectory(behaviour)
 add_subdirectory(security)
 add_subdirectory(robustness)
 add_subdirectory(package)
+# viewer/ builds walknet_view only where its packages are.
+if(TARGET walknet_view)
+  add_subdirectory(viewer)
+endif()

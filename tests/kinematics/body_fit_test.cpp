@@ -61,6 +61,16 @@ TEST(BodyFit, ConditioningTellsFeetNearlyOnALineFromABroadPolygon) {
   EXPECT_LT(narrow.conditioning, 0.01);
 }
 
+TEST(ConvexHull, CounterClockwiseWithoutInnerOrCollinearPoints) {
+  const std::vector<Eigen::Vector2d> pts = {{0, 0}, {1, 0}, {0.5, 0.2}, {1, 1}, {0, 1}, {0.5, 1}};
+  const auto hull = convexHull(pts);
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_EQ(hull[0], Eigen::Vector2d(0, 0));
+  EXPECT_EQ(hull[1], Eigen::Vector2d(1, 0));
+  EXPECT_EQ(hull[2], Eigen::Vector2d(1, 1));
+  EXPECT_EQ(hull[3], Eigen::Vector2d(0, 1));
+}
+
 TEST(StabilityMargin, InsideOutsideAndDegenerate) {
   const std::vector<Eigen::Vector2d> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {0, 0.5}};
   EXPECT_NEAR(stabilityMargin(square, {0, 0}), 1.0, 1e-12);

@@ -27,6 +27,21 @@ TEST(LegKinematics, AlphaPositiveMovesTheFootForwardOnBothSides) {
   }
 }
 
+// The chain the view draws: its segments have the leg's lengths and it ends at the foot.
+TEST(LegKinematics, JointPositionsRunFromTheInsertionThroughTheSegmentsToTheFoot) {
+  const RobotGeometry r = robot();
+  for (LegId id : kAllLegs) {
+    LegKinematics leg(r.leg(id));
+    const JointAngles q(0.2, 0.3, -0.4);
+    const auto p = leg.jointPositions(q);
+    EXPECT_EQ(p[0], r.leg(id).insertion) << name(id);
+    EXPECT_NEAR((p[1] - p[0]).norm(), r.leg(id).coxa, 1e-12) << name(id);
+    EXPECT_NEAR((p[2] - p[1]).norm(), r.leg(id).femur, 1e-12) << name(id);
+    EXPECT_NEAR((p[3] - p[2]).norm(), r.leg(id).tibia, 1e-12) << name(id);
+    EXPECT_EQ(p[3], leg.footPosition(q)) << name(id);
+  }
+}
+
 TEST(LegKinematics, BetaPositiveLiftsTheFootGammaPositiveExtendsIt) {
   LegKinematics leg(robot().leg(LegId::R2));
   const JointAngles q(0.0, 0.3, -0.4);

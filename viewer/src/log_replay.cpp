@@ -1,5 +1,6 @@
 #include "walknet/viewer/log_replay.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace walknet::viewer {
@@ -34,8 +35,8 @@ bool LogReplay::readNext() {
 Duration LogReplay::untilNext() const {
   if (!next_) return Duration::zero();
   // The logger's clock may step back (a log of several runs): such an event is due at once.
-  const double offset_s = 1e-6 * static_cast<double>(next_->timestamp_us - first_us_) / speed_;
-  const Duration left = start_ + fromSeconds(offset_s) - clock_.now();
+  const auto offset = Duration(std::llround(1000.0 * static_cast<double>(next_->timestamp_us - first_us_) / speed_));
+  const Duration left = start_ + offset - clock_.now();
   return left > Duration::zero() ? left : Duration::zero();
 }
 

@@ -19,12 +19,12 @@ struct ViewNode::Robot {
 };
 
 template <class Msg>
-void ViewNode::forward(Robot& robot, const Topic<Msg>& topic, std::function<void(const Msg&)> use) {
+void ViewNode::forward(Robot& robot, const Topic<Msg>& topic, std::function<bool(const Msg&)> use) {
   const Schema& schema = schemaOf<Msg>();
   const ChannelId id = hub_.addChannel({topic.channel, schemaName(schema), jsonSchemaOf(schema).dump(), false});
   robot.subscriptions.push_back(bus_.subscribe<Msg>(topic, [this, id, use, &schema](const Msg& msg) {
+    if (use && !use(msg)) return;
     ++messages_seen_;
-    if (use) use(msg);
     if (!hub_.wanted(id)) return;
     const std::vector<std::uint8_t> payload = encodePayload(msg);
     hub_.publish(id, wall_clock_(), payloadToJson(schema, payload.data(), payload.size()).dump());
@@ -50,24 +50,33 @@ ViewNode::ViewNode(MessageBus& bus, FoxgloveHub& hub, const RobotGeometry& geome
     r.scene = hub_.addChannel({sceneTopic(prefix), "foxglove.SceneUpdate", sceneUpdateJsonSchema().dump(), false});
     forward<supervisor_command_t>(r, c.supervisorCommand(), [&r](const supervisor_command_t& m) {
       r.view.onSupervisor(analysis::toSupervisorSample(m, r.last_body_tick));
+      return true;
     });
     forward<body_state_t>(r, c.bodyState(), [&r](const body_state_t& m) {
       r.last_body_tick = m.tick;
       r.view.onBody(analysis::toBodySample(m));
+      return true;
     });
     forward<body_state_t>(r, c.simGroundTruth(), {});
     for (LegId leg : kAllLegs) {
       const std::string sensor_channel = c.legSensor(leg).channel;
       forward<leg_sensor_t>(r, c.legSensor(leg), [this, &r, leg, sensor_channel](const leg_sensor_t& m) {
-        if (m.leg != index(leg)) return bus_.drops().drop(sensor_channel, "leg field names another leg");
+        if (m.leg != index(leg)) {
+          bus_.drops().drop(sensor_channel, "leg field names another leg");
+          return false;
+        }
         r.view.onSensor(leg, analysis::toLegSensorSample(m));
+        return true;
       });
       const std::string command_channel = c.legCommand(leg).channel;
       forward<leg_command_t>(r, c.legCommand(leg), [this, &r, leg, command_channel](const leg_command_t& m) {
         const auto sample = analysis::toLegCommandSample(m);
-        if (m.leg != index(leg) || !sample)
-          return bus_.drops().drop(command_channel, "leg or state out of range");
+        if (m.leg != index(leg) || !sample) {
+          bus_.drops().drop(command_channel, "leg or state out of range");
+          return false;
+        }
         r.view.onCommand(leg, *sample);
+        return true;
       });
       forward<leg_coordination_t>(r, c.legCoordination(leg), {});
     }

@@ -21,7 +21,8 @@ class LogReplay {
   LogReplay(std::string path, double speed, bool loop, const Clock& clock);
 
   // Passes every event that is due now to `emit`, in the log's order; false once the log
-  // has ended (never while looping, unless it holds no event).
+  // has ended (never while looping, unless it holds no event). At the end of a loop it
+  // starts again and returns: the first events come with the next call.
   bool play(const std::function<void(const analysis::LcmLogEvent&)>& emit);
   // How long until the next event is due (zero if one is due, or at the end).
   Duration untilNext() const;

@@ -45,8 +45,10 @@ class ViewNode {
 
  private:
   struct Robot;
+  // Sends the channel's messages on to the hub; `use`, if given, sees each first and
+  // returns false for one it drops (counted by the bus), which then goes no further.
   template <class Msg>
-  void forward(Robot& robot, const Topic<Msg>& topic, std::function<void(const Msg&)> use);
+  void forward(Robot& robot, const Topic<Msg>& topic, std::function<bool(const Msg&)> use);
 
   MessageBus& bus_;
   FoxgloveHub& hub_;
