@@ -1,0 +1,197 @@
+// walknet_view with real clients, replaying a run recorded by scripts/walk (walknet_view
+// --log): the page in Debian's headless Chromium (page_check.js, puppeteer-core) and
+// Foxglove's reference client (foxglove_check.js). What the page drew is compared here
+// with the forward kinematics of the logged angles, read from the log by the project's
+// checked log reader: a foot drawn anywhere else fails.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "../common/child_process.hpp"
+#include "walknet/analysis/lcm_log_file.hpp"
+#include "walknet/kinematics/body_fit.hpp"
+#include "walknet/kinematics/leg_kinematics.hpp"
+#include "walknet/message_bus/message_auth.hpp"
+#include "walknet/message_bus/topics.hpp"
+#include "walknet/message_bus/wire_check.hpp"
+#include "walknet/viewer/scene.hpp"
+
+namespace walknet {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kPrefix = "VIEWT_";
+
+fs::path artefacts() {
+  const fs::path dir = fs::path(WALKNET_BINARY_DIR) / "tests" / "viewer_artefacts";
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A lockstep walk of 6 s at a tripod's speed, recorded by scripts/walk on a private port.
+fs::path recordRun(const std::string& name, int port) {
+  const fs::path out = fs::temp_directory_path() / ("walknet_viewer_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string command = "WALKNET_BUILD='" WALKNET_BINARY_DIR "' '" WALKNET_SOURCE_DIR
+                              "/scripts/walk' --no-build --duration 6 --v-ref 0.3 --prefix " + kPrefix +
+                              " --port " + std::to_string(port) + " --out '" + out.string() + "' > '" + out.string() +
+                              ".txt' 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << test::slurp(out.string() + ".txt");
+  return out / "run.lcmlog";
+}
+
+// `file` removed: a child's output file is truncated only once the child runs, and the
+// last run's text must not be read as this one's.
+fs::path fresh(const fs::path& file) {
+  fs::remove(file);
+  return file;
+}
+
+// walknet_view replaying `log` in a loop on a port the system picks; its URL.
+struct View {
+  test::ChildProcess process;
+  std::string url;
+  View(const fs::path& log, const fs::path& output)
+      : process({WALKNET_BINARY_DIR "/bin/walknet_view", "--log", log.string(), "--loop", "--prefix", kPrefix, "--port",
+                 "0"},
+                fresh(output)) {
+    EXPECT_TRUE(process.said("walknet_view: http://", std::chrono::seconds(20))) << process.output();
+    std::smatch m;
+    const std::string out = process.output();
+    if (std::regex_search(out, m, std::regex("http://127\\.0\\.0\\.1:([0-9]+)/"))) url = m.str(0);
+  }
+};
+
+int node(const std::string& script, const std::string& args, const fs::path& transcript) {
+  const std::string command = "NODE_PATH='" WALKNET_VIEWER_NODE_MODULES "' '" WALKNET_NODE "' '" WALKNET_SOURCE_DIR
+                              "/tests/viewer/" + script + "' " + args + " > '" + transcript.string() + "' 2>&1";
+  return std::system(command.c_str());
+}
+
+// Every message of the log on `channel` that passes the wire check as Msg, by tick.
+template <class Msg>
+std::map<std::int64_t, Msg> byTick(const fs::path& log, const std::string& channel) {
+  std::ifstream in(log, std::ios::binary);
+  analysis::LcmLogReader reader(in);
+  analysis::LcmLogEvent e;
+  std::map<std::int64_t, Msg> out;
+  while (reader.next(e)) {
+    if (e.channel != channel) continue;
+    Msg m;
+    std::string why;
+    if (decodeChecked(e.data.data(), sizeWithoutTrailer(e.data.data(), e.data.size()), m, why)) out[m.tick] = m;
+  }
+  return out;
+}
+
+int hexOf(const viewer::Rgba& c) {
+  auto byte = [](double v) { return static_cast<int>(std::lround(v * 255.0)); };
+  return (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+}
+
+TEST(ViewerPage, ChromiumDrawsTheReplayedRunAtThirtyFramesASecondWithTheFeetWhereTheKinematicsPutsThem) {
+  const fs::path log = recordRun("page", 7771);
+  View view(log, artefacts() / "page_view.log");
+  ASSERT_FALSE(view.url.empty());
+  const fs::path result = artefacts() / "page.json", screenshot = artefacts() / "page.png";
+  fs::remove(result);
+  ASSERT_EQ(node("page_check.js", "'" + view.url + "' " + kPrefix + " '" + result.string() + "' '" +
+                                      screenshot.string() + "'",
+                 artefacts() / "page_check.txt"),
+            0)
+      << test::slurp(artefacts() / "page_check.txt");
+  const json r = json::parse(test::slurp(result));
+  EXPECT_TRUE(r["errors"].empty()) << r["errors"];
+  EXPECT_GE(r["fps"].get<double>(), 30.0);
+  EXPECT_GT(r["frames_received_per_s"].get<double>(), 5.0);
+  EXPECT_GE(r["terrain_boxes"].get<int>(), 1);
+  EXPECT_GT(fs::file_size(screenshot), 10'000u);
+  // The page's colours are scene.hpp's, and they differ.
+  EXPECT_EQ(r["colours"]["swing"], hexOf(viewer::kSwingColour));
+  EXPECT_EQ(r["colours"]["stance"], hexOf(viewer::kStanceColour));
+  ASSERT_FALSE(r["drawn"].is_null()) << "no frame with a leg in swing was drawn";
+
+  const Channels channels(kPrefix);
+  const auto bodies = byTick<body_state_t>(log, channels.bodyState().channel);
+  const body_state_t& body = bodies.at(r["drawn"]["tick"].get<std::int64_t>());
+  const Pose pose = Pose::fromRollPitchYaw({body.orientation[0], body.orientation[1], body.orientation[2]},
+                                           {body.position[0], body.position[1], body.position[2]});
+  const RobotGeometry geometry = loadRobotGeometry(WALKNET_SOURCE_DIR "/config/robots/stick_insect.yaml");
+  int swinging = 0;
+  for (const json& leg : r["drawn"]["legs"]) {
+    const LegId id = *parseLeg(leg["leg"].get<std::string>());
+    const auto sensors = byTick<leg_sensor_t>(log, channels.legSensor(id).channel);
+    const leg_sensor_t& s = sensors.at(leg["sensor_tick"].get<std::int64_t>());
+    const Eigen::Vector3d expected =
+        pose.toWorld(LegKinematics(geometry.leg(id)).footPosition({s.angle[0], s.angle[1], s.angle[2]}));
+    ASSERT_EQ(leg["foot"].size(), 3u) << leg;
+    const Eigen::Vector3d drawn(leg["foot"][0].get<double>(), leg["foot"][1].get<double>(), leg["foot"][2].get<double>());
+    EXPECT_LT((drawn - expected).norm(), 1e-5) << name(id) << " drawn at " << drawn.transpose() << ", kinematics "
+                                               << expected.transpose();
+    const auto commands = byTick<leg_command_t>(log, channels.legCommand(id).channel);
+    const int state = commands.at(leg["command_tick"].get<std::int64_t>()).state;
+    if (state == 1) {
+      ++swinging;
+      EXPECT_EQ(leg["colour"], hexOf(viewer::kSwingColour)) << name(id) << " in swing";
+    } else if (state == 0) {
+      EXPECT_EQ(leg["colour"], hexOf(viewer::kStanceColour)) << name(id) << " in stance";
+    }
+  }
+  EXPECT_GE(swinging, 1);
+}
+
+TEST(ViewerFoxglove, TheReferenceClientGetsEveryChannelWithItsSchemaAndMessagesThatValidate) {
+  const fs::path log = recordRun("foxglove", 7772);
+  View view(log, artefacts() / "foxglove_view.log");
+  ASSERT_FALSE(view.url.empty());
+  const std::string ws = std::regex_replace(view.url, std::regex("^http"), "ws");
+  const fs::path result = artefacts() / "foxglove.json";
+  fs::remove(result);
+  ASSERT_EQ(node("foxglove_check.js", "'" + ws + "' '" + result.string() + "'", artefacts() / "foxglove_check.txt"), 0)
+      << test::slurp(artefacts() / "foxglove_check.txt");
+  const json r = json::parse(test::slurp(result));
+  EXPECT_EQ(r["server_info"]["name"], "walknet_view");
+  std::map<std::string, json> advertised;
+  for (const json& c : r["channels"]) advertised[c["topic"].get<std::string>()] = c;
+  for (const ChannelInfo& row : Channels(kPrefix).table()) {
+    ASSERT_TRUE(advertised.count(row.channel)) << row.channel;
+    EXPECT_EQ(advertised[row.channel]["schemaName"], row.type_name);
+    EXPECT_EQ(advertised[row.channel]["encoding"], "json");
+    EXPECT_EQ(advertised[row.channel]["schemaEncoding"], "jsonschema");
+  }
+  for (const std::string& topic : {"walknet_view/" + kPrefix + "frame", "walknet_view/" + kPrefix + "scene",
+                                  std::string("walknet_view/terrain"), std::string("walknet_view/terrain_scene")})
+    EXPECT_TRUE(advertised.count(topic)) << topic;
+  EXPECT_EQ(advertised["walknet_view/" + kPrefix + "scene"]["schemaName"], "foxglove.SceneUpdate");
+  EXPECT_TRUE(r["schema_errors"].empty()) << r["schema_errors"];
+  EXPECT_TRUE(r["invalid"].empty()) << r["invalid"];
+  EXPECT_EQ(r["decode_errors"], 0);
+  const Channels c(kPrefix);
+  std::vector<std::string> must = {c.bodyState().channel, c.supervisorCommand().channel,
+                                   "walknet_view/" + kPrefix + "frame", "walknet_view/" + kPrefix + "scene",
+                                   "walknet_view/terrain"};
+  for (LegId leg : kAllLegs) {
+    must.push_back(c.legSensor(leg).channel);
+    must.push_back(c.legCommand(leg).channel);
+    must.push_back(c.legCoordination(leg).channel);
+  }
+  for (const std::string& topic : must) EXPECT_GT(r["counts"].value(topic, 0), 0) << topic;
+  // Four hostile client messages, four statuses; the messages went on regardless.
+  EXPECT_GE(r["statuses"], 4);
+  // At most 60 a second on one channel (3 s subscribed, and what arrived at subscribing).
+  EXPECT_LE(r["count_before_unsubscribe"].get<int>(), 3 * 60 + 10);
+  EXPECT_EQ(r["after_unsubscribe"], 0);
+}
+
+}  // namespace
+}  // namespace walknet
