@@ -193,5 +193,38 @@ TEST(ViewerFoxglove, TheReferenceClientGetsEveryChannelWithItsSchemaAndMessagesT
   EXPECT_EQ(r["after_unsubscribe"], 0);
 }
 
+// The viewer only reads: a lockstep walk with the view open in a browser that receives its
+// frames throughout is the same walk, summary.json to the last digit, as one without.
+TEST(ViewerWalk, ALockstepWalkWithTheViewOpenInABrowserIsTheWalkWithout) {
+  auto walk = [](const std::string& name, const std::string& options) {
+    const fs::path out = fs::temp_directory_path() / ("walknet_viewer_" + name + "_" + std::to_string(getpid()));
+    fs::remove_all(out);
+    const std::string command = "WALKNET_BUILD='" WALKNET_BINARY_DIR "' '" WALKNET_SOURCE_DIR
+                                "/scripts/walk' --no-build --duration 20 --v-ref 0.25 --prefix VIEWL_ --out '" +
+                                out.string() + "' " + options + " > '" + out.string() + ".txt' 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << test::slurp(out.string() + ".txt");
+    return out;
+  };
+  const fs::path plain = walk("plain", "--port 7774");
+  setenv("NODE_PATH", WALKNET_VIEWER_NODE_MODULES, 1);
+  const fs::path result = fresh(artefacts() / "attach.json");
+  test::ChildProcess browser({WALKNET_NODE, WALKNET_SOURCE_DIR "/tests/viewer/attach.js", "http://127.0.0.1:8774/",
+                              result.string()},
+                             fresh(artefacts() / "attach.txt"));
+  ASSERT_TRUE(browser.said("browser launched")) << browser.output();
+  const fs::path viewed = walk("viewed", "--port 7775 --view --view-port 8774 --view-linger 2");
+  const json a = json::parse(test::slurp(plain / "summary.json"));
+  const json b = json::parse(test::slurp(viewed / "summary.json"));
+  EXPECT_EQ(a["missing_ticks"], 0);
+  EXPECT_EQ(a.dump(2), b.dump(2));
+  // The live view sent frames to the browser during the walk (its count at exit), and the
+  // page drew them.
+  std::smatch m;
+  const std::string said = test::slurp(viewed / "logs" / "walknet_view.log");
+  ASSERT_TRUE(std::regex_search(said, m, std::regex("([0-9]+) messages sent to clients"))) << said;
+  EXPECT_GT(std::stoll(m.str(1)), 10) << said;
+  EXPECT_GT(json::parse(test::slurp(result)).value("frames_received", 0), 10) << test::slurp(artefacts() / "attach.txt");
+}
+
 }  // namespace
 }  // namespace walknet
