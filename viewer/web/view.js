@@ -146,9 +146,17 @@ function receiveFrame(frame) {
 
 function buildTerrain(t) {
   terrainGroup.clear();
-  const material = new THREE.MeshLambertMaterial({ color: 0xb8b3a3 });
+  // Higher ground lighter, lower darker, so that a step shows from above too.
+  const materials = new Map();
+  const material = (top) => {
+    if (!materials.has(top)) {
+      const lightness = 0.62 + Math.max(-0.3, Math.min(0.3, top * 2));
+      materials.set(top, new THREE.MeshLambertMaterial({ color: new THREE.Color().setHSL(0.12, 0.12, lightness) }));
+    }
+    return materials.get(top);
+  };
   for (const [x0, x1, y0, y1, top] of t.boxes) {
-    const m = new THREE.Mesh(new THREE.BoxGeometry(x1 - x0, y1 - y0, top - t.bottom), material);
+    const m = new THREE.Mesh(new THREE.BoxGeometry(x1 - x0, y1 - y0, top - t.bottom), material(top));
     m.position.set((x0 + x1) / 2, (y0 + y1) / 2, (top + t.bottom) / 2);
     terrainGroup.add(m);
   }
