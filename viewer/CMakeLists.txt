@@ -17,7 +17,8 @@ add_library(walknet_viewer_core
   src/scene.cpp
   src/foxglove_hub.cpp
   src/static_files.cpp
-  src/log_replay.cpp)
+  src/log_replay.cpp
+  src/mcap_writer.cpp)
 target_include_directories(walknet_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_viewer_core
   PUBLIC walknet::kinematics walknet::scenario walknet::analysis_core walknet::analysis_log_reader walknet::message_bus
@@ -41,6 +42,10 @@ add_executable(walknet_view app/view_main.cpp)
 target_link_libraries(walknet_view PRIVATE
   walknet::viewer_node walknet::viewer_web walknet::lcm_bus walknet::program walknet::config_file
   CLI11::CLI11 spdlog::spdlog walknet::warnings)
+
+add_executable(walknet_mcap app/mcap_main.cpp)
+target_link_libraries(walknet_mcap PRIVATE
+  walknet::viewer_node walknet::lcm_bus walknet::program walknet::config_file CLI11::CLI11 spdlog::spdlog walknet::warnings)
 
 # The page, laid out where walknet_view looks (<bin>/../share/walknet/viewer), with three.js
 # installed there by npm ci from the committed package-lock.json: nothing is fetched at

@@ -28,4 +28,4 @@ walknet_add_test(viewer_clients_test.cpp LABELS integration
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
 target_compile_definitions(viewer_clients_test PRIVATE
   WALKNET_NODE="${NODE_EXECUTABLE}" WALKNET_VIEWER_NODE_MODULES="${clients}/node_modules")
-add_dependencies(viewer_clients_test walknet_viewer_test_clients walknet_view walknet_walk)
+add_dependencies(viewer_clients_test walknet_viewer_test_clients walknet_view walknet_mcap walknet_walk)

@@ -193,6 +193,52 @@ TEST(ViewerFoxglove, TheReferenceClientGetsEveryChannelWithItsSchemaAndMessagesT
   EXPECT_EQ(r["after_unsubscribe"], 0);
 }
 
+// A recorded run as MCAP (walknet_mcap), read back by @mcap/core's reader: every message
+// of every channel of the log, each channel with its schema, the frames and scenes one per
+// tick, the log times in order, every message valid against its channel's schema.
+TEST(ViewerMcap, ALogBecomesAnMcapFileTheReferenceReaderReadsWhole) {
+  const fs::path log = recordRun("mcap", 7776);
+  const fs::path mcap = artefacts() / "run.mcap", result = artefacts() / "mcap.json";
+  fs::remove(result);
+  const std::string convert = "'" WALKNET_BINARY_DIR "/bin/walknet_mcap' '" + log.string() + "' '" + mcap.string() +
+                              "' --prefix " + kPrefix + " > '" + (artefacts() / "mcap.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(convert.c_str()), 0) << test::slurp(artefacts() / "mcap.txt");
+  ASSERT_EQ(node("mcap_check.js", "'" + mcap.string() + "' '" + result.string() + "'", artefacts() / "mcap_check.txt"), 0)
+      << test::slurp(artefacts() / "mcap_check.txt");
+  const json r = json::parse(test::slurp(result));
+  EXPECT_TRUE(r["done"]);
+  EXPECT_EQ(r["records"]["Header"], 1);
+  EXPECT_EQ(r["records"]["DataEnd"], 1);
+  EXPECT_EQ(r["records"]["Footer"], 1);
+  EXPECT_EQ(r["unknown_channel"], 0);
+  EXPECT_TRUE(r["in_order"]);
+  EXPECT_TRUE(r["invalid"].empty()) << r["invalid"];
+  std::map<std::string, std::string> schema_of;
+  for (const json& c : r["channels"]) schema_of[c["topic"].get<std::string>()] = c["schema"].is_null() ? "" : c["schema"].get<std::string>();
+  // Every message the log holds on the prefix's channels, counted here by the project's reader.
+  std::map<std::string, std::int64_t> in_log;
+  {
+    std::ifstream in(log, std::ios::binary);
+    analysis::LcmLogReader reader(in);
+    analysis::LcmLogEvent e;
+    while (reader.next(e)) ++in_log[e.channel];
+  }
+  int compared = 0;
+  for (const ChannelInfo& row : Channels(kPrefix).table()) {
+    EXPECT_EQ(schema_of[row.channel], row.type_name) << row.channel;
+    if (!in_log.count(row.channel)) continue;
+    EXPECT_EQ(r["counts"].value(row.channel, 0), in_log[row.channel]) << row.channel;
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);  // the body, the supervisor, 18 leg channels at least
+  const auto ticks = in_log[Channels(kPrefix).bodyState().channel];
+  EXPECT_EQ(r["counts"].value("walknet_view/" + kPrefix + "frame", 0), ticks);
+  EXPECT_EQ(r["counts"].value("walknet_view/" + kPrefix + "scene", 0), ticks);
+  EXPECT_EQ(schema_of["walknet_view/" + kPrefix + "scene"], "foxglove.SceneUpdate");
+  EXPECT_EQ(r["counts"].value("walknet_view/terrain", 0), 1);
+  EXPECT_EQ(r["counts"].value("walknet_view/terrain_scene", 0), 1);
+}
+
 // The viewer only reads: a lockstep walk with the view open in a browser that receives its
 // frames throughout is the same walk, summary.json to the last digit, as one without.
 TEST(ViewerWalk, ALockstepWalkWithTheViewOpenInABrowserIsTheWalkWithout) {

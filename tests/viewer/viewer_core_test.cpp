@@ -16,6 +16,7 @@
 #include "walknet/viewer/foxglove_hub.hpp"
 #include "walknet/viewer/json_message.hpp"
 #include "walknet/viewer/log_replay.hpp"
+#include "walknet/viewer/mcap_writer.hpp"
 #include "walknet/viewer/robot_view.hpp"
 #include "walknet/viewer/scene.hpp"
 #include "walknet/viewer/static_files.hpp"
@@ -296,6 +297,40 @@ TEST(LogReplay, EventsComeAtTheirRecordedPaceAndAgainWhenLooping) {
   clock.advance(std::chrono::seconds(1));
   EXPECT_FALSE(once.play([](const analysis::LcmLogEvent&) {}));
   EXPECT_THROW(LogReplay("/nonexistent/log", 1.0, false, clock), std::runtime_error);
+}
+
+TEST(McapWriter, MagicRecordsAndAMessageByteForByte) {
+  std::ostringstream out;
+  {
+    McapWriter mcap(out);
+    const ChannelId a = mcap.addChannel({"A", "walknet.a", "{}", false});
+    const ChannelId b = mcap.addChannel({"B", "walknet.a", "{}", false});  // the same schema, written once
+    EXPECT_EQ(b, a + 1);
+    mcap.publish(a, 0x0102030405060708ull, "{}");
+    mcap.publish(99, 1, "{}");  // no such channel: nothing
+    EXPECT_EQ(mcap.messages(), 1u);
+  }
+  const std::string s = out.str();
+  const std::string magic("\x89MCAP0\r\n", 8);
+  ASSERT_GT(s.size(), 16u);
+  EXPECT_EQ(s.substr(0, 8), magic);
+  EXPECT_EQ(s.substr(s.size() - 8), magic);
+  EXPECT_EQ(s[8], '\x01');  // the header first
+  std::size_t schemas = 0, at = 8;
+  std::string message;
+  while (at + 9 <= s.size() - 8) {
+    std::uint64_t length = 0;
+    for (int i = 7; i >= 0; --i) length = (length << 8) | static_cast<std::uint8_t>(s[at + 1 + i]);
+    if (s[at] == '\x03') ++schemas;
+    if (s[at] == '\x05') message = s.substr(at + 9, length);
+    at += 9 + length;
+  }
+  EXPECT_EQ(at, s.size() - 8);  // the records end where the closing magic begins
+  EXPECT_EQ(schemas, 1u);
+  // channel id (uint16), sequence (uint32), log time and publish time (uint64), the JSON.
+  const std::string expected("\x01\x00" "\x00\x00\x00\x00" "\x08\x07\x06\x05\x04\x03\x02\x01"
+                             "\x08\x07\x06\x05\x04\x03\x02\x01" "{}", 24);
+  EXPECT_EQ(message, expected);
 }
 
 // The converter on an in-process bus: a body state and the legs' sensors become a frame

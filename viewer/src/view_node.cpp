@@ -31,7 +31,7 @@ void ViewNode::forward(Robot& robot, const Topic<Msg>& topic, std::function<bool
   }));
 }
 
-ViewNode::ViewNode(MessageBus& bus, FoxgloveHub& hub, const RobotGeometry& geometry,
+ViewNode::ViewNode(MessageBus& bus, ChannelSink& hub, const RobotGeometry& geometry,
                    const std::vector<std::string>& prefixes, const std::optional<TerrainView>& terrain,
                    WallClockNs wall_clock)
     : bus_(bus), hub_(hub), geometry_(geometry), wall_clock_(std::move(wall_clock)) {

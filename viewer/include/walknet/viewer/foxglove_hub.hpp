@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "walknet/clock.hpp"
+#include "walknet/viewer/channel_sink.hpp"
 
 namespace walknet::viewer {
 
@@ -37,15 +38,6 @@ class ClientLink {
   virtual std::size_t buffered() const = 0;
 };
 
-struct ChannelSpec {
-  std::string topic;
-  std::string schema_name;
-  std::string schema;  // a JSON Schema, as text
-  // The last message is sent to a client as soon as it subscribes (the terrain, sent once).
-  bool latched = false;
-};
-
-using ChannelId = std::uint32_t;
 using ClientId = std::uint64_t;
 
 struct HubCounts {
@@ -54,7 +46,7 @@ struct HubCounts {
   std::uint64_t skipped_for_slow_clients = 0;  // frames a client missed with its socket full
 };
 
-class FoxgloveHub {
+class FoxgloveHub final : public ChannelSink {
  public:
   static constexpr std::size_t kMaxBufferedBytes = 8u << 20;
   static constexpr std::size_t kMaxSubscriptionsPerClient = 4096;
@@ -63,24 +55,21 @@ class FoxgloveHub {
   FoxgloveHub(const Clock& clock, double max_rate_hz, std::string server_name);
 
   // Advertises it to the clients connected now; later ones get it on connecting.
-  ChannelId addChannel(ChannelSpec spec);
+  ChannelId addChannel(ChannelSpec spec) override;
 
   ClientId connect(std::unique_ptr<ClientLink> link);
   void disconnect(ClientId client);
   void receiveText(ClientId client, const std::string& text);
   void receiveBinary(ClientId client, std::size_t size);
 
-  // Whether a message published on `channel` now would go anywhere: some client
-  // subscribes to it (or it is latched) and its rate allows one now. Callers encode a
-  // message only then.
-  bool wanted(ChannelId channel) const;
+  // True when some client subscribes to it (or it is latched) and its rate allows one now.
+  bool wanted(ChannelId channel) const override;
   // Sends `json` to every subscriber (log_time_ns: the message's time, for the client's
-  // timeline) and keeps it as the channel's last message. Call after wanted().
-  void publish(ChannelId channel, std::uint64_t log_time_ns, const std::string& json);
+  // timeline) and keeps it, if latched, as the channel's last message.
+  void publish(ChannelId channel, std::uint64_t log_time_ns, const std::string& json) override;
 
   const HubCounts& counts() const { return counts_; }
   std::size_t clientCount() const { return clients_.size(); }
-  const ChannelSpec& channel(ChannelId id) const { return channels_.at(id).spec; }
 
  private:
   struct Channel {

@@ -2,7 +2,8 @@
 // The view's message converter: every channel of each robot prefix, through the bus's
 // checked and authenticated subscriptions (MessageBus::subscribe: a datagram that is not a
 // well-formed, genuine walknet message never reaches this code), into the robots' views
-// and to the hub as JSON; and each robot's frame and scene at most at the hub's rate.
+// and to a sink (the Foxglove hub, an MCAP file) as JSON; and each robot's frame and scene
+// whenever the sink wants one.
 
 #include <cstdint>
 #include <functional>
@@ -13,13 +14,14 @@
 
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/message_bus/message_bus.hpp"
-#include "walknet/viewer/foxglove_hub.hpp"
+#include "walknet/viewer/channel_sink.hpp"
 #include "walknet/viewer/robot_view.hpp"
 #include "walknet/viewer/terrain_view.hpp"
 
 namespace walknet::viewer {
 
-// Nanoseconds since the Unix epoch: the receive time of the messages sent on.
+// Nanoseconds since the Unix epoch: the time of the messages sent on (the wall clock live,
+// the log's time when converting a log).
 using WallClockNs = std::function<std::uint64_t()>;
 
 // The view's own channels (the robot's keep their LCM names).
@@ -31,7 +33,7 @@ inline constexpr const char* kTerrainSceneTopic = "walknet_view/terrain_scene";
 class ViewNode {
  public:
   // Throws std::invalid_argument for a prefix Channels refuses.
-  ViewNode(MessageBus& bus, FoxgloveHub& hub, const RobotGeometry& geometry, const std::vector<std::string>& prefixes,
+  ViewNode(MessageBus& bus, ChannelSink& sink, const RobotGeometry& geometry, const std::vector<std::string>& prefixes,
            const std::optional<TerrainView>& terrain, WallClockNs wall_clock);
   ~ViewNode();
   ViewNode(const ViewNode&) = delete;
@@ -51,7 +53,7 @@ class ViewNode {
   void forward(Robot& robot, const Topic<Msg>& topic, std::function<bool(const Msg&)> use);
 
   MessageBus& bus_;
-  FoxgloveHub& hub_;
+  ChannelSink& hub_;
   RobotGeometry geometry_;
   WallClockNs wall_clock_;
   std::vector<std::unique_ptr<Robot>> robots_;
