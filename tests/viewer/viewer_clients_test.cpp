@@ -13,9 +13,16 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <random>
+#include <thread>
+
 #include "../common/child_process.hpp"
+#include "../common/hostile_datagrams.hpp"
 #include "walknet/analysis/lcm_log_file.hpp"
 #include "walknet/kinematics/body_fit.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
@@ -191,6 +198,70 @@ TEST(ViewerFoxglove, TheReferenceClientGetsEveryChannelWithItsSchemaAndMessagesT
   // At most 60 a second on one channel (3 s subscribed, and what arrived at subscribing).
   EXPECT_LE(r["count_before_unsubscribe"].get<int>(), 3 * 60 + 10);
   EXPECT_EQ(r["after_unsubscribe"], 0);
+}
+
+// The status line of an HTTP GET of `path` from 127.0.0.1:port, or "" without an answer.
+std::string httpStatus(int port, const std::string& path) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<std::uint16_t>(port));
+  inet_pton(AF_INET, "127.0.0.1", &to.sin_addr);
+  std::string answer;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0) {
+    const std::string request = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+    (void)!send(fd, request.data(), request.size(), 0);
+    char buf[512];
+    const ssize_t n = recv(fd, buf, sizeof buf, 0);
+    if (n > 0) answer.assign(buf, static_cast<std::size_t>(n));
+  }
+  close(fd);
+  return answer.substr(0, answer.find("\r\n"));
+}
+
+// Live on udpm://: datagrams that crash LCM's own receiver and malformed payloads on every
+// channel of the table are dropped and counted, the well-formed messages among them are
+// read, and the page is still served.
+TEST(ViewerHostile, HostileDatagramsAreDroppedAndTheViewServesOn) {
+  const std::string url = "udpm://239.255.76.67:7777?ttl=0", prefix = "VIEWH_";
+  const fs::path output = fresh(artefacts() / "hostile_view.log");
+  int port = 0;
+  {
+    test::ChildProcess view({WALKNET_BINARY_DIR "/bin/walknet_view", "--lcm-url", url, "--prefix", prefix, "--port", "0"},
+                            output);
+    ASSERT_TRUE(view.said("walknet_view: http://")) << view.output();
+    std::smatch m;
+    const std::string said = view.output();
+    ASSERT_TRUE(std::regex_search(said, m, std::regex("127\\.0\\.0\\.1:([0-9]+)/")));
+    port = std::stoi(m.str(1));
+    test::RawSender sender(url);
+    for (const auto& datagram : test::lcmReceiverKiller()) sender.send(datagram);
+    std::mt19937_64 rng(16);
+    int crafted = 0;
+    for (int i = 0; i < 5; ++i)
+      for (const ChannelInfo& row : Channels(prefix).table()) {
+        const Schema* schema = test::schemaNamed(row.type_name);
+        ASSERT_NE(schema, nullptr) << row.type_name;
+        sender.send(row.channel, test::craftedPayload(*schema, row.fingerprint, rng, 0.5));
+        ++crafted;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    body_state_t body{};
+    for (int i = 0; i < 5; ++i) {
+      body.tick = i;
+      sender.send(Channels(prefix).bodyState().channel, encodePayload(body));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_EQ(httpStatus(port, "/"), "HTTP/1.1 200 OK");
+    EXPECT_EQ(httpStatus(port, "/../../etc/passwd"), "HTTP/1.1 404 Not Found");
+    ASSERT_GT(crafted, 100);
+  }
+  // Its last line, on SIGTERM: what it read and what it dropped.
+  const std::string said = test::slurp(output);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(said, m, std::regex("([0-9]+) robot messages .* ([0-9]+) dropped by the bus"))) << said;
+  EXPECT_EQ(std::stoi(m.str(1)), 5) << said;
+  EXPECT_GE(std::stoi(m.str(2)), 150) << said;
 }
 
 // A recorded run as MCAP (walknet_mcap), read back by @mcap/core's reader: every message

@@ -334,7 +334,8 @@ TEST(McapWriter, MagicRecordsAndAMessageByteForByte) {
 }
 
 // The converter on an in-process bus: a body state and the legs' sensors become a frame
-// on the frame channel, a message that fails the wire check reaches nothing.
+// on the frame channel, a message that fails the wire check reaches nothing; a second
+// prefix is a second robot.
 TEST(ViewNode, MessagesOnTheBusBecomeFramesAndHostileOnesAreDropped) {
   LcmBus bus("memq://");
   FakeClock clock;
@@ -342,15 +343,19 @@ TEST(ViewNode, MessagesOnTheBusBecomeFramesAndHostileOnesAreDropped) {
   std::vector<std::string> texts;
   std::vector<std::vector<std::uint8_t>> frames;
   std::size_t buffered = 0;
-  ViewNode node(bus, hub, robot(), {"V_"}, std::nullopt, [] { return std::uint64_t{0}; });
+  ViewNode node(bus, hub, robot(), {"V_", "W_"}, std::nullopt, [] { return std::uint64_t{0}; });
   const ClientId c = hub.connect(std::make_unique<FakeLink>(&texts, &frames, &buffered));
-  std::optional<ChannelId> frame_channel, sensor_channel;
+  std::optional<ChannelId> frame_channel, sensor_channel, other_robot;
   const json advertised = json::parse(texts.at(1));
   for (const auto& ch : advertised["channels"]) {
     if (ch["topic"] == frameTopic("V_")) frame_channel = ch["id"].get<ChannelId>();
+    if (ch["topic"] == frameTopic("W_")) other_robot = ch["id"].get<ChannelId>();
     if (ch["topic"] == "V_LEG_SENSOR_L1") sensor_channel = ch["id"].get<ChannelId>();
   }
   ASSERT_TRUE(frame_channel && sensor_channel);
+  // Two robots: each prefix its own channels, table and frame.
+  EXPECT_TRUE(other_robot.has_value());
+  EXPECT_EQ(advertised["channels"].size(), 2 * (Channels("V_").table().size() + 2));
   hub.receiveText(c, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":)" + std::to_string(*frame_channel) +
                          R"(},{"id":2,"channelId":)" + std::to_string(*sensor_channel) + "}]}");
   const Channels channels("V_");
