@@ -50,6 +50,16 @@ async function main() {
         await new Promise((r) => setTimeout(r, 50));
       }
     }
+    // Paused, the picture stays while frames go on arriving; the camera follows the body.
+    const paused = await page.evaluate(async (p) => {
+      const v = window.walknetView;
+      const tick = v.drawnFrame(p).tick, received = v.framesReceived();
+      await new Promise((r) => setTimeout(r, 700));
+      return { tick_before: tick, tick_after: v.drawnFrame(p).tick, frames_meanwhile: v.framesReceived() - received,
+               camera_target: v.cameraTarget(), body: v.drawnFrame(p).body.position,
+               support_points: v.pointsDrawn(`${p}support`), support_in_frame: v.drawnFrame(p).support.length,
+               trail_points: v.pointsDrawn(`${p}trail`), gait_ink: v.gaitInk() };
+    }, prefix);
     await page.setViewport({ width: 1280, height: 800 });
     await new Promise((r) => setTimeout(r, 500));
     await page.screenshot({ path: screenshotFile });
@@ -58,7 +68,7 @@ async function main() {
     const result = {
       fps: (after[0] - before[0]) / seconds,
       frames_received_per_s: (after[1] - before[1]) / seconds,
-      drawn, colours, terrain_boxes: terrainBoxes, errors,
+      drawn, paused, colours, terrain_boxes: terrainBoxes, errors,
     };
     fs.writeFileSync(resultFile, JSON.stringify(result, null, 1));
     console.log(JSON.stringify({ fps: result.fps, frames_received_per_s: result.frames_received_per_s }));

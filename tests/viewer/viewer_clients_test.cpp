@@ -127,6 +127,17 @@ TEST(ViewerPage, ChromiumDrawsTheReplayedRunAtThirtyFramesASecondWithTheFeetWher
   EXPECT_EQ(r["colours"]["swing"], hexOf(viewer::kSwingColour));
   EXPECT_EQ(r["colours"]["stance"], hexOf(viewer::kStanceColour));
   ASSERT_FALSE(r["drawn"].is_null()) << "no frame with a leg in swing was drawn";
+  // Paused: the same frame on screen while more arrived. Followed: the camera on the body.
+  const json& p = r["paused"];
+  EXPECT_EQ(p["tick_after"], p["tick_before"]);
+  EXPECT_GT(p["frames_meanwhile"].get<int>(), 0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(p["camera_target"][i].get<double>(), p["body"][i].get<double>(), 1e-6);
+  // The support polygon as the frame gives it, the trail (begun again when the log loops),
+  // and swing bars in the gait diagram.
+  EXPECT_GE(p["support_in_frame"].get<int>(), 3);
+  EXPECT_EQ(p["support_points"], p["support_in_frame"]);
+  EXPECT_GE(p["trail_points"].get<int>(), 2);
+  EXPECT_GT(p["gait_ink"].get<int>(), 0);
 
   const Channels channels(kPrefix);
   const auto bodies = byTick<body_state_t>(log, channels.bodyState().channel);

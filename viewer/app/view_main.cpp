@@ -60,11 +60,13 @@ int main(int argc, char** argv) {
   app.add_option("--host", host, "address to listen on; the default serves this machine only");
   app.add_option("--scenario", scenario, "scenario file (config/scenarios/) whose terrain to draw; default: flat");
   app.add_option("--robot", robot, "robot geometry YAML; default: the scenario's, else config/robots/stick_insect.yaml");
-  app.add_option("--log", log_file,
+  auto* log_option = app.add_option("--log", log_file,
                  "play this LCM log (e.g. out/run.lcmlog of scripts/walk) at its recorded pace instead of listening "
                  "to --lcm-url; its signatures are not checked (a recorded message is never fresh)");
-  app.add_option("--speed", speed, "with --log: play this many times faster")->check(CLI::PositiveNumber);
-  app.add_flag("--loop", loop, "with --log: from the start again at the end");
+  app.add_option("--speed", speed, "with --log: play this many times faster")
+      ->check(CLI::PositiveNumber)
+      ->needs(log_option);
+  app.add_flag("--loop", loop, "with --log: from the start again at the end")->needs(log_option);
   app.add_option("--max-rate", max_rate, "at most this many messages a second on each channel (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--web-root", web_root, "the page's directory (index.html, view.js, node_modules/three)");
@@ -93,7 +95,9 @@ int main(int argc, char** argv) {
     installStopHandlers();
     const auto start = clock.now();
     while (!stopRequested()) {
-      auto wait = std::chrono::microseconds(1000);
+      // Between two looks at the sockets: short enough for 60 frames a second and a page
+      // that loads at once, long enough that an idle view costs no CPU to speak of.
+      auto wait = std::chrono::microseconds(4000);
       if (replay) {
         const bool more = replay->play([&](const analysis::LcmLogEvent& e) {
           lcm.publishRaw(e.channel, e.data.data(), e.data.size());

@@ -301,4 +301,19 @@ window.walknetView = {
   worldPosition: (name) => { const o = scene.getObjectByName(name); return o ? o.getWorldPosition(new THREE.Vector3()).toArray() : null; },
   colourOf: (name) => { const o = scene.getObjectByName(name); return o ? o.material.color.getHex() : null; },
   terrainBoxes: () => terrainGroup.children.filter((c) => c.type === "Mesh").length,
+  cameraTarget: () => controls.target.toArray(),
+  // Points drawn of a line of the scene graph (the support polygon, the trail).
+  pointsDrawn: (name) => {
+    const o = scene.getObjectByName(name);
+    const p = o?.geometry.getAttribute("position");
+    return p ? Math.min(p.count, o.geometry.drawRange.count) : 0;
+  },
+  // Dark pixels of the gait diagram: its swing bars.
+  gaitInk: () => {
+    const c = document.getElementById("gait");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 200 && d[i] < 40 && d[i + 1] < 40 && d[i + 2] < 40) n += 1;
+    return n;
+  },
 };
