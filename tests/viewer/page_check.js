@@ -24,7 +24,9 @@ async function main() {
     page.on("pageerror", (e) => errors.push(String(e)));
     await page.goto(url, { waitUntil: "load" });
     await page.waitForFunction((p) => window.walknetView && window.walknetView.drawnFrame(p) !== null, { timeout: 20000 }, prefix);
-    // Frames per second over 3 s of the replayed run: the page's own count of rendered frames.
+    // Frames per second over 3 s of the replayed run, after 2 s to settle (shaders compiled,
+    // the first frames in): the page's own count of rendered frames.
+    await new Promise((r) => setTimeout(r, 2000));
     const before = await page.evaluate(() => [window.walknetView.rendered(), window.walknetView.framesReceived(), performance.now()]);
     await new Promise((r) => setTimeout(r, 3000));
     const after = await page.evaluate(() => [window.walknetView.rendered(), window.walknetView.framesReceived(), performance.now()]);

@@ -32,8 +32,9 @@ terrainGroup.name = "terrain";
 scene.add(terrainGroup);
 
 function resize() {
-  renderer.setSize(window.innerWidth, window.innerHeight);
-  camera.aspect = window.innerWidth / window.innerHeight;
+  const view = document.getElementById("view");
+  renderer.setSize(view.clientWidth, view.clientHeight);
+  camera.aspect = view.clientWidth / Math.max(1, view.clientHeight);
   camera.updateProjectionMatrix();
 }
 window.addEventListener("resize", resize);
@@ -275,7 +276,7 @@ function render(now) {
     const m = f.body.stability_margin, ref = f.reference;
     robot.info.textContent = `${f.prefix || "(no prefix)"} t ${f.time.toFixed(2)} s  tick ${f.tick}` +
       `${f.body.fallen ? "  FALLEN" : ""}\n  speed ${f.body.forward_speed.toFixed(3)} m/s (v_ref ${ref ? ref.v_ref.toFixed(3) : "–"})` +
-      `  yaw rate ${f.body.yaw_rate.toFixed(3)} rad/s (ref ${ref ? ref.yaw_rate_ref.toFixed(3) : "–"})` +
+      `\n  yaw rate ${f.body.yaw_rate.toFixed(3)} rad/s (ref ${ref ? ref.yaw_rate_ref.toFixed(3) : "–"})` +
       `\n  stability margin ${m === null ? "– (fewer than 3 feet down)" : (m * 100).toFixed(1) + " cm"}`;
   }
   if (r) {
