@@ -12,6 +12,18 @@ install(TARGETS
   walknet_record walknet_analyse walknet_behaviour walknet_latency walknet_lcm_baseline walknet_robustness
   train_target_net
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The view (viewer/, where its packages are): the programs and the page with the two files
+# of three.js it loads, where walknet_view looks (<bin>/../share/walknet/viewer).
+if(TARGET walknet_view)
+  install(TARGETS walknet_view walknet_mcap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set(page ${PROJECT_BINARY_DIR}/${WALKNET_INSTALL_DATADIR}/viewer)
+  set(page_to ${WALKNET_INSTALL_DATADIR}/viewer)
+  install(FILES ${page}/index.html ${page}/view.js DESTINATION ${page_to})
+  install(FILES ${page}/node_modules/three/LICENSE DESTINATION ${page_to}/node_modules/three)
+  install(FILES ${page}/node_modules/three/build/three.module.js DESTINATION ${page_to}/node_modules/three/build)
+  install(FILES ${page}/node_modules/three/examples/jsm/controls/OrbitControls.js
+          DESTINATION ${page_to}/node_modules/three/examples/jsm/controls)
+endif()
 
 set(walknet_exported_libraries
   walknet_warnings walknet_legs walknet_lcmtypes walknet_config_file
