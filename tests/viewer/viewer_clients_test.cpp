@@ -168,6 +168,43 @@ TEST(ViewerPage, ChromiumDrawsTheReplayedRunAtThirtyFramesASecondWithTheFeetWher
   EXPECT_GE(swinging, 1);
 }
 
+// Two robots on one network: two walks at once on the same LCM URL with their own prefixes
+// (each recorder logs both), replayed with one --prefix each: the page draws both, apart.
+TEST(ViewerPage, TwoRobotsOnOneNetworkAreDrawnBoth) {
+  const fs::path out = fs::temp_directory_path() / ("walknet_viewer_two_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  auto walk = [&](const std::string& prefix, const std::string& extra) {
+    return "WALKNET_BUILD='" WALKNET_BINARY_DIR "' '" WALKNET_SOURCE_DIR
+           "/scripts/walk' --no-build --duration 6 --port 7778 --prefix " + prefix + " " + extra + " --out '" +
+           (out / prefix).string() + "' > '" + (out / prefix).string() + ".txt' 2>&1";
+  };
+  fs::create_directories(out);
+  const std::string both = "(" + walk("ROBA_", "--v-ref 0.3") + ") & a=$!; (" +
+                           walk("ROBB_", "--v-ref 0.1 --yaw-rate 0.3") + ") & b=$!; wait $a && wait $b";
+  ASSERT_EQ(std::system(both.c_str()), 0) << test::slurp(out / "ROBA_.txt") << test::slurp(out / "ROBB_.txt");
+  test::ChildProcess view({WALKNET_BINARY_DIR "/bin/walknet_view", "--log", (out / "ROBA_" / "run.lcmlog").string(),
+                           "--loop", "--prefix", "ROBA_", "--prefix", "ROBB_", "--port", "0"},
+                          fresh(artefacts() / "two_view.log"));
+  ASSERT_TRUE(view.said("walknet_view: http://")) << view.output();
+  std::smatch m;
+  const std::string said = view.output();
+  ASSERT_TRUE(std::regex_search(said, m, std::regex("http://127\\.0\\.0\\.1:[0-9]+/")));
+  const fs::path result = fresh(artefacts() / "two.json");
+  ASSERT_EQ(node("robots_check.js", "'" + m.str(0) + "' '" + result.string() + "' ROBA_ ROBB_", artefacts() / "two.txt"), 0)
+      << test::slurp(artefacts() / "two.txt");
+  const json r = json::parse(test::slurp(result));
+  EXPECT_EQ(r["listed"].size(), 2u) << r;
+  ASSERT_EQ(r["drawn"].size(), 2u);
+  for (const json& robot : r["drawn"]) {
+    ASSERT_EQ(robot["body"].size(), 3u) << robot;
+    ASSERT_EQ(robot["foot_L1"].size(), 3u) << robot;
+  }
+  // Each its own body: where the two walks put them differs.
+  double apart = 0;
+  for (int i = 0; i < 3; ++i) apart += std::abs(r["drawn"][0]["body"][i].get<double>() - r["drawn"][1]["body"][i].get<double>());
+  EXPECT_GT(apart, 1e-3) << r;
+}
+
 TEST(ViewerFoxglove, TheReferenceClientGetsEveryChannelWithItsSchemaAndMessagesThatValidate) {
   const fs::path log = recordRun("foxglove", 7772);
   View view(log, artefacts() / "foxglove_view.log");
