@@ -1,9 +1,10 @@
-// Reads an MCAP file with the reference reader (@mcap/core's McapStreamReader) and writes
-// what it holds as JSON for tests/viewer/viewer_clients_test.cpp: schemas, channels,
-// messages per topic, whether the log times are in order, and every message that does not
-// parse as JSON or validate against its channel's JSON Schema (ajv).
+// Reads an MCAP file with the reference reader (@mcap/core's McapStreamReader, record by
+// record) and writes what it holds as JSON for tests/viewer/viewer_clients_test.cpp:
+// schemas, channels, messages per topic, whether the log times are in order, every message
+// that does not parse as JSON or validate against its channel's JSON Schema (ajv); then
+// reads it again through its index (McapIndexedReader: summary, chunk indexes, seeking).
 // Usage: node mcap_check.js FILE.mcap RESULT.json
-const { McapStreamReader } = require("@mcap/core");
+const { McapStreamReader, McapIndexedReader } = require("@mcap/core");
 const Ajv2020 = require("ajv/dist/2020").default;
 const fs = require("fs");
 
@@ -42,4 +43,29 @@ for (let record; (record = reader.nextRecord()); ) {
   }
 }
 result.done = reader.done();
-fs.writeFileSync(resultFile, JSON.stringify(result, null, 1));
+
+async function indexed() {
+  const fd = fs.openSync(file, "r");
+  const readable = {
+    size: async () => BigInt(fs.fstatSync(fd).size),
+    read: async (offset, length) => {
+      const buf = Buffer.alloc(Number(length));
+      fs.readSync(fd, buf, 0, Number(length), Number(offset));
+      return new Uint8Array(buf.buffer, buf.byteOffset, buf.byteLength);
+    },
+  };
+  const r = await McapIndexedReader.Initialize({ readable });
+  let count = 0, ordered = true, last = -1n;
+  for await (const m of r.readMessages()) {
+    count += 1;
+    if (m.logTime < last) ordered = false;
+    last = m.logTime;
+  }
+  fs.closeSync(fd);
+  return { messages: count, in_order: ordered, chunks: r.chunkIndexes.length, channels: r.channelsById.size,
+           statistics_messages: r.statistics ? Number(r.statistics.messageCount) : null };
+}
+indexed().then((i) => {
+  result.indexed = i;
+  fs.writeFileSync(resultFile, JSON.stringify(result, null, 1));
+}).catch((e) => { console.error(e); process.exit(1); });

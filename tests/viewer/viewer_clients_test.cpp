@@ -356,6 +356,15 @@ TEST(ViewerMcap, ALogBecomesAnMcapFileTheReferenceReaderReadsWhole) {
   EXPECT_EQ(schema_of["walknet_view/" + kPrefix + "scene"], "foxglove.SceneUpdate");
   EXPECT_EQ(r["counts"].value("walknet_view/terrain", 0), 1);
   EXPECT_EQ(r["counts"].value("walknet_view/terrain_scene", 0), 1);
+  // Read again through its index: every message, in order, from the chunks.
+  std::int64_t total = 0;
+  for (const auto& [topic, n] : r["counts"].items()) total += n.get<std::int64_t>();
+  const json& indexed = r["indexed"];
+  EXPECT_EQ(indexed["messages"], total);
+  EXPECT_EQ(indexed["statistics_messages"], total);
+  EXPECT_TRUE(indexed["in_order"]);
+  EXPECT_GE(indexed["chunks"].get<int>(), 1);
+  EXPECT_EQ(indexed["channels"].get<std::size_t>(), schema_of.size());
 }
 
 // The viewer only reads: a lockstep walk with the view open in a browser that receives its

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "walknet/analysis/lcm_log_file.hpp"
@@ -299,7 +300,20 @@ TEST(LogReplay, EventsComeAtTheirRecordedPaceAndAgainWhenLooping) {
   EXPECT_THROW(LogReplay("/nonexistent/log", 1.0, false, clock), std::runtime_error);
 }
 
-TEST(McapWriter, MagicRecordsAndAMessageByteForByte) {
+// The records at the top level of an MCAP file's bytes between its magics: opcode and content.
+std::vector<std::pair<std::uint8_t, std::string>> mcapRecords(const std::string& s, std::size_t from, std::size_t to) {
+  std::vector<std::pair<std::uint8_t, std::string>> out;
+  while (from + 9 <= to) {
+    std::uint64_t length = 0;
+    for (int i = 7; i >= 0; --i) length = (length << 8) | static_cast<std::uint8_t>(s[from + 1 + i]);
+    out.emplace_back(static_cast<std::uint8_t>(s[from]), s.substr(from + 9, length));
+    from += 9 + length;
+  }
+  EXPECT_EQ(from, to);  // the records end where they should
+  return out;
+}
+
+TEST(McapWriter, MagicRecordsAChunkedMessageByteForByteAndTheSummary) {
   std::ostringstream out;
   {
     McapWriter mcap(out);
@@ -315,22 +329,38 @@ TEST(McapWriter, MagicRecordsAndAMessageByteForByte) {
   ASSERT_GT(s.size(), 16u);
   EXPECT_EQ(s.substr(0, 8), magic);
   EXPECT_EQ(s.substr(s.size() - 8), magic);
-  EXPECT_EQ(s[8], '\x01');  // the header first
-  std::size_t schemas = 0, at = 8;
-  std::string message;
-  while (at + 9 <= s.size() - 8) {
-    std::uint64_t length = 0;
-    for (int i = 7; i >= 0; --i) length = (length << 8) | static_cast<std::uint8_t>(s[at + 1 + i]);
-    if (s[at] == '\x03') ++schemas;
-    if (s[at] == '\x05') message = s.substr(at + 9, length);
-    at += 9 + length;
+  const auto records = mcapRecords(s, 8, s.size() - 8);
+  std::map<int, int> count;
+  std::string chunk, footer;
+  for (const auto& [opcode, content] : records) {
+    ++count[opcode];
+    if (opcode == 0x06) chunk = content;
+    if (opcode == 0x02) footer = content;
   }
-  EXPECT_EQ(at, s.size() - 8);  // the records end where the closing magic begins
-  EXPECT_EQ(schemas, 1u);
+  EXPECT_EQ(records.front().first, 0x01);  // the header first, the footer last
+  EXPECT_EQ(records.back().first, 0x02);
+  EXPECT_EQ(count[0x03], 2);  // the schema once in the data, once in the summary
+  EXPECT_EQ(count[0x04], 4);  // the channels likewise
+  EXPECT_EQ(count[0x06], 1);
+  EXPECT_EQ(count[0x07], 1);  // one message index: one channel had messages
+  EXPECT_EQ(count[0x08], 1);
+  EXPECT_EQ(count[0x0B], 1);
+  EXPECT_EQ(count[0x0E], 4);  // where the schemas, channels, statistics and chunk indexes are
+  // In the chunk: start and end time, sizes, no CRC, no compression, then its records.
+  ASSERT_GT(chunk.size(), 40u);
+  const auto inner = mcapRecords(chunk, 40, chunk.size());
+  ASSERT_EQ(inner.size(), 1u);
+  EXPECT_EQ(inner[0].first, 0x05);
   // channel id (uint16), sequence (uint32), log time and publish time (uint64), the JSON.
   const std::string expected("\x01\x00" "\x00\x00\x00\x00" "\x08\x07\x06\x05\x04\x03\x02\x01"
                              "\x08\x07\x06\x05\x04\x03\x02\x01" "{}", 24);
-  EXPECT_EQ(message, expected);
+  EXPECT_EQ(inner[0].second, expected);
+  // The footer points at the summary, which starts with a schema record.
+  ASSERT_EQ(footer.size(), 20u);
+  std::uint64_t summary_start = 0;
+  for (int i = 7; i >= 0; --i) summary_start = (summary_start << 8) | static_cast<std::uint8_t>(footer[i]);
+  ASSERT_LT(summary_start, s.size());
+  EXPECT_EQ(s[summary_start], '\x03');
 }
 
 // The converter on an in-process bus: a body state and the legs' sensors become a frame
