@@ -177,12 +177,13 @@ function buildTerrain(t) {
 // The Foxglove WebSocket protocol, client side: subscribe to the view's own channels.
 const channels = new Map();  // subscription id -> schema name
 let nextSubscription = 1;
+let connected = false;
 function connect() {
   const ws = new WebSocket(`ws://${location.host}/`, ["foxglove.websocket.v1"]);
   ws.binaryType = "arraybuffer";
-  ws.onopen = () => { document.getElementById("status").textContent = "connected"; };
+  ws.onopen = () => { connected = true; };
   ws.onclose = () => {
-    document.getElementById("status").textContent = "disconnected; retrying…";
+    connected = false;
     channels.clear();
     setTimeout(connect, 1000);
   };
@@ -270,6 +271,7 @@ function render(now) {
   if (now - fpsStart >= 1000) { fps = (fpsCount * 1000) / (now - fpsStart); fpsCount = 0; fpsStart = now; }
   if (now - panelDrawn < PANEL_PERIOD_MS) return;
   panelDrawn = now;
+  document.getElementById("status").textContent = `${connected ? "connected" : "disconnected; retrying…"}, ${fps.toFixed(0)} frames/s`;
   for (const robot of robots.values()) {
     const f = robot.drawn;
     if (!f) continue;
@@ -290,10 +292,8 @@ requestAnimationFrame(render);
 // For the tests (tests/viewer/page_test.js) and the curious: what the page has drawn.
 window.walknetView = {
   colours: COLOURS,
-  get paused() { return paused; },
   pause: () => setPaused(true),
   resume: () => setPaused(false),
-  fps: () => fps,
   rendered: () => rendered,
   framesReceived: () => framesReceived,
   prefixes: () => [...robots.keys()],
