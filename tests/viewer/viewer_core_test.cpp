@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "walknet/analysis/lcm_log_file.hpp"
@@ -224,7 +225,9 @@ TEST_F(Hub, HostileClientMessagesAreCountedAnsweredAndIgnored) {
       R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":99999}]})",
       R"({"op":"subscribe","subscriptions":[{"id":4294967296,"channelId":1}]})",
       R"({"op":"subscribe","subscriptions":[7]})", R"({"op":"unsubscribe","subscriptionIds":[3]})",
-      R"({"op":"unsubscribe","subscriptionIds":"x"})", std::string("\x00\xff{", 3)};
+      R"({"op":"unsubscribe","subscriptionIds":"x"})", std::string("\x00\xff{", 3),
+      // As deep as a message the transport lets through can nest (256 KiB).
+      std::string(100000, '[') + std::string(100000, ']'), std::string(120000, '[')};
   for (const auto& h : hostile) hub.receiveText(c, h);
   hub.receiveBinary(c, 100);
   EXPECT_EQ(hub.counts().rejected_client_messages, hostile.size() + 1);
@@ -235,6 +238,21 @@ TEST_F(Hub, HostileClientMessagesAreCountedAnsweredAndIgnored) {
   hub.receiveText(c, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1},{"id":1,"channelId":1}]})");
   EXPECT_EQ(hub.counts().rejected_client_messages, hostile.size() + 2);
   EXPECT_TRUE(hub.wanted(a));
+  // Random bytes and mangled subscriptions: each counted unless still a
+  // well-formed subscription.
+  std::mt19937 rng(3);
+  const std::string good = R"({"op":"subscribe","subscriptions":[{"id":5,"channelId":1}]})";
+  std::uint64_t taken = 0;
+  for (int i = 0; i < 2000; ++i) {
+    std::string m = good;
+    for (int k = 0; k < 1 + i % 4; ++k) m[rng() % m.size()] = static_cast<char>(rng());
+    if (i % 7 == 0) m.resize(rng() % m.size());
+    const auto before = hub.counts().rejected_client_messages;
+    hub.receiveText(c, m);
+    if (hub.counts().rejected_client_messages == before) ++taken;
+  }
+  // A flip that leaves a well-formed subscription (another id) may be taken; few do.
+  EXPECT_LT(taken, 200u);
   hub.receiveText(99, "not json");  // a client that is gone
   hub.disconnect(c);
   EXPECT_FALSE(hub.wanted(a));
