@@ -367,6 +367,47 @@ TEST(ViewerMcap, ALogBecomesAnMcapFileTheReferenceReaderReadsWhole) {
   EXPECT_EQ(indexed["channels"].get<std::size_t>(), schema_of.size());
 }
 
+// A live run as MCAP (walknet_mcap --lcm-url, until SIGTERM), read back by @mcap/core's
+// reader: every well-formed message sent on the robot's channels while it recorded, in
+// order, valid against its schema; the datagrams that kill LCM's own receiver dropped and
+// counted; the file finished (summary, footer) on the signal.
+TEST(ViewerMcap, ALiveRunIsRecordedAsItGoesAndFinishedOnSigterm) {
+  const std::string url = "udpm://239.255.76.67:7778?ttl=0", prefix = "VIEWM_";
+  const fs::path mcap = fresh(artefacts() / "live.mcap"), result = fresh(artefacts() / "live.json");
+  const fs::path output = fresh(artefacts() / "live_mcap.log");
+  constexpr int kBodyStates = 40;
+  {
+    test::ChildProcess recorder(
+        {WALKNET_BINARY_DIR "/bin/walknet_mcap", "--lcm-url", url, "--prefix", prefix, mcap.string()}, output);
+    ASSERT_TRUE(recorder.said("recording")) << recorder.output();
+    test::RawSender sender(url);
+    for (const auto& datagram : test::lcmReceiverKiller()) sender.send(datagram);
+    body_state_t body{};
+    for (int i = 0; i < kBodyStates; ++i) {
+      body.tick = i;
+      body.utime = i * 10000;
+      sender.send(Channels(prefix).bodyState().channel, encodePayload(body));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }  // SIGTERM
+  const std::string said = test::slurp(output);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(said, m, std::regex("([0-9]+) robot messages in .* ([0-9]+) dropped by the checks")))
+      << said;
+  EXPECT_EQ(std::stoi(m.str(1)), kBodyStates) << said;
+  EXPECT_GE(std::stoi(m.str(2)), static_cast<int>(test::lcmReceiverKiller().size())) << said;
+  ASSERT_EQ(node("mcap_check.js", "'" + mcap.string() + "' '" + result.string() + "'", artefacts() / "live_check.txt"), 0)
+      << test::slurp(artefacts() / "live_check.txt");
+  const json r = json::parse(test::slurp(result));
+  EXPECT_TRUE(r["done"]);
+  EXPECT_EQ(r["records"]["Footer"], 1);
+  EXPECT_TRUE(r["in_order"]);
+  EXPECT_TRUE(r["invalid"].empty()) << r["invalid"];
+  EXPECT_EQ(r["counts"].value(Channels(prefix).bodyState().channel, 0), kBodyStates);
+  EXPECT_EQ(r["counts"].value("walknet_view/terrain", 0), 1);
+}
+
 // The viewer only reads: a lockstep walk with the view open in a browser that receives its
 // frames throughout is the same walk, summary.json to the last digit, as one without.
 TEST(ViewerWalk, ALockstepWalkWithTheViewOpenInABrowserIsTheWalkWithout) {

@@ -28,12 +28,6 @@ std::string defaultWebRoot() {
   return ec ? std::string("share/walknet/viewer") : (exe.parent_path() / ".." / "share" / "walknet" / "viewer").string();
 }
 
-std::uint64_t wallClockNs() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -41,6 +41,13 @@ inline int64_t wallClockUtime() {
       .count();
 }
 
+// Nanoseconds since the Unix epoch (MCAP's and Foxglove's log times).
+inline std::uint64_t wallClockNs() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
 inline double seconds(Duration d) { return std::chrono::duration<double>(d).count(); }
 inline Duration fromSeconds(double s) {
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
