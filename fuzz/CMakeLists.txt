@@ -92,6 +92,12 @@ walknet_add_fuzzer(motor_emulator LIBS walknet::actuator walknet::config_file)
 # The LCM log reader of walknet_analyse.
 walknet_add_fuzzer(lcm_log LIBS walknet::analysis_log_reader walknet::analysis_core walknet::message_bus)
 
+# walknet_view's Foxglove protocol server on arbitrary client messages (where the viewer is
+# built: viewer/CMakeLists.txt).
+if(TARGET walknet::viewer_core)
+  walknet_add_fuzzer(foxglove_hub LIBS walknet::viewer_core)
+endif()
+
 # The generator of fuzz/corpus/lcm_log/ (not a harness; not built by walknet_fuzzers).
 add_executable(walknet_make_log_seed EXCLUDE_FROM_ALL make_log_seed.cpp)
 target_link_libraries(walknet_make_log_seed PRIVATE walknet::analysis_log_reader walknet::lcmtypes walknet::warnings)
