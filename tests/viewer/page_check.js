@@ -39,14 +39,16 @@ async function main() {
         framesReceivedPerS = (after[1] - before[1]) / seconds;
       }
     }
-    // Paused on a frame with a leg in swing and every leg drawn.
+    // Paused on a frame with a leg in swing and every leg drawn, a second or more into the
+    // run: the log loops, and a trail begun again at its start has one point.
     let drawn = null;
     for (let attempt = 0; attempt < 200 && !drawn; ++attempt) {
       await page.evaluate(() => window.walknetView.pause());
       drawn = await page.evaluate((p, legs) => {
         const v = window.walknetView;
         const f = v.drawnFrame(p);
-        if (!f.legs.some((l) => l.state === "swing") || !f.legs.every((l) => l.sensor_tick !== null && l.command_tick !== null)) return null;
+        if (f.tick < 100 || !f.legs.some((l) => l.state === "swing") ||
+            !f.legs.every((l) => l.sensor_tick !== null && l.command_tick !== null)) return null;
         return {
           tick: f.tick,
           legs: f.legs.map((l, i) => ({
