@@ -1,11 +1,12 @@
 // A browser on walknet_view's page for as long as a walk lasts: opens URL as soon as the
 // server answers (it may not be up yet), then writes the frames the page received to
-// RESULT.json twice a second ("browser launched" on stdout once it can), until it is stopped or 120 s have passed.
-// Usage: node attach.js URL RESULT.json
+// RESULT.json twice a second ("browser launched" on stdout once it can), until it is stopped or SECONDS
+// (default 120) have passed.
+// Usage: node attach.js URL RESULT.json [SECONDS]
 const puppeteer = require("puppeteer-core");
 const fs = require("fs");
 
-const [url, resultFile] = process.argv.slice(2);
+const [url, resultFile, seconds = "120"] = process.argv.slice(2);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 async function main() {
@@ -17,7 +18,7 @@ async function main() {
   const page = await browser.newPage();
   await page.setViewport({ width: 640, height: 400 });
   console.log("browser launched");
-  const deadline = Date.now() + 120000;
+  const deadline = Date.now() + 1000 * Number(seconds);
   for (;;) {
     // A refused connection fails at once; a page that loads slowly on a busy machine is waited for.
     try { await page.goto(url, { waitUntil: "load", timeout: 30000 }); break; }

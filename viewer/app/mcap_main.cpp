@@ -26,9 +26,8 @@ using namespace walknet;
 // Every message of the log at the time the log has for it, through an in-process bus, so
 // that the log's messages take the network's checked path; a tick's frame once all of its
 // messages are in (when the next body state comes).
-void convertLog(const std::string& log_file, viewer::McapWriter& mcap, const RobotGeometry& geometry,
+void convertLog(std::istream& in, viewer::McapWriter& mcap, const RobotGeometry& geometry,
                 const std::vector<std::string>& prefixes, const WorldConfig& world) {
-  std::ifstream in(log_file, std::ios::binary);
   analysis::LcmLogReader reader(in);
   analysis::LcmLogEvent e;
   bool more = reader.next(e);
@@ -116,15 +115,18 @@ int main(int argc, char** argv) {
     if (robot.empty()) robot = world.robot_file.empty() ? defaultRobotFile() : world.robot_file;
     const RobotGeometry geometry = loadRobotGeometry(robot);
 
-    if (!live && !std::ifstream(log_file))
-      throw std::runtime_error("cannot read the log " + log_file + " (does it exist and is it readable?)");
+    std::ifstream log;
+    if (!live) {
+      log.open(log_file, std::ios::binary);
+      if (!log) throw std::runtime_error("cannot read the log " + log_file + " (does it exist and is it readable?)");
+    }
     std::ofstream out(mcap_file, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + mcap_file);
     viewer::McapWriter mcap(out);
     if (live)
       recordLive(bus, duration_s, mcap, geometry, prefixes, world);
     else
-      convertLog(log_file, mcap, geometry, prefixes, world);
+      convertLog(log, mcap, geometry, prefixes, world);
     mcap.finish();
     if (!out) throw std::runtime_error("writing " + mcap_file + " failed");
     spdlog::info("{} messages written to {}", mcap.messages(), mcap_file);
