@@ -409,7 +409,7 @@ TEST(ViewerMcap, ALiveRunIsRecordedAsItGoesAndFinishedOnSigterm) {
 }
 
 // The viewer only reads: a lockstep walk with the view open in a browser that receives its
-// frames throughout is the same walk, summary.json to the last digit, as one without.
+// frames throughout (the walk waits for the page: --view-wait) is the same walk, summary.json to the last digit, as one without.
 TEST(ViewerWalk, ALockstepWalkWithTheViewOpenInABrowserIsTheWalkWithout) {
   auto walk = [](const std::string& name, const std::string& options) {
     const fs::path out = fs::temp_directory_path() / ("walknet_viewer_" + name + "_" + std::to_string(getpid()));
@@ -427,7 +427,7 @@ TEST(ViewerWalk, ALockstepWalkWithTheViewOpenInABrowserIsTheWalkWithout) {
                               result.string()},
                              fresh(artefacts() / "attach.txt"));
   ASSERT_TRUE(browser.said("browser launched")) << browser.output();
-  const fs::path viewed = walk("viewed", "--port 7775 --view --view-port 8774 --view-linger 2");
+  const fs::path viewed = walk("viewed", "--port 7775 --view --view-port 8774 --view-wait 60 --view-linger 2");
   const json a = json::parse(test::slurp(plain / "summary.json"));
   const json b = json::parse(test::slurp(viewed / "summary.json"));
   EXPECT_EQ(a["missing_ticks"], 0);

@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
 
     installStopHandlers();
     const auto start = clock.now();
+    std::size_t clients = 0;
     while (!stopRequested()) {
       // Between two looks at the sockets: short enough for 60 frames a second and a page
       // that loads at once, long enough that an idle view costs no CPU to speak of.
@@ -106,6 +107,11 @@ int main(int argc, char** argv) {
       lcm.handle(wait);
       node.flush();
       server.poll();
+      if (hub.clientCount() != clients) {
+        // scripts/walk --view-wait starts the walk on this line.
+        clients = hub.clientCount();
+        spdlog::info("clients connected: {}", clients);
+      }
     }
     const double s = std::max(1e-9, seconds(clock.now() - start));
     const auto& counts = hub.counts();
