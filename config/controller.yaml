@@ -10,7 +10,7 @@ step:
   step_length: 0.16          # PEP = AEP - step_length [m]
   posterior_limit: 0.03      # a stance foot stops retracting this far behind its PEP (rule 1 holds it there) [m] tuned (robustness benchmark, docs/controller.md)
   min_stance_travel: 0.085   # rules 2/3 never move the PEP closer than this to the AEP [m] tuned (robustness benchmark, docs/controller.md "Sixth tuning")
-  max_height_calibration: 0.2  # a leg's height reading at its first ground contact (standing start) is its zero, up to this offset; 0 = off [m] (added here: injured leg, docs/controller.md)
+  max_height_calibration: 0.2  # at its first ground contact a leg's zero is how far its foot reads below the ground plane of the feet, up to this offset; 0 = off [m] (added here: injured leg, docs/controller.md)
   min_height_to_step: 0.12   # a stance leg reading less height than this does not lift off: a body that just stood up after a fall is raised first [m] (added here, docs/controller.md)
   curve_stance_shortening: 0.5  # in a curve an inner leg's stance (and its posterior limit) is shortened by this share of what gives it the outer legs' step period [-] (added here) tuned (robustness benchmark, docs/controller.md "Eighth tuning")
 

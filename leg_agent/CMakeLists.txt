@@ -12,6 +12,7 @@ add_library(walknet_leg_agent_core
   src/coordination_rules.cpp
   src/target_net.cpp
   src/target_net_training.cpp
+  src/ground_plane.cpp
   src/leg_controller.cpp)
 target_include_directories(walknet_leg_agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_leg_agent_core

@@ -20,23 +20,27 @@ LegAgentNode::LegAgentNode(MessageBus& bus, const Clock& clock, const Channels& 
       timing_(timing),
       process_name_("leg_agent_" + std::string(name(controller_.leg()))),
       leg_(controller_.leg()) {
-  neighbour_legs_ = {rostral(leg_), caudal(leg_), contralateral(leg_)};
+  other_legs_ = {rostral(leg_), caudal(leg_), contralateral(leg_)};
+  int slot = kNeighbourSlots;
+  for (LegId other : kAllLegs)
+    if (other != leg_ && other != rostral(leg_) && other != caudal(leg_) && other != contralateral(leg_))
+      other_legs_[std::size_t(slot++)] = other;
   subscriptions_.push_back(
       bus_.subscribe<leg_sensor_t>(channels_.legSensor(leg_), [this](const leg_sensor_t& m) { onSensor(m); }));
   subscriptions_.push_back(
       bus_.subscribe<body_state_t>(channels_.bodyState(), [this](const body_state_t& m) { onBody(m); }));
   subscriptions_.push_back(bus_.subscribe<supervisor_command_t>(
       channels_.supervisorCommand(), [this](const supervisor_command_t& m) { onSupervisor(m); }));
-  for (int slot = 0; slot < 3; ++slot) {
-    if (!neighbour_legs_[slot]) continue;
-    const LegId sender = *neighbour_legs_[slot];
+  for (slot = 0; slot < static_cast<int>(other_legs_.size()); ++slot) {
+    if (!other_legs_[std::size_t(slot)]) continue;
+    const LegId sender = *other_legs_[std::size_t(slot)];
     subscriptions_.push_back(bus_.subscribe<leg_coordination_t>(
-        channels_.legCoordination(sender), [this, slot, sender](const leg_coordination_t& m) { onNeighbour(slot, sender, m); }));
-    // A neighbour that has announced itself is waited for from its first tick on, so the
-    // first ticks of a lockstep run are as reproducible as the others.
+        channels_.legCoordination(sender), [this, slot, sender](const leg_coordination_t& m) { onCoordination(slot, sender, m); }));
+    // A leg that has announced itself is waited for from its first tick on, so the first
+    // ticks of a lockstep run are as reproducible as the others.
     subscriptions_.push_back(bus_.subscribe<process_status_t>(
         channels_.status("leg_agent_" + std::string(name(sender))),
-        [this, slot](const process_status_t& m) { onNeighbourStatus(slot, m); }));
+        [this, slot](const process_status_t& m) { onOtherStatus(slot, m); }));
   }
 }
 
@@ -82,18 +86,18 @@ void LegAgentNode::onSupervisor(const supervisor_command_t& msg) {
   if (pending_) tryCompute(false);
 }
 
-void LegAgentNode::onNeighbour(int slot, LegId sender, const leg_coordination_t& msg) {
+void LegAgentNode::onCoordination(int slot, LegId sender, const leg_coordination_t& msg) {
   ++received_;
   std::string why;
   auto signal = toCoordinationSignal(msg, sender, why);
   if (!signal) return reject(channels_.legCoordination(sender).channel, why);
-  neighbours_[slot].add(msg.tick, *signal, clock_.now());
+  others_[std::size_t(slot)].add(msg.tick, *signal, clock_.now());
   if (pending_) tryCompute(false);
 }
 
-void LegAgentNode::onNeighbourStatus(int slot, const process_status_t& msg) {
+void LegAgentNode::onOtherStatus(int slot, const process_status_t& msg) {
   ++received_;
-  if (msg.state >= 1 && msg.state <= 3) neighbours_[slot].heard(clock_.now());
+  if (msg.state >= 1 && msg.state <= 3) others_[std::size_t(slot)].heard(clock_.now());
 }
 
 void LegAgentNode::resetForRestartedWorld() {
@@ -101,7 +105,7 @@ void LegAgentNode::resetForRestartedWorld() {
   controller_ = initial_controller_;
   body_.clear();
   supervisor_.clear();
-  for (auto& n : neighbours_) n.clear();
+  for (auto& n : others_) n.clear();
   previous_utime_.reset();
   last_command_.reset();
   last_coordination_.reset();
@@ -132,7 +136,11 @@ bool LegAgentNode::tryCompute(bool give_up_waiting) {
   // A free-running supervisor (tick -1: no world clock to follow) is never waited for.
   const bool supervisor_free_running = !supervisor_.empty() && supervisor_.newestTick() < 0;
   bool ready = body_ready && (supervisor_free_running || previousTickReady(supervisor_, supervisor_timeout));
-  for (const auto& n : neighbours_) ready = ready && previousTickReady(n, neighbour_timeout);
+  // The legs that are not neighbours only until this leg is calibrated (their feet are
+  // its reference: the first tick or two).
+  const int waited_for = controller_.calibrated() ? kNeighbourSlots : static_cast<int>(others_.size());
+  for (int slot = 0; slot < waited_for; ++slot)
+    ready = ready && previousTickReady(others_[std::size_t(slot)], neighbour_timeout);
   if (!ready && !give_up_waiting) return false;
 
   LegInputs in;
@@ -145,16 +153,21 @@ bool LegAgentNode::tryCompute(bool give_up_waiting) {
                                                  &in.neighbours.contralateral};
   bool* silent[3] = {&in.neighbours.rostral_silent, &in.neighbours.caudal_silent,
                      &in.neighbours.contralateral_silent};
-  for (int slot = 0; slot < 3; ++slot) {
-    if (neighbours_[slot].live(now, neighbour_timeout)) {
-      if (const CoordinationSignal* c = neighbours_[slot].atOrBefore(k - 1)) *slots[slot] = *c;
+  for (int slot = 0; slot < kNeighbourSlots; ++slot) {
+    if (others_[std::size_t(slot)].live(now, neighbour_timeout)) {
+      if (const CoordinationSignal* c = others_[std::size_t(slot)].atOrBefore(k - 1)) *slots[slot] = *c;
     } else {
       // Silent after it walked: its leg may be in the air. One only announced (status) has
       // not moved its leg, and status alone comes at about the timeout: counting such a
       // neighbour made the first ticks of a lockstep run depend on wall-clock timing.
-      *silent[slot] = !neighbours_[slot].empty();
+      *silent[slot] = !others_[std::size_t(slot)].empty();
     }
   }
+  if (!controller_.calibrated())
+    for (const auto& other : others_)
+      if (other.live(now, neighbour_timeout))
+        if (const CoordinationSignal* c = other.atOrBefore(k - 1); c && c->ground_contact)
+          in.other_feet_on_ground.push_back(c->foot);
   in.dt = (previous_utime_ && pending_->utime > *previous_utime_) ? (pending_->utime - *previous_utime_) * 1e-6 : 0.01;
 
   const LegOutputs out = controller_.step(in);
@@ -187,9 +200,9 @@ void LegAgentNode::publishStatus(TimePoint now) {
   const bool have_supervisor = supervisor_.live(now, fromSeconds(timing_.supervisor_timeout));
   const Duration neighbour_timeout = fromSeconds(timing_.neighbour_timeout);
   std::string silent;
-  for (int slot = 0; slot < 3; ++slot)
-    if (neighbour_legs_[slot] && !neighbours_[slot].live(now, neighbour_timeout))
-      silent += (silent.empty() ? "" : " ") + std::string(name(*neighbour_legs_[slot]));
+  for (int slot = 0; slot < kNeighbourSlots; ++slot)
+    if (other_legs_[std::size_t(slot)] && !others_[std::size_t(slot)].live(now, neighbour_timeout))
+      silent += (silent.empty() ? "" : " ") + std::string(name(*other_legs_[std::size_t(slot)]));
   if (last_tick_ < 0)
     s.state = have_supervisor ? StatusState::Ready : StatusState::Starting;
   else

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "walknet/leg_agent/ground_plane.hpp"
+
 namespace walknet {
 
 LegController::LegController(const LegGeometry& g, const ControllerParameters& p, std::optional<TargetNet> target_net)
@@ -90,16 +92,23 @@ LegOutputs LegController::step(const LegInputs& in) {
   const LegSensors& s = in.sensors;
   const Eigen::Vector3d foot = kinematics_.footPosition(s.angles);
   const double foot_x = foot.x() - g.insertion.x();
-  // Height calibration: the first time the foot is on the ground (the standing start),
-  // the body is at its reference height; what the leg's own reading says then is its
-  // zero. A leg whose real geometry differs from the nominal one (a shortened tibia) reads
-  // a wrong height, and without this its height controller lifts a foot that is on the
-  // ground, or presses one into it.
+  // Height calibration: the first time the foot is on the ground beside at least three
+  // others, the plane of the others' feet is the ground; how far this foot reads below it is
+  // the leg's own error. A leg whose real geometry differs from the nominal one (a
+  // shortened tibia) reads a wrong height, and without this its height controller lifts a
+  // foot that is on the ground, or presses one into it. A slope the robot starts on, or a
+  // body standing too high, is common to all feet and not learnt: taken for each leg's
+  // error (its reading against body_height), a start across a slope held the body at its
+  // starting roll over any ground that came next. Until the others' feet are heard (the
+  // first tick: they speak for the tick before), the reading against body_height stands
+  // in: with no zero at all the short-tibia leg lifted its foot at tick 0 and never found
+  // the ground again.
   const double height_reading = g.insertion.z() - foot.z();
   if (!calibrated_ && s.ground_contact) {
-    height_calibration_ = std::clamp(height_reading - p_.step.body_height, -p_.step.max_height_calibration,
-                                     p_.step.max_height_calibration);
-    calibrated_ = true;
+    const auto below = heightBelowOthersPlane(foot, in.other_feet_on_ground);
+    calibrated_ = below.has_value();
+    height_calibration_ = std::clamp(below.value_or(height_reading - p_.step.body_height),
+                                     -p_.step.max_height_calibration, p_.step.max_height_calibration);
   }
   const double height = height_reading - height_calibration_;
   const double step_position = (foot_x - pep_x_) / p_.step.step_length;
@@ -214,6 +223,7 @@ LegOutputs LegController::step(const LegInputs& in) {
   c.ground_contact = s.ground_contact;
   c.hold_distance = hold_distance;
   c.angles = s.angles;
+  c.foot = foot;
   return out;
 }
 

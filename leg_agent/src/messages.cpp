@@ -56,7 +56,7 @@ std::optional<CoordinationSignal> toCoordinationSignal(const leg_coordination_t&
     why = "leg id " + std::to_string(msg.leg) + " on the channel of " + std::string(name(expected_leg));
     return std::nullopt;
   }
-  if (!knownState(msg.state) || msg.hold_distance < 0 || !finite(msg.angle) || !std::isfinite(msg.seconds_in_state) ||
+  if (!knownState(msg.state) || msg.hold_distance < 0 || !finite(msg.angle) || !finite(msg.foot) || !std::isfinite(msg.seconds_in_state) ||
       !std::isfinite(msg.step_position) || !std::isfinite(msg.foot_x) || !std::isfinite(msg.pep_shift)) {
     why = "unknown state, negative hold distance or non-finite value";
     return std::nullopt;
@@ -73,6 +73,7 @@ std::optional<CoordinationSignal> toCoordinationSignal(const leg_coordination_t&
   c.ground_contact = msg.ground_contact;
   c.hold_distance = msg.hold_distance;
   c.angles = JointAngles(msg.angle[0], msg.angle[1], msg.angle[2]);
+  c.foot = Eigen::Vector3d(msg.foot[0], msg.foot[1], msg.foot[2]);
   return c;
 }
 
@@ -101,6 +102,7 @@ leg_coordination_t toCoordinationMessage(const CoordinationSignal& c, int64_t ti
   msg.ground_contact = c.ground_contact;
   msg.hold_distance = static_cast<int8_t>(c.hold_distance);
   for (int j = 0; j < 3; ++j) msg.angle[j] = c.angles[j];
+  for (int j = 0; j < 3; ++j) msg.foot[j] = c.foot[j];
   msg.heartbeat = heartbeat;
   return msg;
 }

@@ -68,6 +68,7 @@ const Schema kLegCoordination{"leg_coordination_t",
                                {"ground_contact", T::Boolean, 1},
                                {"hold_distance", T::Int8, 1},
                                {"angle", T::Double, 3},
+                               {"foot", T::Double, 3},
                                {"heartbeat", T::Int64, 1}}};
 const Schema kLegSensor{"leg_sensor_t",
                         {{"utime", T::Int64, 1},

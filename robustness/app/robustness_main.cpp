@@ -106,10 +106,13 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "simulated seconds per episode")->check(CLI::Range(5.0, 600.0))->capture_default_str();
   app.add_option("--ground", ground,
                  "flat, compliant, or mixed (each episode draws one of them); tiles, steps, or uneven (each episode "
-                 "draws one of them); ramps (docs/robustness.md)")
-      ->check(CLI::IsMember({"flat", "compliant", "mixed", "tiles", "steps", "uneven", "ramps"}))->capture_default_str();
+                 "draws one of them); ramps; slope: the whole ground, the start too, one plane in a random "
+                 "direction (docs/robustness.md)")
+      ->check(CLI::IsMember({"flat", "compliant", "mixed", "tiles", "steps", "uneven", "ramps", "slope"}))
+      ->capture_default_str();
   app.add_option("--terrain-height", terrain_height,
-                 "the tiles' highest top, the steps' and the ramps' largest rise (a ramp runs 0.8-1.5 m) [m]")
+                 "the tiles' highest top, the steps' and the ramps' largest rise (a ramp runs 0.8-1.5 m) [m]; a "
+                 "slope's largest gradient (rise per metre: 0.27 is 15 degrees)")
       ->check(CLI::Range(0.005, 0.3))->capture_default_str();
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--report", report_file, "also write the report here (docs/robustness.md), with its pictures and the worst episodes' scenario files in a folder of the report's name beside it");
@@ -145,7 +148,8 @@ int main(int argc, char** argv) {
                                                      {"compliant", GroundKind::Compliant},
                                                      {"tiles", GroundKind::Tiles},
                                                      {"steps", GroundKind::Steps},
-                                                     {"ramps", GroundKind::Ramps}};
+                                                     {"ramps", GroundKind::Ramps},
+                                                     {"slope", GroundKind::Slope}};
     if (kinds.count(ground)) setup.ranges.ground = kinds.at(ground);
     if (ground == "uneven") setup.ranges.ground_mix = GroundMix::TilesOrSteps;
     setup.ranges.terrain_height = terrain_height;
@@ -172,7 +176,7 @@ int main(int argc, char** argv) {
     context.command = std::string("walknet_robustness ") + (held ? "--held " : "") + "--episodes " +
                       std::to_string(episodes) + " --seed-set " + seed_set +
                       (first ? " --first " + std::to_string(first) : "") + envelopeText(envelope) + " --ground " + ground +
-                      (ground == "tiles" || ground == "steps" || ground == "uneven" || ground == "ramps"
+                      (ground == "tiles" || ground == "steps" || ground == "uneven" || ground == "ramps" || ground == "slope"
                            ? " --terrain-height " + height_text.str()
                            : "");
     context.machine = machine();

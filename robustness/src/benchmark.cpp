@@ -110,8 +110,8 @@ BenchmarkFigures benchmarkFigures(const std::vector<EpisodeRun>& runs) {
   for (const EpisodeRun& run : runs) {
     const EpisodeResult& r = run.result;
     count(f.no_fall, !r.fell);
-    Proportion* by_ground[] = {&f.no_fall_flat, &f.no_fall_compliant, &f.no_fall_tiles, &f.no_fall_steps,
-                               &f.no_fall_ramps};
+    Proportion* by_ground[] = {&f.no_fall_flat,  &f.no_fall_compliant, &f.no_fall_tiles,
+                               &f.no_fall_steps, &f.no_fall_ramps,     &f.no_fall_slope};
     count(*by_ground[static_cast<int>(r.ground)], !r.fell);
     if (r.fell) count(f.stood_up, !r.fallen_at_end);
     if (r.steps_to_settle) {

@@ -79,6 +79,11 @@ analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
       for (int slot = 0; slot < 3; ++slot)
         if (senders[slot] && previous_coordination[index(*senders[slot])])
           *slots[slot] = accepted(toCoordinationSignal(*previous_coordination[index(*senders[slot])], *senders[slot], why), why);
+      if (!legs[std::size_t(i)].calibrated())
+        for (LegId other : kAllLegs)
+          if (other != leg && previous_coordination[index(other)] && previous_coordination[index(other)]->ground_contact)
+            in.other_feet_on_ground.push_back(
+                accepted(toCoordinationSignal(*previous_coordination[index(other)], other, why), why).foot);
       in.dt = (previous_utime && utime > *previous_utime) ? (utime - *previous_utime) * 1e-6 : 0.01;
 
       const LegOutputs out = legs[std::size_t(i)].step(in);

@@ -229,6 +229,16 @@ std::string terrainYaml(GroundKind ground, double height, std::uint64_t seed) {
       y << "    - {x: [" << number(x) << ", " << number(onGrid(x + run, 100)) << "], rise: " << number(rise) << "}\n";
       x = onGrid(x + run + draw.uniform(0.5, 1.0), 100);
     }
+  } else if (ground == GroundKind::Slope) {
+    // Two ramps, one along x and one along y, add up to the plane; a ramp rises by 1 m at
+    // most (scenario files), so the plane reaches 1.8 m each way from the start, or less on
+    // the steepest slopes, and the ground is level beyond.
+    const double reach = std::min(1.8, 0.5 / height);
+    const double gradient = draw.uniform(0.0, height), direction = draw.uniform(0.0, 2 * M_PI);
+    const double rise_x = onGrid(gradient * std::cos(direction) * 2 * reach, 1000);
+    const double rise_y = onGrid(gradient * std::sin(direction) * 2 * reach, 1000);
+    y << "  ramps:\n    - {x: [" << number(-reach) << ", " << number(reach) << "], rise: " << number(rise_x) << "}\n"
+      << "    - {y: [" << number(-reach) << ", " << number(reach) << "], rise: " << number(rise_y) << "}\n";
   }
   return y.str();
 }
@@ -284,6 +294,7 @@ std::string toString(GroundKind kind) {
     case GroundKind::Tiles: return "tiles";
     case GroundKind::Steps: return "steps";
     case GroundKind::Ramps: return "ramps";
+    case GroundKind::Slope: return "slope";
   }
   return "?";
 }
@@ -302,7 +313,8 @@ Episode drawEpisode(const std::string& seed_set, int episode_index, const Episod
     e.ground = draw.chance(ranges.compliant_probability) ? GroundKind::Compliant : GroundKind::Flat;
   else
     e.ground = draw.chance(0.5) ? GroundKind::Tiles : GroundKind::Steps;
-  if (e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps || e.ground == GroundKind::Ramps)
+  if (e.ground == GroundKind::Tiles || e.ground == GroundKind::Steps || e.ground == GroundKind::Ramps ||
+      e.ground == GroundKind::Slope)
     e.terrain_height = ranges.terrain_height;
   e.profile = drawProfile(ranges, draw);
   if (ranges.held_reference) {
@@ -322,6 +334,9 @@ Episode drawEpisode(const std::string& seed_set, int episode_index, const Episod
     e.start_step_position = drawStepPositions(e.start_kind, draw);
     StartPosture start;
     start.height = step.body_height;
+    // Put down level on a slope, the body starts higher than it walks: at body_height its
+    // uphill feet are out of reach on the steeper slopes.
+    if (e.ground == GroundKind::Slope) start.height = onGrid(step.body_height + draw.uniform(0.0, 0.06), 1000);
     start.stance_width = e.start_kind == StartKind::Workspace
                              ? onGrid(step.stance_width + draw.uniform(-0.03, 0.03), 1e4)
                              : step.stance_width;

@@ -178,6 +178,11 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
              ? "; with `--ground ramps` instead full-width ramps up or down by 0.5–1 terrain height over\n"
                "  0.8–1.5 m between level stretches of 0.5–1 m (levels within ±2), ahead of a flat start"
              : "")
+     << (f.no_fall_slope.trials > 0
+             ? "; with `--ground slope` instead a plane under the start, rising in a random direction by\n"
+               "  a gradient in [0, terrain height] (rise per metre) out to 1.8 m each way, level beyond;\n"
+               "  the body starts level, 0–6 cm higher than `step.body_height`"
+             : "")
      << ".\n\n"
      << "A held reference is judged from 2 s after it began to its end (if that leaves ≥ 2 s),\n"
      << "unless a fall or a disturbance falls in that time. Steps to settle: on the first held\n"
@@ -195,6 +200,7 @@ std::string reportMarkdown(const std::vector<EpisodeRun>& runs, const BenchmarkF
   if (f.no_fall_tiles.trials > 0) md << "| tiles | " << proportion(f.no_fall_tiles) << " |\n";
   if (f.no_fall_steps.trials > 0) md << "| steps | " << proportion(f.no_fall_steps) << " |\n";
   if (f.no_fall_ramps.trials > 0) md << "| ramps | " << proportion(f.no_fall_ramps) << " |\n";
+  if (f.no_fall_slope.trials > 0) md << "| slope | " << proportion(f.no_fall_slope) << " |\n";
   md << "| of those that fell: upright at the end | " << proportion(f.stood_up) << " |\n\n";
   std::map<std::string, Proportion> by_kind;
   for (const EpisodeRun& run : runs) {

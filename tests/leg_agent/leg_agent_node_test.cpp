@@ -45,12 +45,18 @@ class LegAgentNodeTest : public ::testing::Test {
     s.ground_contact = true;
     bus_.publish(channels_.legSensor(LegId::L2), s);
   }
-  void sendNeighbour(LegId leg, int64_t tick) {
+  // on_ground: with ground contact, its foot 0.24 m beside its insertion on flat ground.
+  void sendNeighbour(LegId leg, int64_t tick, bool on_ground = false) {
     leg_coordination_t c{};
     c.tick = tick;
     c.leg = static_cast<int8_t>(index(leg));
     c.state = 0;
     c.step_position = 0.5;
+    c.ground_contact = on_ground;
+    const Eigen::Vector3d& insertion = robot_.leg(leg).insertion;
+    c.foot[0] = insertion.x();
+    c.foot[1] = insertion.y() + (insertion.y() > 0 ? 0.24 : -0.24);
+    c.foot[2] = -params_.step.body_height;
     bus_.publish(channels_.legCoordination(leg), c);
   }
   void sendSupervisor(int64_t tick) {
@@ -97,6 +103,37 @@ TEST_F(LegAgentNodeTest, TickKWaitsForTheNeighboursTickKMinus1WhateverTheArrival
   deliver();
   ASSERT_EQ(commands_.size(), 2u);
   EXPECT_EQ(commands_[1].tick, 1);
+}
+
+// The feet of all the other legs are the height calibration's reference (the plane they
+// stand on), so until the leg is calibrated it waits for every leg that announced itself,
+// as for a neighbour; from then on for its neighbours only.
+TEST_F(LegAgentNodeTest, UntilTheLegIsCalibratedItWaitsForEveryOtherLegAndThenForItsNeighbours) {
+  ProcessStatus ready;
+  ready.state = StatusState::Ready;
+  for (LegId leg : kAllLegs)
+    if (leg != LegId::L2) publishProcessStatus(bus_, channels_, "leg_agent_" + std::string(name(leg)), ready, 0);
+  sendSupervisor(-1);
+  sendWorld(0);
+  deliver();
+  ASSERT_EQ(commands_.size(), 1u);
+  sendWorld(1);
+  for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) sendNeighbour(leg, 0, true);
+  sendSupervisor(0);
+  deliver();
+  EXPECT_EQ(commands_.size(), 1u) << "R1 and R3 have not sent tick 0";
+  sendNeighbour(LegId::R1, 0, true);
+  deliver();
+  EXPECT_EQ(commands_.size(), 1u) << "R3 has not sent tick 0";
+  sendNeighbour(LegId::R3, 0, true);
+  deliver();
+  ASSERT_EQ(commands_.size(), 2u) << "all five feet heard: calibrated at tick 1";
+  sendWorld(2);
+  for (LegId leg : {LegId::L1, LegId::L3, LegId::R2}) sendNeighbour(leg, 1, true);
+  sendSupervisor(1);
+  deliver();
+  ASSERT_EQ(commands_.size(), 3u) << "calibrated: R1 and R3 are not waited for";
+  EXPECT_EQ(commands_[2].tick, 2);
 }
 
 TEST_F(LegAgentNodeTest, InARealTimeWorldALostBodyStateIsNotWaitedFor) {

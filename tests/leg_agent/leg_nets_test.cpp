@@ -475,6 +475,19 @@ struct InjuredL2 {
   }
 };
 
+// What the five other legs' coordination messages say of their feet when they stand
+// healthy 0.243 m beside their insertions on the ground z = z0 + tan(roll)·y (body frame).
+std::vector<Eigen::Vector3d> otherFeet(const RobotGeometry& robot, LegId self, double z0 = -0.2, double roll = 0.0) {
+  std::vector<Eigen::Vector3d> feet;
+  for (LegId leg : kAllLegs) {
+    if (leg == self) continue;
+    const LegGeometry& g = robot.leg(leg);
+    const double y = g.insertion.y() + (g.insertion.y() > 0 ? 0.243 : -0.243);
+    feet.emplace_back(g.insertion.x(), y, z0 + std::tan(roll) * y);
+  }
+  return feet;
+}
+
 TEST(LegController, ALegCalibratesItsHeightReadingAtItsFirstGroundContact) {
   const InjuredL2 robot;
   ASSERT_GT(robot.nominalHeight(robot.standing()), 0.3) << "the nominal geometry reads the short leg far too high";
@@ -482,6 +495,7 @@ TEST(LegController, ALegCalibratesItsHeightReadingAtItsFirstGroundContact) {
   in.sensors.angles = robot.standing();
   in.sensors.ground_contact = true;  // standing, supervisor silent: only the height controller acts
   in.sensors.load = 2 * params().stance.height_lowering_min_load;  // it carries a share of the weight
+  in.other_feet_on_ground = otherFeet(robot.nominal, LegId::L2);
   LegController calibrated(robot.nominal.leg(LegId::L2), params(), std::nullopt);
   EXPECT_NEAR(calibrated.step(in).velocity[1], 0.0, 1e-9) << "at the standing height the foot stays where it is";
   EXPECT_NEAR(calibrated.heightCalibration(), robot.nominalHeight(robot.standing()) - params().step.body_height, 1e-9);
@@ -496,6 +510,57 @@ TEST(LegController, ALegCalibratesItsHeightReadingAtItsFirstGroundContact) {
   EXPECT_DOUBLE_EQ(small.heightCalibration(), 0.05) << "the offset is bounded";
 }
 
+// The plane of the others' feet is the reference, not body_height: on a slope, or with the
+// body standing higher than it should, a healthy leg learns nothing, and the short-tibia
+// leg learns its own error whatever the slope.
+TEST(LegController, TheHeightCalibrationIsAgainstThePlaneOfTheOtherFeetNotTheBodyHeight) {
+  const InjuredL2 robot;
+  const LegGeometry& l2 = robot.nominal.leg(LegId::L2);
+  const double roll = 15.0 * M_PI / 180, y = l2.insertion.y() + 0.243;
+  for (double z0 : {-0.2, -0.24}) {
+    const Eigen::Vector3d foot(0.0, y, z0 + std::tan(roll) * y);
+    LegInputs in;
+    in.sensors.angles = LegKinematics(l2).inverse(foot).angles;
+    in.sensors.ground_contact = true;
+    in.other_feet_on_ground = otherFeet(robot.nominal, LegId::L2, z0, roll);
+    LegController healthy(l2, params(), std::nullopt);
+    healthy.step(in);
+    ASSERT_TRUE(healthy.calibrated());
+    EXPECT_NEAR(healthy.heightCalibration(), 0.0, 1e-9) << "a slope of 15 degrees, body at " << -z0;
+
+    const LegGeometry& real = robot.injured.leg(LegId::L2);
+    in.sensors.angles = LegKinematics(real).inverse(foot).angles;
+    LegController injured(l2, params(), std::nullopt);
+    injured.step(in);
+    // Where the nominal geometry reads the short leg's foot, and the slope's height there.
+    const Eigen::Vector3d read = LegKinematics(l2).footPosition(in.sensors.angles);
+    EXPECT_NEAR(injured.heightCalibration(), z0 + std::tan(roll) * read.y() - read.z(), 1e-9);
+    EXPECT_GT(injured.heightCalibration(), 0.1) << "the short tibia reads itself far too high";
+  }
+}
+
+// Beside fewer than three feet on the ground (the first tick, before the others have
+// spoken) its reading against body_height stands in, until the plane can be had.
+TEST(LegController, ALegBesideFewerThanThreeFeetOnTheGroundCalibratesAgainstTheBodyHeightUntilThePlaneIsThere) {
+  const InjuredL2 robot;
+  const LegGeometry& l2 = robot.nominal.leg(LegId::L2);
+  LegController c(l2, params(), std::nullopt);
+  LegInputs in;
+  const double roll = 0.2, y = l2.insertion.y() + 0.243;
+  in.sensors.angles = LegKinematics(l2).inverse(Eigen::Vector3d(0.0, y, -0.2 + std::tan(roll) * y)).angles;
+  in.sensors.ground_contact = true;
+  in.other_feet_on_ground = otherFeet(robot.nominal, LegId::L2, -0.2, roll);
+  in.other_feet_on_ground.resize(2);
+  c.step(in);
+  EXPECT_FALSE(c.calibrated());
+  EXPECT_NEAR(c.heightCalibration(), 0.2 - std::tan(roll) * y - params().step.body_height, 1e-9);
+  in.other_feet_on_ground = otherFeet(robot.nominal, LegId::L2, -0.2, roll);
+  in.other_feet_on_ground.resize(3);
+  c.step(in);
+  EXPECT_TRUE(c.calibrated());
+  EXPECT_NEAR(c.heightCalibration(), 0.0, 1e-9) << "on the slope of the others";
+}
+
 TEST(LegController, ALegInTheAirAtItsFirstTickCalibratesLaterOnTheGround) {
   const InjuredL2 robot;
   LegController c(robot.nominal.leg(LegId::L2), params(), std::nullopt);
@@ -506,6 +571,7 @@ TEST(LegController, ALegInTheAirAtItsFirstTickCalibratesLaterOnTheGround) {
   EXPECT_EQ(c.heightCalibration(), 0.0);
   in.sensors.angles = robot.standing();
   in.sensors.ground_contact = true;
+  in.other_feet_on_ground = otherFeet(robot.nominal, LegId::L2);
   c.step(in);
   EXPECT_GT(c.heightCalibration(), 0.1);
 }
@@ -548,7 +614,9 @@ TEST(LegController, ALegThatReadsItselfTooHighAimsItsSwingLower) {
   LegInputs in;
   in.sensors.angles = robot.standing();
   in.sensors.ground_contact = true;
+  in.other_feet_on_ground = otherFeet(robot.nominal, LegId::L2);
   c.step(in);
+  ASSERT_GT(c.heightCalibration(), 0.1);
   const LegGeometry& l1 = robot.nominal.leg(LegId::L1);
   Neighbours n;
   n.rostral = CoordinationSignal{};

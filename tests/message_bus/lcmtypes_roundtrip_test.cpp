@@ -101,6 +101,9 @@ TEST(LcmTypesRoundTrip, LegCoordination) {
   m.angle[0] = 0.3;
   m.angle[1] = 0.4;
   m.angle[2] = -0.5;
+  m.foot[0] = 0.21;
+  m.foot[1] = 0.14;
+  m.foot[2] = -0.12;
   m.heartbeat = 1000;
   auto r = roundTrip(m);
   EXPECT_EQ(r.tick, m.tick);
@@ -115,6 +118,7 @@ TEST(LcmTypesRoundTrip, LegCoordination) {
   EXPECT_EQ(r.ground_contact, m.ground_contact);
   EXPECT_EQ(r.hold_distance, m.hold_distance);
   for (int j = 0; j < 3; ++j) EXPECT_EQ(r.angle[j], m.angle[j]);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(r.foot[j], m.foot[j]);
   EXPECT_EQ(r.heartbeat, m.heartbeat);
 }
 

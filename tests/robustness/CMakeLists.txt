@@ -37,7 +37,9 @@ set(walknet_terrain_scenarios StepUpOf10cmStraight StepDownOf10cmStraight StepUp
 # taken on the randomised benchmarks (on random steps of up to 15 cm it falls in 17 % of the
 # episodes instead of 28 %). PlatformOf10cmStraight, pending since then (it fell once at
 # 0.3 m/s), holds since the ninth tuning and the world's lift-off by rate (2026-12-20).
-set(walknet_terrain_scenarios_pending StepUpOf15cmStraight StepDownOf15cmStraight AcrossASlopeOf15DegreesStraight RampUpOf15DegreesTurning
+# AcrossASlopeOf15DegreesStraight holds since the legs calibrate their height against the
+# plane of the feet instead of body_height (2026-12-25).
+set(walknet_terrain_scenarios_pending StepUpOf15cmStraight StepDownOf15cmStraight RampUpOf15DegreesTurning
   StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning)
 foreach(name ${walknet_terrain_scenarios})
   add_test(NAME terrain.${name} COMMAND terrain_scenarios_test --gtest_filter=TerrainScenarios.${name})

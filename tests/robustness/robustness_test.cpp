@@ -197,6 +197,41 @@ TEST(RobustnessEpisode, RampsAreDrawnOnlyWhenAskedAheadOfAFlatStart) {
   }
 }
 
+// A slope is under the start: one plane, its gradient within terrain_height and drawn
+// over the range, in every direction; the body starts level on it, higher than
+// body_height by 0-6 cm, with every foot on the ground.
+TEST(RobustnessEpisode, ASlopeEpisodeStartsLevelOnAPlaneOfAnyDirection) {
+  EpisodeRanges slope;
+  slope.ground = GroundKind::Slope;
+  slope.terrain_height = 0.27;
+  double steepest = 0.0, gentlest = 1.0;
+  int quadrants[4] = {};
+  for (int i = 0; i < 40; ++i) {
+    const Episode e = draw("slope", i, slope);
+    ASSERT_EQ(e.ground, GroundKind::Slope) << e.id;
+    const EpisodeSetup parsed = parseEpisode(e);
+    ASSERT_EQ(parsed.world.ramps.size(), 2u) << e.id;
+    const KinematicWorld world(parsed.world_robot, parsed.world);
+    EXPECT_EQ(world.body().legs_in_stance, 6) << e.id;
+    EXPECT_NEAR(world.body().roll_pitch_yaw.head<2>().norm(), 0.0, 1e-12) << e.id << ": level";
+    const Terrain& t = world.terrain();
+    const double z0 = t.surfaceHeight(0, 0), gx = (t.surfaceHeight(1, 0) - z0), gy = (t.surfaceHeight(0, 1) - z0);
+    EXPECT_NEAR(t.surfaceHeight(1, 1) - z0, gx + gy, 1e-9) << e.id << ": one plane";
+    const double gradient = std::hypot(gx, gy);
+    EXPECT_LE(gradient, 0.27 + 0.002) << e.id;
+    steepest = std::max(steepest, gradient);
+    gentlest = std::min(gentlest, gradient);
+    if (gradient > 0.05) ++quadrants[(gx >= 0 ? 0 : 1) + (gy >= 0 ? 0 : 2)];
+    const double above = world.body().pose.translation.z() - z0;
+    EXPECT_GE(above, 0.2 - 1e-9) << e.id;
+    EXPECT_LE(above, 0.26 + 1e-9) << e.id;
+    EXPECT_EQ(t.surfaceHeight(2.5, 2.5), t.surfaceHeight(4, 4)) << e.id << ": level beyond 1.8 m";
+  }
+  EXPECT_GT(steepest, 0.2);
+  EXPECT_LT(gentlest, 0.07);
+  for (int q : quadrants) EXPECT_GT(q, 2);
+}
+
 TEST(RobustnessEpisode, ATerrainEpisodeWrittenOutLoadsAsTheProgramsLoadIt) {
   EpisodeRanges ranges;
   ranges.ground = GroundKind::Tiles;

@@ -1,8 +1,8 @@
 #pragma once
 // Wires one LegController to the message bus. Its one rule about time: tick k is computed
 // from this leg's sensors and the body state of tick k and from what the neighbours (and a
-// tick-following supervisor) sent for tick k-1, waiting for those as long as the sender is
-// alive and at most timing.input_timeout. Packet order then does not matter, and a
+// tick-following supervisor; until the leg is calibrated, every other leg) sent for tick
+// k-1, waiting for those as long as the sender is alive and at most timing.input_timeout. Packet order then does not matter, and a
 // lockstep world gives the same run every time although every leg is its own process.
 
 #include <cstdint>
@@ -66,8 +66,8 @@ class LegAgentNode {
   void onSensor(const leg_sensor_t& msg);
   void onBody(const body_state_t& msg);
   void onSupervisor(const supervisor_command_t& msg);
-  void onNeighbour(int slot, LegId sender, const leg_coordination_t& msg);
-  void onNeighbourStatus(int slot, const process_status_t& msg);
+  void onCoordination(int slot, LegId sender, const leg_coordination_t& msg);
+  void onOtherStatus(int slot, const process_status_t& msg);
   void reject(const std::string& channel, const std::string& why);
   // Computes the pending tick if it is ready; `give_up_waiting` uses whatever is there.
   bool tryCompute(bool give_up_waiting);
@@ -82,14 +82,18 @@ class LegAgentNode {
   TimingParameters timing_;
   std::string process_name_;
   LegId leg_;
-  std::array<std::optional<LegId>, 3> neighbour_legs_;  // rostral, caudal, contralateral
+  // The other legs by slot: rostral, caudal, contralateral (the neighbours, kNeighbourSlots),
+  // then the legs that are not neighbours (three for a front or hind leg, two for a middle
+  // one), heard only for the height calibration.
+  static constexpr int kNeighbourSlots = 3;
+  std::array<std::optional<LegId>, kNeighbourSlots + 3> other_legs_;
 
   std::optional<leg_sensor_t> pending_;
   TimePoint pending_since_{};
   std::optional<int64_t> previous_utime_;
   TickHistory<BodyMotion> body_;
   TickHistory<SupervisorReference> supervisor_;
-  std::array<TickHistory<CoordinationSignal>, 3> neighbours_;
+  std::array<TickHistory<CoordinationSignal>, kNeighbourSlots + 3> others_;
 
   bool world_lockstep_ = false;  // from BODY_STATE: the world waits for every command
   int64_t last_tick_ = -1;

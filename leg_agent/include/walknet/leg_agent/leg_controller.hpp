@@ -27,9 +27,12 @@ class LegController {
 
   LegId leg() const { return kinematics_.geometry().leg; }
   const PepShift& lastPepShift() const { return last_shift_; }
-  // What this leg's own height reading (nominal geometry) says when the body stands at
-  // step.body_height: the reading minus body_height at its first tick on the ground [m].
+  // How far this leg's own height reading (nominal geometry) reads its foot below the
+  // plane of the other feet on the ground, at its first tick on the ground beside three
+  // or more of them (calibrated()); before that, on the ground, its reading minus
+  // step.body_height; 0 before its first ground contact [m].
   double heightCalibration() const { return height_calibration_; }
+  bool calibrated() const { return calibrated_; }
   // The swing target: the AEP (front legs) or the target net's answer for the rostral
   // neighbour's angles, never below the ground this leg expects, and lowered by a positive
   // height calibration (a leg that reads itself too high reaches the ground lower).

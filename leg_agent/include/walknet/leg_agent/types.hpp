@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/legs.hpp"
@@ -48,6 +49,7 @@ struct CoordinationSignal {
   bool ground_contact = true;  // its foot is on the ground (rule 4 follows only such a foot)
   int hold_distance = kNoHold;  // 0: this leg holds the body (at its posterior limit, waiting to lift); n: a leg n neighbours away
   JointAngles angles = JointAngles::Zero();
+  Eigen::Vector3d foot = Eigen::Vector3d::Zero();  // in the body frame, by this leg's nominal kinematics [m]
 };
 
 // The neighbours a leg listens to. An empty slot is a neighbour that does not exist, has
@@ -70,6 +72,10 @@ struct LegInputs {
   BodyMotion body;
   std::optional<SupervisorReference> supervisor;  // empty: supervisor silent -> stand still
   Neighbours neighbours;
+  // The feet of the other legs with ground contact, in the body frame as each leg's own
+  // kinematics puts them (CoordinationSignal::foot of the previous tick). Read only until
+  // the leg is calibrated (LegController::calibrated()): the node may leave it empty after.
+  std::vector<Eigen::Vector3d> other_feet_on_ground;
   double dt = 0.01;  // time since the previous step [s]
 };
 

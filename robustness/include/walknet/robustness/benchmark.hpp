@@ -55,7 +55,7 @@ struct Proportion {
 // The figures issue #12 names (docs/robustness.md, "What is judged").
 struct BenchmarkFigures {
   Proportion no_fall;                     // episodes without a fall
-  Proportion no_fall_flat, no_fall_compliant, no_fall_tiles, no_fall_steps, no_fall_ramps;
+  Proportion no_fall_flat, no_fall_compliant, no_fall_tiles, no_fall_steps, no_fall_ramps, no_fall_slope;
   Proportion stood_up;                    // of the episodes that fell: upright at the end
   Proportion speed_within_10;             // judged held references, |speed error| <= 10 %
   Proportion yaw_within_25;               // |yaw-rate error| <= 25 %

@@ -28,8 +28,8 @@ enum class StartKind {
 };
 std::string toString(StartKind kind);
 
-// The ground under the episode. Tiles and steps (issue #13) leave the start flat: a square
-// from 0.5 m behind the body to 0.7 m ahead and 0.6 m to each side.
+// The ground under the episode. Tiles, steps and ramps (issue #13) leave the start flat: a
+// square from 0.5 m behind the body to 0.7 m ahead and 0.6 m to each side; a slope does not.
 enum class GroundKind {
   Flat,
   Compliant,  // everywhere: feet sink 2 cm and drift
@@ -37,6 +37,9 @@ enum class GroundKind {
   Steps,      // full-width steps up or down by 0.5-1 x terrain_height every 0.8-1.5 m, levels within ±2 x
   Ramps,      // ahead of the start: full-width ramps up or down by 0.5-1 x terrain_height over 0.8-1.5 m,
               // between level stretches of 0.5-1 m, levels within ±2 x (only with --ground ramps)
+  Slope,      // the start too: one plane rising in a random direction by a gradient (rise per metre)
+              // in [0, terrain_height], 1.8 m each way (less above 0.28), level beyond (--ground slope);
+              // the body starts level, 0-6 cm above step.body_height
 };
 std::string toString(GroundKind kind);
 // Which grounds the episodes draw from (walknet_robustness --ground).
