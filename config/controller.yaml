@@ -46,6 +46,7 @@ stance:
   speed_factor_max: 2.2      # [-] tuned (robustness benchmark)
   yaw_gain: 0.0              # front/hind alpha velocity per rad/s yaw error [-] tuned (robustness benchmark)
   height_gain: 5.0           # beta velocity per m of height error [rad/(s m)] tuned
+  max_height_error: 0.08    # the height error the beta controller acts on is clamped to this: a stance foot corrects the body's height slowly enough not to be taken off the ground by it [m] (added here: starts on a slope, docs/controller.md) tuned (robustness benchmark)
   height_lowering_min_load: 20.0  # a stance leg lowers the body (lifts its foot against the others) only while its foot carries this: the even share of the 12 kg robot's weight on six feet [N] (added here: uneven ground, docs/controller.md) tuned (robustness benchmark)
   ground_search_velocity: 0.5  # a stance foot without ground contact is lowered this fast [rad/s] tuned
   max_joint_speed: 6.2       # [rad/s]

@@ -58,7 +58,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   const ConfigNode stance = root["stance"];
   stance.allowOnly({"feedback_gain", "gamma_feedback_gain", "walking_on_velocity", "speed_gain", "speed_integral_gain",
                     "speed_reference_floor", "speed_factor_min", "speed_factor_max",
-                    "yaw_gain", "height_gain", "height_lowering_min_load", "ground_search_velocity", "max_joint_speed"});
+                    "yaw_gain", "height_gain", "max_height_error", "height_lowering_min_load", "ground_search_velocity", "max_joint_speed"});
   p.stance.feedback_gain = stance["feedback_gain"].numberIn(0, 5);
   p.stance.gamma_feedback_gain = stance["gamma_feedback_gain"].numberIn(0, 5);
   p.stance.walking_on_velocity = stance["walking_on_velocity"].numberIn(0, 2);
@@ -69,6 +69,7 @@ ControllerParameters controllerParametersFrom(const ConfigNode& root) {
   p.stance.speed_factor_max = stance["speed_factor_max"].numberIn(1, 5);
   p.stance.yaw_gain = stance["yaw_gain"].number();
   p.stance.height_gain = stance["height_gain"].number();
+  p.stance.max_height_error = stance["max_height_error"].numberIn(0.001, 1);
   p.stance.height_lowering_min_load = stance["height_lowering_min_load"].numberIn(0, 1e4);
   p.stance.ground_search_velocity = stance["ground_search_velocity"].numberIn(0, 10);
   p.stance.max_joint_speed = stance["max_joint_speed"].positive();

@@ -12,7 +12,9 @@ JointAngles StanceNet::velocity(const LegSensors& sensors, double height, const 
   // lost the ground (the body rolled away from it, soft ground gave way) searches for it
   // straight down.
   if (sensors.ground_contact) {
-    w[1] = p_.height_gain * (height - reference_height_);
+    // Saturated: a body put down level on a slope is 0.2 m too high over its downhill feet,
+    // and a leg that corrected that at full gain lifted its foot off the ground at once.
+    w[1] = p_.height_gain * std::clamp(height - reference_height_, -p_.max_height_error, p_.max_height_error);
     // A leg lowers the body by lifting its foot against the others. Once it carries little
     // (the others hold the body up: its foot is on the lower side of a step, or on ground
     // that gave way), lifting on only takes its foot off the ground, where its neighbours

@@ -196,6 +196,23 @@ TEST(StanceNet, HeightIsNegativeFeedbackOnBeta) {
 // A leg lowers the body by lifting its foot against the other legs. One that carries little
 // — its foot on the lower side of a step, the others holding the body up — would only lift
 // its foot off the ground: it holds its height instead. Raising the body it always may.
+// Proportional up to max_height_error, constant beyond: a body put down level on a 15°
+// slope is 0.2 m too high over its downhill feet, and those legs lifted their feet at
+// full gain so fast that the world took them off the ground at the first tick.
+TEST(StanceNet, TheHeightCorrectionSaturatesAtTheLargestHeightError) {
+  const StanceParameters& p = params().stance;
+  ASSERT_LT(p.max_height_error, 0.15);
+  StanceNet net(LegId::R1, p, 0.2);
+  LegSensors s;
+  s.ground_contact = true;
+  s.load = 2 * p.height_lowering_min_load;
+  auto beta = [&](double height) { return net.velocity(s, height, BodyMotion{}, SupervisorReference{}, false, 1.0, kBetaDown)[1]; };
+  EXPECT_DOUBLE_EQ(beta(0.2 + 0.5 * p.max_height_error), 0.5 * p.height_gain * p.max_height_error);
+  EXPECT_DOUBLE_EQ(beta(0.2 + p.max_height_error), p.height_gain * p.max_height_error);
+  EXPECT_DOUBLE_EQ(beta(0.35), p.height_gain * p.max_height_error) << "0.15 m too high";
+  EXPECT_DOUBLE_EQ(beta(0.05), -p.height_gain * p.max_height_error) << "0.15 m too low";
+}
+
 TEST(StanceNet, ALegThatCarriesLittleDoesNotLiftItsFootToLowerTheBody) {
   StanceNet net(LegId::L3, params().stance, 0.2);
   LegSensors s;
@@ -502,7 +519,8 @@ TEST(LegController, ALegCalibratesItsHeightReadingAtItsFirstGroundContact) {
   ControllerParameters off = params();
   off.step.max_height_calibration = 0.0;
   LegController uncalibrated(robot.nominal.leg(LegId::L2), off, std::nullopt);
-  EXPECT_GT(uncalibrated.step(in).velocity[1], 0.5) << "uncalibrated, it lifts the foot off the ground";
+  EXPECT_DOUBLE_EQ(uncalibrated.step(in).velocity[1], params().stance.height_gain * params().stance.max_height_error)
+      << "uncalibrated, it lifts the foot off the ground as fast as the height controller lifts";
   ControllerParameters bounded = params();
   bounded.step.max_height_calibration = 0.05;
   LegController small(robot.nominal.leg(LegId::L2), bounded, std::nullopt);

@@ -59,6 +59,7 @@ struct StanceParameters {
   double speed_factor_max = 0;
   double yaw_gain = 0;           // alpha velocity of front and hind legs per rad/s of yaw error [-]
   double height_gain = 0;        // beta velocity per m of height error [rad/(s m)]
+  double max_height_error = 1;   // the height error the controller acts on saturates here [m]
   double height_lowering_min_load = 0;  // a stance leg lowers the body only while its foot carries this [N]
   double ground_search_velocity = 0;  // beta lowers the foot this fast while a stance leg has lost the ground [rad/s]
   double max_joint_speed = 0;    // [rad/s]

@@ -13,7 +13,7 @@ leg_defaults:
   beta_limits: [-1.6, 0.8]
   gamma_limits: [-1.2, 1.2]
 legs:
-  L1: {insertion: [0.30, 0.07, 0.0], azimuth_deg: 80, alpha_limits: [-0.6, 1.4], coxa: 0.027, femur: 0.2083, tibia: 0.3582}
+  L1: {insertion: [0.30, 0.07, 0.0], azimuth_deg: 80, alpha_limits: [-0.6, 1.4], coxa: 0.0314, femur: 0.2142, tibia: 0.3393}
   L2: {insertion: [0.00, 0.07, 0.0], azimuth_deg: 90, alpha_limits: [-1.0, 1.0]}
   L3: {insertion: [-0.30, 0.07, 0.0], azimuth_deg: 115, alpha_limits: [-1.6, 0.5]}
   R1: {insertion: [0.30, -0.07, 0.0], azimuth_deg: -80, alpha_limits: [-0.6, 1.4]}
