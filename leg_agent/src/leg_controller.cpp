@@ -205,20 +205,6 @@ LegOutputs LegController::step(const LegInputs& in) {
         speed_control_.factor(forwardSpeedAt(reference.v_ref, reference.yaw_rate_ref, foot.y()),
                               forwardSpeedAt(in.body.forward_speed, in.body.yaw_rate, foot.y()), in.dt);
     out.velocity = stance_net_.velocity(s, height, in.body, reference, touch_down, speed_factor, lowering);
-    // Alpha's positive feedback never retracts faster than the fastest the speed control
-    // asks for the reference under this foot (speed_factor_max times the alpha rate that
-    // moves the foot at it). Fed back with a gain above 1 a just-touched-down leg beside few
-    // others in stance drove the body itself and ran away to the joint-speed limit: in 15 of
-    // 20 falls on random ramps a stance leg retracted at 6 rad/s in the 0.15 s before
-    // (0.5 % of stance ticks elsewhere).
-    // Alpha turns the foot about a nearly vertical axis: along the body it moves at the
-    // alpha rate times its lateral distance from the insertion.
-    const double lateral = std::abs(foot.y() - g.insertion.y());
-    if (walking && lateral > kMinLateral) {
-      const double foot_speed = std::abs(forwardSpeedAt(reference.v_ref, reference.yaw_rate_ref, foot.y()));
-      const double fastest = std::max(p_.stance.walking_on_velocity, p_.stance.speed_factor_max * foot_speed / lateral);
-      out.velocity[0] = std::max(out.velocity[0], -fastest);
-    }
     if (at_posterior_limit) out.velocity[0] = std::max(out.velocity[0], 0.0);
     if (hold_distance != kNoHold) out.velocity[0] = 0.0;
     out.state = walking ? LegState::Stance : LegState::Standing;

@@ -463,32 +463,6 @@ TEST(LegController, AnObstacleInputDecaysAfterTheContactEnds) {
   EXPECT_NEAR(hit[39], free[39], std::abs(weight) * 0.1);
 }
 
-// Alpha's positive feedback (gain times speed factor above 1) is capped at the fastest
-// retraction the speed control could ask: speed_factor_max times the alpha rate that moves
-// the foot at the reference's speed, its lateral distance from the insertion the lever.
-TEST(LegController, AStanceLegNeverRetractsFasterThanTheSpeedControlCouldAsk) {
-  const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
-  const LegGeometry& g = robot.leg(LegId::L2);
-  LegKinematics k(g);
-  LegController c(g, params(), std::nullopt);
-  LegInputs in;
-  in.sensors.angles = k.inverse(g.insertion + Eigen::Vector3d(0.02, 0.243, -0.2)).angles;
-  in.sensors.ground_contact = true;
-  in.sensors.load = 2 * params().stance.height_lowering_min_load;
-  in.supervisor = SupervisorReference{true, 0.1, 0.0};
-  const double lateral = k.footPosition(in.sensors.angles).y() - g.insertion.y();
-  const double fastest = params().stance.speed_factor_max * 0.1 / lateral;
-  c.step(in);
-  in.sensors.velocity = JointAngles(-3.0, 0.0, 0.0);  // dragged back fast by the body
-  LegOutputs out = c.step(in);
-  ASSERT_EQ(out.state, LegState::Stance);
-  EXPECT_NEAR(out.velocity[0], -fastest, 1e-9);
-  in.sensors.velocity = JointAngles(-0.1, 0.0, 0.0);
-  out = c.step(in);
-  EXPECT_GT(out.velocity[0], -fastest + 0.1) << "a slower movement is fed back as it is";
-  EXPECT_LT(out.velocity[0], -params().stance.walking_on_velocity);
-}
-
 TEST(LegController, NonFiniteSensorsNeverGiveNonFiniteCommands) {
   const RobotGeometry robot = loadRobotGeometry(std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml");
   LegController c(robot.leg(LegId::L1), params(), std::nullopt);

@@ -55,8 +55,6 @@ class LegController {
   // A joint this close to its limit is at it (alpha's retraction limit: the posterior
   // limit; beta's lower limit: the end of a ground search) [rad].
   static constexpr double kJointLimitMargin = 0.01;
-  // A foot nearer than this to its insertion across the body gives no retraction limit [m].
-  static constexpr double kMinLateral = 0.05;
   // A target moved by less than this is left as the net gave it [m].
   static constexpr double kTargetResolution = 1e-6;
 

@@ -1,5 +1,5 @@
-# The robot of a robustness episode: R2's segments changed (the controller is not told).
-name: stick_insect_R2_changed
+# The robot of a robustness episode: L2's segments changed (the controller is not told).
+name: stick_insect_L2_changed
 body:
   centre_of_mass: [0.0, 0.0, 0.0]
   mass: 12.0
@@ -14,8 +14,8 @@ leg_defaults:
   gamma_limits: [-1.2, 1.2]
 legs:
   L1: {insertion: [0.30, 0.07, 0.0], azimuth_deg: 80, alpha_limits: [-0.6, 1.4]}
-  L2: {insertion: [0.00, 0.07, 0.0], azimuth_deg: 90, alpha_limits: [-1.0, 1.0]}
+  L2: {insertion: [0.00, 0.07, 0.0], azimuth_deg: 90, alpha_limits: [-1.0, 1.0], coxa: 0.0304, femur: 0.2098, tibia: 0.354}
   L3: {insertion: [-0.30, 0.07, 0.0], azimuth_deg: 115, alpha_limits: [-1.6, 0.5]}
   R1: {insertion: [0.30, -0.07, 0.0], azimuth_deg: -80, alpha_limits: [-0.6, 1.4]}
-  R2: {insertion: [0.00, -0.07, 0.0], azimuth_deg: -90, alpha_limits: [-1.0, 1.0], coxa: 0.0332, femur: 0.2311, tibia: 0.3465}
+  R2: {insertion: [0.00, -0.07, 0.0], azimuth_deg: -90, alpha_limits: [-1.0, 1.0]}
   R3: {insertion: [-0.30, -0.07, 0.0], azimuth_deg: -115, alpha_limits: [-1.6, 0.5]}
