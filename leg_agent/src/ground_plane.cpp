@@ -1,7 +1,7 @@
 #include "walknet/leg_agent/ground_plane.hpp"
 
 #include <Eigen/Dense>
-#include <limits>
+#include <cmath>
 
 #include "walknet/legs.hpp"
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "walknet/config_file.hpp"
@@ -101,6 +102,22 @@ bool slowGaitPattern(const SegmentResult& s) {
          *s.contralateral_phase_min >= 0.35 && *s.contralateral_phase_max <= 0.65;
 }
 
+namespace {
+// By name, not by the enum's value: a ground added to GroundKind is a compile warning
+// here, not an index past an array.
+Proportion& noFallOn(BenchmarkFigures& f, GroundKind ground) {
+  switch (ground) {
+    case GroundKind::Flat: return f.no_fall_flat;
+    case GroundKind::Compliant: return f.no_fall_compliant;
+    case GroundKind::Tiles: return f.no_fall_tiles;
+    case GroundKind::Steps: return f.no_fall_steps;
+    case GroundKind::Ramps: return f.no_fall_ramps;
+    case GroundKind::Slope: return f.no_fall_slope;
+  }
+  throw std::logic_error("unknown ground kind");
+}
+}  // namespace
+
 BenchmarkFigures benchmarkFigures(const std::vector<EpisodeRun>& runs) {
   BenchmarkFigures f;
   auto count = [](Proportion& p, bool hit) {
@@ -110,9 +127,7 @@ BenchmarkFigures benchmarkFigures(const std::vector<EpisodeRun>& runs) {
   for (const EpisodeRun& run : runs) {
     const EpisodeResult& r = run.result;
     count(f.no_fall, !r.fell);
-    Proportion* by_ground[] = {&f.no_fall_flat,  &f.no_fall_compliant, &f.no_fall_tiles,
-                               &f.no_fall_steps, &f.no_fall_ramps,     &f.no_fall_slope};
-    count(*by_ground[static_cast<int>(r.ground)], !r.fell);
+    count(noFallOn(f, r.ground), !r.fell);
     if (r.fell) count(f.stood_up, !r.fallen_at_end);
     if (r.steps_to_settle) {
       count(f.settled_within_5, *r.steps_to_settle <= 5);

@@ -2,8 +2,9 @@
 // Wires one LegController to the message bus. Its one rule about time: tick k is computed
 // from this leg's sensors and the body state of tick k and from what the neighbours (and a
 // tick-following supervisor; until the leg is calibrated, every other leg) sent for tick
-// k-1, waiting for those as long as the sender is alive and at most timing.input_timeout. Packet order then does not matter, and a
-// lockstep world gives the same run every time although every leg is its own process.
+// k-1, waiting for those as long as the sender is alive and at most timing.input_timeout.
+// Packet order then does not matter, and a lockstep world gives the same run every time
+// although every leg is its own process.
 
 #include <cstdint>
 #include <map>
