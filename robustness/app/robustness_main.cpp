@@ -135,10 +135,27 @@ int main(int argc, char** argv) {
   app.add_option("--trace", trace_leg,
                  "also write, for every episode run, trace_<episode>_<LEG>.csv: that leg step by step (the controller's "
                  "state, contact, load, joint angles, the foot's position and the ground under it, the obstacle inputs, "
-                 "the body's height); e.g. -n 1 --first 10 --trace L2 for one episode")
-      ->check(CLI::IsMember({"L1", "L2", "L3", "R1", "R2", "R3"}));
+                 "the body's height), or all six legs with `all`; e.g. -n 1 --first 10 --trace L2 for one episode")
+      ->check(CLI::IsMember({"L1", "L2", "L3", "R1", "R2", "R3", "all"}));
+  std::string scenario_file;
+  double v_ref = 0.15, yaw_rate_ref = 0.0;
+  app.add_option("--scenario", scenario_file,
+                 "instead of episodes, walk this scenario file's world (config/scenarios/) with the nominal robot at "
+                 "a held --v-ref and --yaw-rate for --duration s, as the terrain tests do; prints falls and the path, "
+                 "and with --trace writes trace_<scenario>_<LEG>.csv")
+      ->check(CLI::ExistingFile);
+  app.add_option("--v-ref", v_ref, "with --scenario: the held forward speed [m/s]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--yaw-rate", yaw_rate_ref, "with --scenario: the held yaw rate [rad/s]")
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   CLI11_PARSE(app, argc, argv);
+  // The legs --trace names.
+  std::vector<walknet::LegId> traced;
+  for (walknet::LegId leg : walknet::kAllLegs)
+    if (trace_leg == "all" || walknet::parseLeg(trace_leg) == leg) traced.push_back(leg);
 
   try {
     BenchmarkSetup setup = loadBenchmarkSetup(controller_file, target_net_file, robot_file);
@@ -159,6 +176,21 @@ int main(int argc, char** argv) {
     setup.ranges.v_ref_max = envelope.v_ref_max;
     setup.ranges.yaw_rate_max = envelope.yaw_rate_max;
     if (jobs == 0) jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+    if (!scenario_file.empty()) {
+      const ClosedLoopSetup loop = scenarioLoopSetup(setup, scenario_file, v_ref, yaw_rate_ref, duration);
+      const WalkSummary walk = walkSummary(loop);
+      std::printf("%s at v_ref %g m/s, yaw rate %g rad/s, %g s: %d falls, path %.2f m, body at x %.2f y %.2f z %.3f m\n",
+                  loop.world.name.c_str(), v_ref, yaw_rate_ref, duration, walk.falls, walk.path_m, walk.end.x(),
+                  walk.end.y(), walk.end.z());
+      const fs::path out(out_dir);
+      if (!traced.empty()) fs::create_directories(out);
+      for (walknet::LegId leg : traced) {
+        const fs::path file = out / ("trace_" + loop.world.name + "_" + std::string(walknet::name(leg)) + ".csv");
+        writeFile(file, legTraceCsv(loop, leg));
+        std::cout << "trace: " << file.string() << "\n";
+      }
+      return 0;
+    }
 
     ProgressBar bar(quiet);
     const auto started = std::chrono::steady_clock::now();
@@ -201,10 +233,10 @@ int main(int argc, char** argv) {
       writeFile(out / file, walknet::analysis::gaitDiagramSvg(walknet::analysis::buildGaitTimeline(record), options));
       context.worst.emplace_back(run->episode.id, file);
     }
-    if (!trace_leg.empty())
-      for (const EpisodeRun& run : runs) {
-        const std::string file = "trace_" + run.episode.id + "_" + trace_leg + ".csv";
-        writeFile(out / file, legTraceCsv(closedLoopSetup(setup, run.episode), *walknet::parseLeg(trace_leg)));
+    for (const EpisodeRun& run : runs)
+      for (walknet::LegId leg : traced) {
+        const std::string file = "trace_" + run.episode.id + "_" + std::string(walknet::name(leg)) + ".csv";
+        writeFile(out / file, legTraceCsv(closedLoopSetup(setup, run.episode), leg));
         std::cout << "trace: " << (out / file).string() << "\n";
       }
     const BenchmarkFigures figures = benchmarkFigures(runs);

@@ -50,6 +50,39 @@ ClosedLoopSetup closedLoopSetup(const BenchmarkSetup& setup, const Episode& epis
   return loop;
 }
 
+ClosedLoopSetup scenarioLoopSetup(const BenchmarkSetup& setup, const std::string& scenario_file, double v_ref,
+                                  double yaw_rate_ref, double duration_s) {
+  ClosedLoopSetup loop;
+  loop.world_robot = setup.nominal_robot;
+  loop.controller_robot = setup.nominal_robot;
+  loop.parameters = setup.parameters;
+  loop.target_nets = setup.target_nets;
+  loop.world = loadScenario(scenario_file);
+  loop.profile = SetpointProfile::constant(true, v_ref, yaw_rate_ref);
+  loop.duration_s = duration_s;
+  return loop;
+}
+
+WalkSummary walkSummary(const ClosedLoopSetup& setup) {
+  constexpr double kPathSampleSeconds = 0.5;
+  WalkSummary walk;
+  bool fallen = false;
+  double next_sample = 0.0;
+  Eigen::Vector3d last = Eigen::Vector3d::Zero();
+  runClosedLoop(setup, [&](const KinematicWorld& w) {
+    const BodyOutput& b = w.body();
+    if (b.fallen && !fallen) ++walk.falls;
+    fallen = b.fallen;
+    if (w.time() >= next_sample) {
+      if (next_sample > 0) walk.path_m += (b.pose.translation - last).head<2>().norm();
+      last = b.pose.translation;
+      next_sample += kPathSampleSeconds;
+    }
+    walk.end = b.pose.translation;
+  });
+  return walk;
+}
+
 std::vector<EpisodeRun> runBenchmark(const BenchmarkSetup& setup, int first, int count, int jobs,
                                      const std::function<void(int, int, const EpisodeRun&)>& progress) {
   if (jobs <= 0) jobs = int(std::max(1u, std::thread::hardware_concurrency()));

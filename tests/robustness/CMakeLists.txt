@@ -32,14 +32,13 @@ set(walknet_terrain_scenarios StepUpOf10cmStraight StepDownOf10cmStraight StepUp
   PlatformOf10cmStraight GapOf10cmStraight TilesOf5cmStraight RampUpOf15DegreesStraight RampDownOf15DegreesStraight
   AcrossASlopeOf15DegreesStraight StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning
   RampUpOf15DegreesTurning)
-# StepUpOf15cmStraight (stops before the edge at 0.1 and 0.2 m/s): from its start posture,
-# since a leg that carries little no longer lowers the body (docs/controller.md), which was
-# taken on the randomised benchmarks (on random steps of up to 15 cm it falls in 17 % of the
-# episodes instead of 28 %). PlatformOf10cmStraight, pending since then (it fell once at
-# 0.3 m/s), holds since the ninth tuning and the world's lift-off by rate (2026-12-20).
+# StepUpOf15cmStraight, pending since a leg that carries little no longer lowered the body
+# (it stopped before the edge at 0.1 and 0.2 m/s), holds since the height correction
+# saturates (stance.max_height_error, 2026-12-25). PlatformOf10cmStraight (it fell once at
+# 0.3 m/s) holds since the ninth tuning and the world's lift-off by rate (2026-12-20).
 # AcrossASlopeOf15DegreesStraight holds since the legs calibrate their height against the
 # plane of the feet instead of body_height (2026-12-25).
-set(walknet_terrain_scenarios_pending StepUpOf15cmStraight StepDownOf15cmStraight RampUpOf15DegreesTurning
+set(walknet_terrain_scenarios_pending StepDownOf15cmStraight RampUpOf15DegreesTurning
   StepUpOf10cmTurning StepDownOf10cmTurning StepUpOf15cmTurning PlatformOf10cmTurning)
 foreach(name ${walknet_terrain_scenarios})
   add_test(NAME terrain.${name} COMMAND terrain_scenarios_test --gtest_filter=TerrainScenarios.${name})

@@ -321,6 +321,29 @@ TEST(RobustnessClosedLoop, IsDeterministicAndWalks) {
   EXPECT_LT(a.body.back().position.x(), 1.8);
 }
 
+// walknet_robustness --scenario and the terrain tests: a scenario file's world, the nominal
+// robot, the caller's held reference and duration; the walk's path is the body's way over
+// the ground, which walking straight ahead is where it ends.
+TEST(RobustnessScenarioWalk, AScenarioWorldIsWalkedByTheNominalRobotAtTheHeldReference) {
+  const ClosedLoopSetup loop = scenarioLoopSetup(setup(), kConfig + "scenarios/step_up_0.10.yaml", 0.2, 0.0, 6.0);
+  ASSERT_EQ(loop.world.steps.size(), 1u);
+  EXPECT_DOUBLE_EQ(loop.world.steps[0].x, 0.7);
+  EXPECT_DOUBLE_EQ(loop.world.steps[0].z, 0.10);
+  EXPECT_EQ(loop.world_robot.legs[0].tibia, setup().nominal_robot.legs[0].tibia);
+  EXPECT_EQ(loop.world.name, "step_up_0.10");
+  EXPECT_DOUBLE_EQ(loop.profile.at(3.0).v_ref, 0.2);
+  EXPECT_DOUBLE_EQ(loop.duration_s, 6.0);
+  const WalkSummary walk = walkSummary(loop);
+  EXPECT_EQ(walk.falls, 0);
+  // From standing, at 0.2 m/s for 6 s: about 1.2 m, up the step at 0.7 m.
+  EXPECT_GT(walk.path_m, 1.0);
+  EXPECT_LT(walk.path_m, 1.4);
+  EXPECT_NEAR(walk.end.z(), 0.10 + setup().parameters.step.body_height, 0.03) << "on the step";
+  EXPECT_NEAR(walk.end.x(), walk.path_m, 0.05);
+  EXPECT_NEAR(walk.end.y(), 0.0, 0.05);
+  EXPECT_EQ(walkSummary(loop).path_m, walk.path_m) << "deterministic";
+}
+
 // A leg's trace is one row per world step of the very run the benchmark judges: on flat
 // ground a foot in contact stands on the ground, and the leg steps (both states appear).
 TEST(RobustnessTrace, OneRowPerStepWithTheFootOnTheGroundWhileInContact) {

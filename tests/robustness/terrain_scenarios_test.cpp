@@ -11,11 +11,9 @@
 // (tests/robustness/CMakeLists.txt) and are named in docs/controller.md.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <string>
 
 #include "walknet/robustness/benchmark.hpp"
-#include "walknet/scenario/scenario.hpp"
 
 namespace walknet::robustness {
 namespace {
@@ -25,61 +23,31 @@ constexpr double kDuration = 30.0;
 constexpr double kSpeeds[] = {0.1, 0.2, 0.3};
 constexpr double kTurnRadius = 1.0;  // [m], the "also turning (radius >= 1 m)"
 
-struct Walk {
-  int falls = 0;
-  double end_x = 0.0;
-  double path = 0.0;  // [m] body origin, summed every 0.5 s
-};
-
 const BenchmarkSetup& setup() {
   static const BenchmarkSetup s =
       loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml", kConfig + "robots/stick_insect.yaml");
   return s;
 }
 
-Walk walkScenario(const std::string& scenario, double v_ref, double yaw_rate_ref) {
-  const BenchmarkSetup& s = setup();
-  ClosedLoopSetup loop;
-  loop.world_robot = s.nominal_robot;
-  loop.controller_robot = s.nominal_robot;
-  loop.parameters = s.parameters;
-  loop.target_nets = s.target_nets;
-  loop.world = loadScenario(kConfig + "scenarios/" + scenario + ".yaml");
-  loop.profile = SetpointProfile::constant(true, v_ref, yaw_rate_ref);
-  loop.duration_s = kDuration;
-  Walk walk;
-  bool fallen = false;
-  double next_sample = 0.0;
-  Eigen::Vector3d last = Eigen::Vector3d::Zero();
-  runClosedLoop(loop, [&](const KinematicWorld& w) {
-    const BodyOutput& b = w.body();
-    if (b.fallen && !fallen) ++walk.falls;
-    fallen = b.fallen;
-    if (w.time() >= next_sample) {
-      if (next_sample > 0) walk.path += (b.pose.translation - last).head<2>().norm();
-      last = b.pose.translation;
-      next_sample += 0.5;
-    }
-    walk.end_x = b.pose.translation.x();
-  });
-  return walk;
+WalkSummary walkScenario(const std::string& scenario, double v_ref, double yaw_rate_ref) {
+  return walkSummary(scenarioLoopSetup(setup(), kConfig + "scenarios/" + scenario + ".yaml", v_ref, yaw_rate_ref, kDuration));
 }
 
 void walksStraightOver(const std::string& scenario) {
   for (double v : kSpeeds) {
-    const Walk w = walkScenario(scenario, v, 0.0);
+    const WalkSummary w = walkScenario(scenario, v, 0.0);
     EXPECT_EQ(w.falls, 0) << scenario << " at " << v << " m/s";
-    EXPECT_GE(w.end_x, 2.0) << scenario << " at " << v << " m/s: not past the terrain";
+    EXPECT_GE(w.end.x(), 2.0) << scenario << " at " << v << " m/s: not past the terrain";
   }
 }
 
 void walksInCirclesOver(const std::string& scenario) {
   for (double v : kSpeeds)
     for (double side : {1.0, -1.0}) {
-      const Walk w = walkScenario(scenario, v, side * v / kTurnRadius);
+      const WalkSummary w = walkScenario(scenario, v, side * v / kTurnRadius);
       EXPECT_EQ(w.falls, 0) << scenario << " at " << v << " m/s turning " << (side > 0 ? "left" : "right");
       // Walking, not standing at the edge: at least half the reference's path.
-      EXPECT_GE(w.path, 0.5 * v * kDuration) << scenario << " at " << v << " m/s turning " << w.path << " m "
+      EXPECT_GE(w.path_m, 0.5 * v * kDuration) << scenario << " at " << v << " m/s turning " << w.path_m << " m "
                                              << (side > 0 ? "left" : "right");
     }
 }

@@ -33,6 +33,23 @@ BenchmarkSetup loadBenchmarkSetup(const std::string& controller_file, const std:
 
 ClosedLoopSetup closedLoopSetup(const BenchmarkSetup& setup, const Episode& episode);
 
+// A scenario file's world (its terrain, blocks, soft ground, disturbances) walked by the
+// nominal robot from the scenario's start at a held reference — the terrain scenarios of
+// tests/robustness and walknet_robustness --scenario. The file's robot and run sections are
+// not read: the reference and duration are the caller's.
+ClosedLoopSetup scenarioLoopSetup(const BenchmarkSetup& setup, const std::string& scenario_file, double v_ref,
+                                  double yaw_rate_ref, double duration_s);
+
+// What a walk did: falls (each time the body went down), the body origin's path over the
+// ground (summed every 0.5 s, so that the sway within a step does not count) and where
+// it ended.
+struct WalkSummary {
+  int falls = 0;
+  double path_m = 0.0;
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+};
+WalkSummary walkSummary(const ClosedLoopSetup& setup);
+
 struct EpisodeRun {
   Episode episode;
   EpisodeResult result;
