@@ -38,6 +38,13 @@ T accepted(std::optional<T> value, const std::string& why) {
 analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
                                   const std::function<void(const KinematicWorld&)>& observe) {
   KinematicWorld world(setup.world_robot, setup.world);
+  std::function<void(const World&)> observe_world;
+  if (observe) observe_world = [&](const World&) { observe(world); };
+  return runClosedLoopIn(world, setup, observe_world);
+}
+
+analysis::RunRecord runClosedLoopIn(World& world, const ClosedLoopSetup& setup,
+                                    const std::function<void(const World&)>& observe) {
   std::vector<LegController> legs;
   for (LegId leg : kAllLegs)
     legs.emplace_back(setup.controller_robot.leg(leg), setup.parameters, setup.target_nets.for_leg[index(leg)]);
@@ -56,7 +63,7 @@ analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
 
   for (;;) {
     const std::int64_t k = world.tick();
-    const std::int64_t utime = simUtime(k, setup.world.dt);
+    const std::int64_t utime = simUtime(k, world.config().dt);
     body_state_t body = toBodyStateMessage(world.body(), k, utime);
     body.lockstep = true;
     record.addBody(analysis::toBodySample(body));

@@ -14,7 +14,6 @@
 namespace walknet {
 namespace {
 
-constexpr const char* kProcessName = "sim_kinematic";
 constexpr const char* kAgentPrefix = "leg_agent_";
 
 std::chrono::microseconds ceilMicroseconds(Duration d) {
@@ -23,7 +22,7 @@ std::chrono::microseconds ceilMicroseconds(Duration d) {
 
 }  // namespace
 
-SimNode::SimNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, const Channels& channels,
+SimNode::SimNode(MessageBus& bus, const Clock& clock, World& world, const Channels& channels,
                  SimNodeOptions options)
     : bus_(bus), clock_(clock), world_(world), channels_(channels), options_(std::move(options)) {
   if (options_.rate_hz <= 0) options_.rate_hz = 1.0 / world_.config().dt;
@@ -230,7 +229,7 @@ std::string SimNode::summaryLine() const {
   const WorldCounters& c = world_.counters();
   std::ostringstream s;
   s.precision(4);
-  s << "sim_kinematic done: " << stats_.ticks << " ticks, " << world_.time() << " s simulated in "
+  s << options_.process_name << " done: " << stats_.ticks << " ticks, " << world_.time() << " s simulated in "
     << seconds(clock_.now() - started_) << " s (" << simRate() << " sim s/wall s); body at x=" << b.pose.translation.x()
     << " y=" << b.pose.translation.y() << " m; falls " << c.falls << ", touch-downs " << c.touch_downs
     << ", obstacle hits " << c.obstacle_hits << "; commands used " << stats_.commands_used << ", missing "
@@ -256,7 +255,7 @@ void SimNode::maybeReportStatus(bool force) {
   status.messages_received = static_cast<int64_t>(stats_.messages_received);
   status.messages_dropped = static_cast<int64_t>(bus_.drops().total());
   status.detail = statusLine();
-  publishProcessStatus(bus_, channels_, kProcessName, status, options_.wall_utime());
+  publishProcessStatus(bus_, channels_, options_.process_name, status, options_.wall_utime());
   if (options_.print_status && !force) std::fprintf(stderr, "%s\n", status.detail.c_str());
 }
 

@@ -34,5 +34,10 @@ struct ClosedLoopSetup {
 // the world publishes it, but not stepped). `observe` sees the world after every step.
 analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
                                   const std::function<void(const KinematicWorld&)>& observe = {});
+// The same loop in a world built by the caller (the physical world of sim_mujoco);
+// setup.world_robot and setup.world are then the caller's business, setup.world.dt must
+// be the world's step.
+analysis::RunRecord runClosedLoopIn(World& world, const ClosedLoopSetup& setup,
+                                    const std::function<void(const World&)>& observe = {});
 
 }  // namespace walknet::robustness

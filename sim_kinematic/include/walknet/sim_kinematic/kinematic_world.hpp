@@ -20,63 +20,9 @@
 #include "walknet/kinematics/leg_kinematics.hpp"
 #include "walknet/scenario/scenario.hpp"
 #include "walknet/sim_kinematic/terrain.hpp"
+#include "walknet/sim_kinematic/world.hpp"
 
 namespace walknet {
-
-// One leg's command for one step. Invalid (absent, late, e-stopped) or non-finite
-// commands keep the leg's joints still.
-struct LegCommandInput {
-  JointAngles velocity = JointAngles::Zero();  // alpha, beta, gamma [rad/s]
-  bool valid = false;
-};
-using LegCommands = std::array<LegCommandInput, kLegCount>;
-
-// Obstacle inputs of the swing net's avoidance reflex (docs/model.md, "Avoidance reflex").
-enum ObstacleInput : int {
-  kFootBlockedForward = 0,  // r1: the foot presses against a face in front of it (normal back along the body axis), or a top
-  kTibiaInBlock = 1,        // r2: the tibia segment passes through a block
-  kKneeInBlock = 2,         // r3: the femur-tibia joint is inside a block
-  kFootBlockedSideways = 3  // r4: ... a face whose normal is across the body axis
-};
-
-// What one leg's sensors report after a step.
-struct LegOutput {
-  JointAngles angles = JointAngles::Zero();    // [rad]
-  JointAngles velocity = JointAngles::Zero();  // (angles - previous angles) / dt: commanded + passive [rad/s]
-  double load = 0.0;     // its share of mass * g, by its spring's force (docs/simulator.md) [N]
-  double tarsus = 0.0;   // deflection of its tarsus spring along the body z axis, + compressed [m]
-  bool ground_contact = false;
-  std::array<double, 4> obstacle{};            // r1..r4, 0 or 1
-  Eigen::Vector3d foot_world = Eigen::Vector3d::Zero();  // where the foot (the spring's end) is [m]
-  double slip = 0.0;                           // how far the foot slid on the ground this step [m]
-};
-
-struct BodyOutput {
-  Pose pose;                                             // body frame -> world
-  Eigen::Vector3d roll_pitch_yaw = Eigen::Vector3d::Zero();  // [rad]
-  double forward_speed = 0.0;    // velocity along the body x axis over the last step [m/s]
-  double yaw_rate = 0.0;         // [rad/s], + = turning left
-  double height = 0.0;           // body origin above the surface under it [m]
-  int legs_in_stance = 0;        // feet on the ground
-  bool supported = false;        // >= 3 feet on the ground, centre of mass inside their polygon
-  bool fallen = false;           // the body lies on the ground
-  double stability_margin = 0.0; // of the centre of mass inside the support polygon; < 0 outside,
-                                 // kNoSupportPolygon with fewer than three feet [m]
-  double strain = 0.0;           // largest residual of the body fit (feet that disagree with a rigid motion) [m]
-  double slip = 0.0;             // largest distance a foot slid on the ground this step [m]
-};
-
-// Counts of events since construction, for status lines and tests.
-struct WorldCounters {
-  std::uint64_t steps = 0;
-  std::uint64_t non_finite_commands = 0;
-  std::uint64_t touch_downs = 0;
-  std::uint64_t lift_offs = 0;
-  std::uint64_t falls = 0;
-  std::uint64_t lifts = 0;            // the legs raised a fallen body
-  std::uint64_t obstacle_hits = 0;    // swing-leg steps blocked by a block
-  std::uint64_t slips = 0;            // foot-steps with slip > 1e-6 m
-};
 
 // A swing leg giving way to a face it is pressed against: the angles that put the foot
 // at `on_face` (world; the commanded foot with its coordinate across the face put on the
@@ -90,7 +36,7 @@ struct WorldCounters {
 JointAngles yieldToFace(const LegKinematics& kin, const LegGeometry& geometry, const Pose& pose, JointAngles q,
                         const Eigen::Vector3d& on_face, const Eigen::Vector3d& normal);
 
-class KinematicWorld {
+class KinematicWorld : public World {
  public:
   // Reported as stability_margin when fewer than three feet are on the ground.
   static constexpr double kNoSupportPolygon = -1.0;
@@ -101,15 +47,15 @@ class KinematicWorld {
 
   // One world step of length dt [s] (> 0). Throws std::invalid_argument for a bad dt.
   void step(const LegCommands& commands, double dt);
-  void step(const LegCommands& commands) { step(commands, config_.dt); }
+  void step(const LegCommands& commands) override { step(commands, config_.dt); }
 
-  double time() const { return double(time_ns_) / 1e9; }  // simulated time [s]
-  std::int64_t tick() const { return tick_; }    // steps taken
-  const BodyOutput& body() const { return body_; }
-  const LegOutput& leg(LegId id) const { return legs_[index(id)]; }
-  const WorldCounters& counters() const { return counters_; }
-  const RobotGeometry& robot() const { return robot_; }
-  const WorldConfig& config() const { return config_; }
+  double time() const override { return double(time_ns_) / 1e9; }  // simulated time [s]
+  std::int64_t tick() const override { return tick_; }    // steps taken
+  const BodyOutput& body() const override { return body_; }
+  const LegOutput& leg(LegId id) const override { return legs_[index(id)]; }
+  const WorldCounters& counters() const override { return counters_; }
+  const RobotGeometry& robot() const override { return robot_; }
+  const WorldConfig& config() const override { return config_; }
   const Terrain& terrain() const { return terrain_; }
   const LegKinematics& kinematics(LegId id) const { return kinematics_[index(id)]; }
   // The fixed world point of a foot on the ground (meaningful while ground_contact).

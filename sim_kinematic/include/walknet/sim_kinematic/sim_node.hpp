@@ -1,5 +1,6 @@
 #pragma once
-// The sim_kinematic process without its main(): wires a KinematicWorld to a MessageBus.
+// The world process without its main(): wires a World (the kinematic one of sim_kinematic,
+// the physical one of sim_mujoco) to a MessageBus.
 // Publishes BODY_STATE then the six LEG_SENSOR_<leg> for every tick, consumes
 // LEG_COMMAND_<leg>, in one of two modes (docs/simulator.md, "Tick protocol"):
 //  - realtime: one step every 1/rate s of the injected clock; a leg whose command for the
@@ -15,7 +16,7 @@
 #include "walknet/clock.hpp"
 #include "walknet/message_bus/message_bus.hpp"
 #include "walknet/message_bus/topics.hpp"
-#include "walknet/sim_kinematic/kinematic_world.hpp"
+#include "walknet/sim_kinematic/world.hpp"
 
 namespace walknet {
 
@@ -34,6 +35,7 @@ struct SimNodeOptions {
   double status_period = 1.0;    // status message and stderr line [s of the clock]
   bool print_status = true;      // the once-a-second line on stderr
   std::function<std::int64_t()> wall_utime = wallClockUtime;  // stamps the status messages
+  std::string process_name = "sim_kinematic";  // of its STATUS messages and summary line
 };
 
 struct SimNodeStats {
@@ -52,7 +54,7 @@ struct SimNodeStats {
 
 class SimNode {
  public:
-  SimNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, const Channels& channels,
+  SimNode(MessageBus& bus, const Clock& clock, World& world, const Channels& channels,
           SimNodeOptions options);
 
   // Runs until options.duration is reached or `stop()` returns true; prints a summary.
@@ -84,7 +86,7 @@ class SimNode {
 
   MessageBus& bus_;
   const Clock& clock_;
-  KinematicWorld& world_;
+  World& world_;
   Channels channels_;
   SimNodeOptions options_;
 
