@@ -1,0 +1,29 @@
+# sim_mujoco: the physical world on MuJoCo (docs/simulator.md, "The physical world").
+# Debian's libmujoco-dev (2.2.2) ships no CMake config: the header and library are found
+# by name. Without them the physical world is not built (the rest of walknet does not
+# need it); ./scripts/test installs the package.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY NAMES mujoco)
+if(NOT MUJOCO_INCLUDE_DIR OR NOT MUJOCO_LIBRARY)
+  message(STATUS "MuJoCo not found (mujoco/mujoco.h, libmujoco.so; Debian: libmujoco-dev): sim_mujoco not built")
+  return()
+endif()
+message(STATUS "MuJoCo: ${MUJOCO_LIBRARY}")
+add_library(walknet_mujoco_lib INTERFACE)
+target_include_directories(walknet_mujoco_lib SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(walknet_mujoco_lib INTERFACE ${MUJOCO_LIBRARY})
+
+#   walknet::sim_mujoco_core  MujocoWorld, a World (sim_kinematic/world.hpp); no LCM.
+add_library(walknet_sim_mujoco_core src/mujoco_world.cpp)
+target_include_directories(walknet_sim_mujoco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(walknet_sim_mujoco_core
+  PUBLIC walknet::sim_kinematic_core walknet::kinematics walknet::scenario Eigen3::Eigen
+  PRIVATE walknet_mujoco_lib walknet::warnings)
+add_library(walknet::sim_mujoco_core ALIAS walknet_sim_mujoco_core)
+
+# The process: SimNode (sim_kinematic's node, on any World) over LCM.
+add_executable(sim_mujoco src/main.cpp)
+target_link_libraries(sim_mujoco PRIVATE walknet::sim_mujoco_core walknet::sim_kinematic_node walknet::lcm_bus
+                                         walknet::program walknet::config_file CLI11::CLI11 spdlog::spdlog walknet::warnings)
+add_executable(mujoco_probe bench/probe.cpp)
+target_link_libraries(mujoco_probe PRIVATE walknet::sim_mujoco_core walknet::config_file)

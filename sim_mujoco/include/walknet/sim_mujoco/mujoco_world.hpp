@@ -1,0 +1,114 @@
+#pragma once
+// The physical world (docs/simulator.md, "The physical world"): the robot of a geometry
+// file as rigid bodies in MuJoCo, its 18 joints driven as the hardware's motors are (the
+// MIT impedance law), feet that touch, carry and slip on the ground. It presents the same
+// World as the kinematic world (six legs' joint-velocity commands in, sensors and body
+// state out, one step of config().dt), so the node, the channels and the tick protocol
+// are the kinematic world's.
+//
+// Pure C++ on MuJoCo: no bus, no clock; time advances only by step(commands).
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "walknet/kinematics/geometry.hpp"
+#include "walknet/kinematics/leg_kinematics.hpp"
+#include "walknet/scenario/scenario.hpp"
+#include "walknet/sim_kinematic/world.hpp"
+
+namespace walknet {
+
+// One joint's motor, as the joint map gives it (config/hardware/joint_map.yaml): the MIT
+// law's gains on the joint side and the motor's torque limit.
+struct JointDrive {
+  double kp = 40.0;          // [N m/rad]
+  double kd = 1.0;           // [N m s/rad]
+  double max_torque = 18.0;  // |tau| cap [N m]
+};
+
+// What the physical model assumes beyond the geometry file (docs/simulator.md).
+struct PhysicalModelOptions {
+  double physics_dt = 0.001;  // MuJoCo's step, the servo rate of the MIT law [s]
+  // alpha, beta, gamma: the joint map's defaults (kp 40, beta 60 on the AK70-10; kd 1;
+  // torque 18 N m on the AK80-9, 25 on the AK70-10).
+  std::array<JointDrive, 3> drive{{{40.0, 1.0, 18.0}, {60.0, 1.0, 25.0}, {40.0, 1.0, 18.0}}};
+  // The integrated target stays within this of the measured angle (hw_bridge's
+  // max_tracking_error): a blocked joint does not wind up a torque that jumps when it frees.
+  double max_tracking_error = 0.3;  // [rad]
+  double armature = 0.01;           // reflected rotor inertia per joint [kg m^2]
+  double leg_linear_density = 0.5;  // segment mass per length [kg/m]
+  double segment_radius = 0.012;    // capsule radius of coxa, femur, tibia [m]
+  double foot_radius = 0.015;       // sphere at the tibia's end [m]
+  double friction = 1.0;            // sliding friction of foot (and body) on the ground
+  double contact_force = 3.0;       // a foot touches the ground above this normal force [N]
+  // The body has fallen when its box touches the ground or its origin is below this [m].
+  double fallen_height = 0.08;
+  double settle_time = 1.0;         // physics time the robot stands in its start posture before tick 0 [s]
+};
+
+// The MJCF model of `robot` (body box, per leg coxa/femur/tibia capsules on hinges with
+// the geometry's axes, axis errors and limits, foot spheres, a ground plane, one torque
+// motor per joint named <leg>_<joint>). Throws std::invalid_argument for an unusable
+// geometry (non-positive lengths or masses, non-finite numbers).
+std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& options);
+
+class MujocoWorld : public World {
+ public:
+  static constexpr double kNoSupportPolygon = -1.0;
+
+  // Puts the robot in config.start on flat ground and lets it settle. Throws
+  // std::invalid_argument naming the problem for a scenario the physical world does not
+  // model (terrain, disturbances), an unreachable start posture or a model MuJoCo rejects.
+  MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelOptions options = {});
+  ~MujocoWorld() override;
+  MujocoWorld(const MujocoWorld&) = delete;
+  MujocoWorld& operator=(const MujocoWorld&) = delete;
+
+  // config().dt of physics: dt / physics_dt MuJoCo steps, the MIT law at each. Throws
+  // std::runtime_error if the simulation diverges (non-finite state).
+  void step(const LegCommands& commands) override;
+
+  double time() const override { return double(tick_) * config_.dt; }
+  std::int64_t tick() const override { return tick_; }
+  const BodyOutput& body() const override { return body_; }
+  const LegOutput& leg(LegId id) const override { return legs_[index(id)]; }
+  const WorldCounters& counters() const override { return counters_; }
+  const RobotGeometry& robot() const override { return robot_; }
+  const WorldConfig& config() const override { return config_; }
+  const PhysicalModelOptions& options() const { return options_; }
+
+  // The motors' torques of the last physics step [N m]; the targets of the MIT law [rad].
+  const JointAngles& jointTorque(LegId id) const { return torque_[index(id)]; }
+  const JointAngles& jointTarget(LegId id) const { return target_[index(id)]; }
+  std::int64_t physicsSteps() const { return physics_steps_; }
+  int physicsStepsPerTick() const { return substeps_; }
+  double totalMass() const;
+
+ private:
+  struct Mujoco;
+  void physicsStep(const std::array<JointAngles, kLegCount>& velocity);
+  void updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
+                     const std::array<Eigen::Vector3d, kLegCount>& previous_feet, bool count_events);
+  JointAngles measuredAngles(int leg) const;
+  JointAngles measuredVelocity(int leg) const;
+  Pose bodyPose() const;
+
+  RobotGeometry robot_;
+  WorldConfig config_;
+  PhysicalModelOptions options_;
+  std::unique_ptr<Mujoco> mj_;
+  int substeps_ = 10;
+  std::int64_t tick_ = 0;
+  std::int64_t physics_steps_ = 0;
+  std::array<JointAngles, kLegCount> target_{};
+  std::array<JointAngles, kLegCount> torque_{};
+  std::array<LegOutput, kLegCount> legs_{};
+  BodyOutput body_;
+  WorldCounters counters_;
+};
+
+}  // namespace walknet

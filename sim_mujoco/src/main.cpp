@@ -1,0 +1,85 @@
+// sim_mujoco: the physical world as a process (docs/simulator.md, "The physical world"):
+// the same channels, tick protocol and node as sim_kinematic, with MuJoCo behind them.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "walknet/config_file.hpp"
+#include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/program/process_options.hpp"
+#include "walknet/program/realtime.hpp"
+#include "walknet/sim_kinematic/sim_node.hpp"
+#include "walknet/sim_mujoco/mujoco_world.hpp"
+
+int main(int argc, char** argv) {
+  using namespace walknet;
+  CLI::App app{"sim_mujoco: the physical world of Walknet (MuJoCo; joints driven by the MIT impedance law at 1 kHz). "
+               "Publishes BODY_STATE and LEG_SENSOR_<leg> every tick, consumes LEG_COMMAND_<leg>, as sim_kinematic "
+               "does. Without --scenario: flat ground, standing start. Flat ground only so far."};
+  BusOptions bus_options;
+  addBusOptions(app, bus_options);
+  RealtimeOptions realtime_options;
+  addRealtimeOptions(app, realtime_options);
+  std::string scenario_file, robot_file, mode = "realtime";
+  SimNodeOptions options;
+  options.process_name = "sim_mujoco";
+  PhysicalModelOptions model;
+  app.add_option("--scenario", scenario_file, "scenario YAML (config/scenarios/*.yaml); default: flat ground")
+      ->check(CLI::ExistingFile);
+  app.add_option("--robot", robot_file, "robot geometry YAML, overrides the scenario's; default: " + defaultRobotFile())
+      ->check(CLI::ExistingFile);
+  app.add_option("--mode", mode,
+                 "realtime: fixed rate by the wall clock, late commands = joints still; lockstep: next tick as soon as "
+                 "all six commands arrived (deterministic)")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))
+      ->capture_default_str();
+  app.add_option("--duration", options.duration, "simulated seconds to run; 0 = until Ctrl-C")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--rate", options.rate_hz, "realtime steps per wall second; default 1/dt of the scenario")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--wait-for-agents", options.wait_for_agents,
+                 "lockstep: leg agents that must report ready (STATUS_leg_agent_<leg>) before tick 0")
+      ->check(CLI::Range(0, 6))
+      ->capture_default_str();
+  app.add_option("--command-timeout", options.command_timeout,
+                 "lockstep: a leg silent this long [s] is treated as absent (joints still) so the world does not hang")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--friction", model.friction, "sliding friction coefficient of the feet on the ground")
+      ->check(CLI::Range(0.01, 10.0))
+      ->capture_default_str();
+  app.add_option("--alpha-kp", model.drive[0].kp,
+                 "alpha kp [N m/rad]; the defaults are the joint map's")
+      ->check(CLI::Range(0.0, 500.0))
+      ->capture_default_str();
+  app.add_option("--beta-kp", model.drive[1].kp, "beta kp [N m/rad]")->check(CLI::Range(0.0, 500.0))->capture_default_str();
+  app.add_option("--gamma-kp", model.drive[2].kp, "gamma kp [N m/rad]")->check(CLI::Range(0.0, 500.0))->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  setUpLogging("sim_mujoco", bus_options.log_level);
+  applyAndLogRealtime(realtime_options);
+  options.mode = mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
+
+  try {
+    const WorldConfig config = scenario_file.empty() ? WorldConfig{} : loadScenario(scenario_file);
+    if (robot_file.empty()) robot_file = config.robot_file.empty() ? defaultRobotFile() : config.robot_file;
+    MujocoWorld world(loadRobotGeometry(robot_file), config, model);
+    LcmBus bus(bus_options.lcm_url);
+    applyKey(bus, bus_options);
+    const Channels channels(bus_options.prefix);
+    SteadyClock clock;
+    installStopHandlers();
+    spdlog::info("scenario '{}' ({}), robot {} ({:.2f} kg), {} mode, dt {} s ({} physics steps of {} s), duration {}",
+                 config.name, config.description, robot_file, world.totalMass(), mode, config.dt,
+                 world.physicsStepsPerTick(), model.physics_dt,
+                 options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
+    SimNode node(bus, clock, world, channels, options);
+    node.run([] { return stopRequested(); });
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_mujoco: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
