@@ -26,4 +26,4 @@ add_executable(sim_mujoco src/main.cpp)
 target_link_libraries(sim_mujoco PRIVATE walknet::sim_mujoco_core walknet::sim_kinematic_node walknet::lcm_bus
                                          walknet::program walknet::config_file CLI11::CLI11 spdlog::spdlog walknet::warnings)
 add_executable(mujoco_probe bench/probe.cpp)
-target_link_libraries(mujoco_probe PRIVATE walknet::sim_mujoco_core walknet::config_file)
+target_link_libraries(mujoco_probe PRIVATE walknet::sim_mujoco_core walknet::robustness_core walknet::config_file)

@@ -91,7 +91,7 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     // Euler: the MIT law's damping is explicit in the torque; at 1 kHz and these inertias
     // it is far inside the step's stability bound (docs/simulator.md).
-    << "  <option timestep=\"" << o.physics_dt << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\"/>\n"
+    << "  <option timestep=\"" << o.physics_dt << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\" cone=\"" << o.friction_cone << "\" impratio=\"" << o.impratio << "\" noslip_iterations=\"" << o.noslip_iterations << "\"/>\n"
     << "  <default>\n"
     << "    <joint type=\"hinge\" armature=\"" << o.armature << "\" limited=\"true\"/>\n"
     // Only the feet and the body box collide, with the ground alone: the segments are
@@ -257,15 +257,14 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   for (JointAngles& w : still) w.setZero();
   const int settle_steps = static_cast<int>(std::lround(options_.settle_time / options_.physics_dt));
   for (int k = 0; k < settle_steps; ++k) physicsStep(still);
+  slip_.fill(0.0);
   physics_steps_ = 0;
   d->time = 0;
   std::array<JointAngles, kLegCount> angles;
-  std::array<Eigen::Vector3d, kLegCount> feet;
   for (int i = 0; i < kLegCount; ++i) {
     angles[std::size_t(i)] = measuredAngles(i);
-    feet[std::size_t(i)] = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * mj_->foot_geom[std::size_t(i)]);
   }
-  updateOutputs(angles, bodyPose(), feet, false);
+  updateOutputs(angles, bodyPose(), false);
   // Tick 0 reports no motion: the settling is before the world's time begins.
   for (LegOutput& out : legs_) out.velocity.setZero();
   body_.forward_speed = body_.yaw_rate = 0;
@@ -325,6 +324,19 @@ void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity
   }
   mj_step(m, d);
   ++physics_steps_;
+  // Slip: the speed over the ground of the foot's material point at its contact, while it
+  // carries load (a foot that rolls on its sphere as the tibia turns does not slip).
+  const GroundContacts contacts = groundContacts();
+  for (int i = 0; i < kLegCount; ++i) {
+    if (contacts.normal_force[std::size_t(i)] <= options_.contact_force) continue;
+    mjtNum velocity6[6];  // angular then linear, world frame, at the geom's centre
+    mj_objectVelocity(m, d, mjOBJ_GEOM, mj_->foot_geom[std::size_t(i)], velocity6, 0);
+    const Eigen::Vector3d angular(velocity6[0], velocity6[1], velocity6[2]);
+    const Eigen::Vector3d linear(velocity6[3], velocity6[4], velocity6[5]);
+    const Eigen::Vector3d centre = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * mj_->foot_geom[std::size_t(i)]);
+    const Eigen::Vector3d at_contact = linear + angular.cross(contacts.point[std::size_t(i)] - centre);
+    slip_[std::size_t(i)] += at_contact.head<2>().norm() * h;
+  }
   for (int k = 0; k < m->nq; ++k)
     if (!std::isfinite(d->qpos[k]))
       throw std::runtime_error("MuJoCo diverged (non-finite state) at tick " + std::to_string(tick_));
@@ -344,37 +356,44 @@ void MujocoWorld::step(const LegCommands& commands) {
     velocity[std::size_t(i)] = c.velocity.cwiseMax(-config_.max_joint_speed).cwiseMin(config_.max_joint_speed);
   }
   std::array<JointAngles, kLegCount> previous_angles;
-  std::array<Eigen::Vector3d, kLegCount> previous_feet;
   for (int i = 0; i < kLegCount; ++i) {
     previous_angles[std::size_t(i)] = legs_[std::size_t(i)].angles;
-    previous_feet[std::size_t(i)] = legs_[std::size_t(i)].foot_world;
   }
   const Pose previous_pose = body_.pose;
+  slip_.fill(0.0);
   for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
   ++tick_;
   ++counters_.steps;
-  updateOutputs(previous_angles, previous_pose, previous_feet, true);
+  updateOutputs(previous_angles, previous_pose, true);
 }
 
-void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
-                                const std::array<Eigen::Vector3d, kLegCount>& previous_feet, bool count_events) {
+MujocoWorld::GroundContacts MujocoWorld::groundContacts() const {
   const mjModel* m = mj_->model;
   const mjData* d = mj_->data;
-  const double dt = config_.dt;
-  std::array<double, kLegCount> normal_force{};
-  bool body_on_ground = false;
+  GroundContacts g;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& contact = d->contact[c];
     const int other = contact.geom1 == mj_->floor_geom ? contact.geom2 : contact.geom2 == mj_->floor_geom ? contact.geom1 : -1;
     if (other < 0) continue;
-    if (other == mj_->torso_geom) body_on_ground = true;
+    if (other == mj_->torso_geom) g.body_on_ground = true;
     for (int i = 0; i < kLegCount; ++i) {
       if (other != mj_->foot_geom[std::size_t(i)]) continue;
       mjtNum force[6];
       mj_contactForce(m, d, c, force);  // in the contact frame: force[0] along the normal
-      normal_force[std::size_t(i)] += std::abs(force[0]);
+      g.normal_force[std::size_t(i)] += std::abs(force[0]);
+      g.point[std::size_t(i)] = Eigen::Vector3d(contact.pos[0], contact.pos[1], contact.pos[2]);
     }
   }
+  return g;
+}
+
+void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
+                                bool count_events) {
+  const mjData* d = mj_->data;
+  const double dt = config_.dt;
+  const GroundContacts contacts = groundContacts();
+  const std::array<double, kLegCount>& normal_force = contacts.normal_force;
+  const bool body_on_ground = contacts.body_on_ground;
   const Pose pose = bodyPose();
   int on_ground = 0;
   double largest_slip = 0;
@@ -391,9 +410,7 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
     out.ground_contact = out.load > options_.contact_force;
     out.obstacle = {};
     out.foot_world = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * mj_->foot_geom[std::size_t(i)]);
-    out.slip = (was_on_ground && out.ground_contact)
-                   ? (out.foot_world - previous_feet[std::size_t(i)]).head<2>().norm()
-                   : 0.0;
+    out.slip = slip_[std::size_t(i)];
     if (out.ground_contact) {
       ++on_ground;
       support.push_back(out.foot_world.head<2>());

@@ -44,6 +44,11 @@ struct PhysicalModelOptions {
   double segment_radius = 0.012;    // capsule radius of coxa, femur, tibia [m]
   double foot_radius = 0.015;       // sphere at the tibia's end [m]
   double friction = 1.0;            // sliding friction of foot (and body) on the ground
+  // Elliptic cone, impratio 10: MuJoCo's advice for friction that holds (its soft contacts
+  // otherwise let a loaded foot creep); halves the feet's slip in the walk (docs/simulator.md).
+  std::string friction_cone = "elliptic";  // pyramidal or elliptic
+  double impratio = 10.0;           // frictional over normal impedance (> 1: stiffer friction)
+  int noslip_iterations = 0;        // MuJoCo's post-solver that removes the soft contacts' creep
   double contact_force = 3.0;       // a foot touches the ground above this normal force [N]
   // The body has fallen when its box touches the ground or its origin is below this [m].
   double fallen_height = 0.08;
@@ -90,9 +95,15 @@ class MujocoWorld : public World {
 
  private:
   struct Mujoco;
+  struct GroundContacts {
+    std::array<double, kLegCount> normal_force{};  // of the ground on each foot [N]
+    std::array<Eigen::Vector3d, kLegCount> point{};  // where (meaningful where the force is > 0)
+    bool body_on_ground = false;
+  };
+  GroundContacts groundContacts() const;
   void physicsStep(const std::array<JointAngles, kLegCount>& velocity);
   void updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
-                     const std::array<Eigen::Vector3d, kLegCount>& previous_feet, bool count_events);
+                     bool count_events);
   JointAngles measuredAngles(int leg) const;
   JointAngles measuredVelocity(int leg) const;
   Pose bodyPose() const;
@@ -106,6 +117,7 @@ class MujocoWorld : public World {
   std::int64_t physics_steps_ = 0;
   std::array<JointAngles, kLegCount> target_{};
   std::array<JointAngles, kLegCount> torque_{};
+  std::array<double, kLegCount> slip_{};  // of each foot over the current tick [m]
   std::array<LegOutput, kLegCount> legs_{};
   BodyOutput body_;
   WorldCounters counters_;
