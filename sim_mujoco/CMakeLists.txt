@@ -27,3 +27,5 @@ target_link_libraries(sim_mujoco PRIVATE walknet::sim_mujoco_core walknet::sim_k
                                          walknet::program walknet::config_file CLI11::CLI11 spdlog::spdlog walknet::warnings)
 add_executable(mujoco_probe bench/probe.cpp)
 target_link_libraries(mujoco_probe PRIVATE walknet::sim_mujoco_core walknet::robustness_core walknet::config_file)
+add_executable(mujoco_swing_probe bench/swing_probe.cpp)
+target_link_libraries(mujoco_swing_probe PRIVATE walknet::sim_mujoco_core walknet::config_file)

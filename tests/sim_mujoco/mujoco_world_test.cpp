@@ -147,32 +147,37 @@ TEST(MujocoWorld, StandsOnSixFeetUnderGravityWithZeroCommands) {
 }
 
 // Lift L2's foot (beta up), then swing it forward (alpha): in the air each joint moves at
-// about its commanded velocity, as the MIT law's velocity term asks.
+// its commanded velocity, as the MIT law's velocity term asks. Lifting first takes up the
+// sag of the loaded joint (measured: the foot leaves the ground after 0.11 s at 1 rad/s),
+// and the released spring overshoots for about 0.1 s.
 TEST(MujocoWorld, ASwingJointMovesAtItsCommandedVelocity) {
   MujocoWorld world(loadRobotGeometry(kRobotFile), WorldConfig{});
   const int l2 = index(LegId::L2);
   LegCommands lift{};
   lift[std::size_t(l2)].valid = true;
   lift[std::size_t(l2)].velocity = JointAngles(0, 1.0, 0);
-  const double beta0 = world.leg(LegId::L2).angles[1];
-  for (int k = 0; k < 20; ++k) world.step(lift);
-  EXPECT_FALSE(world.leg(LegId::L2).ground_contact) << "lifted";
-  EXPECT_NEAR((world.leg(LegId::L2).angles[1] - beta0) / 0.2, 1.0, 0.15) << "beta at about 1 rad/s";
-  // Once in the air, the tick's velocity is the command's within a few percent.
-  for (int k = 0; k < 5; ++k) world.step(lift);
-  EXPECT_NEAR(world.leg(LegId::L2).velocity[1], 1.0, 0.05);
+  int lifted_at = -1;
+  for (int k = 0; k < 25; ++k) {
+    world.step(lift);
+    if (lifted_at < 0 && !world.leg(LegId::L2).ground_contact) lifted_at = k;
+  }
+  EXPECT_GE(lifted_at, 3) << "the loaded joint's sag is taken up first";
+  EXPECT_LE(lifted_at, 15);
+  EXPECT_NEAR(world.leg(LegId::L2).velocity[1], 1.0, 0.05) << "in the air, beta at its command";
 
   LegCommands swing{};
   swing[std::size_t(l2)].valid = true;
   swing[std::size_t(l2)].velocity = JointAngles(0.5, 0, 0);
-  for (int k = 0; k < 5; ++k) world.step(swing);  // past the acceleration
+  for (int k = 0; k < 15; ++k) world.step(swing);  // past the transient
   const double alpha0 = world.leg(LegId::L2).angles[0];
+  const double beta0 = world.leg(LegId::L2).angles[1];
   for (int k = 0; k < 40; ++k) {
     world.step(swing);
     EXPECT_FALSE(world.leg(LegId::L2).ground_contact) << "tick " << k;
-    EXPECT_NEAR(world.leg(LegId::L2).velocity[0], 0.5, 0.05) << "tick " << k;
+    EXPECT_NEAR(world.leg(LegId::L2).velocity[0], 0.5, 0.03) << "tick " << k;
   }
-  EXPECT_NEAR((world.leg(LegId::L2).angles[0] - alpha0) / 0.4, 0.5, 0.02);
+  EXPECT_NEAR((world.leg(LegId::L2).angles[0] - alpha0) / 0.4, 0.5, 0.01);
+  EXPECT_NEAR(world.leg(LegId::L2).angles[1], beta0, 0.01) << "beta, commanded still, holds";
   EXPECT_FALSE(world.body().fallen) << "five legs hold the body";
 }
 
@@ -208,19 +213,26 @@ TEST(MujocoWorld, CommandsAreCappedAtTheMaximumJointSpeed) {
   EXPECT_NEAR(world.jointTarget(LegId::L2)[1] - beta0, 2.0 * 0.01, 1e-9);
 }
 
-// Motors without stiffness cannot hold the body: it goes down onto its belly, which is
-// a fall (the body on the ground), counted once.
-TEST(MujocoWorld, ABodyOnTheGroundHasFallen) {
-  PhysicalModelOptions limp;
-  for (JointDrive& d : limp.drive) d.kp = 0.5;
-  limp.settle_time = 0.0;
-  MujocoWorld world(loadRobotGeometry(kRobotFile), WorldConfig{}, limp);
-  EXPECT_FALSE(world.body().fallen);
-  const LegCommands still{};
-  for (int k = 0; k < 300; ++k) world.step(still);
+// All six legs lift their feet at once: the body drops onto its belly, which is a fall
+// (the body on the ground, not a rule), counted once.
+TEST(MujocoWorld, ABodyThatAllLegsLetGoOfFallsOntoTheGround) {
+  MujocoWorld world(loadRobotGeometry(kRobotFile), WorldConfig{});
+  LegCommands let_go{};
+  for (LegCommandInput& c : let_go) {
+    c.valid = true;
+    c.velocity = JointAngles(0, 2.0, 2.0);  // femur up, tibia extended: feet above the belly
+  }
+  int fell_at = -1;
+  for (int k = 0; k < 150; ++k) {
+    world.step(let_go);
+    if (fell_at < 0 && world.body().fallen) fell_at = k;
+  }
+  EXPECT_GT(fell_at, 5) << "it takes the body a moment to drop";
+  EXPECT_LT(fell_at, 100);
   EXPECT_TRUE(world.body().fallen);
-  EXPECT_LT(world.body().height, limp.fallen_height);
+  EXPECT_LT(world.body().height, world.robot().body.rest_height + 0.01) << "lying on its belly";
   EXPECT_EQ(world.counters().falls, 1u);
+  EXPECT_EQ(world.body().legs_in_stance, 0);
   EXPECT_FALSE(world.body().supported);
 }
 
