@@ -81,6 +81,10 @@ add_subdirectory(viewer)
 add_custom_target(walknet_walk)
 add_dependencies(walknet_walk
   walknet_keygen walknet_record body_supervisor leg_agent sim_kinematic walknet_analyse walknet_behaviour)
+# ./scripts/walk --world mujoco (sim_mujoco/ builds it only where MuJoCo is).
+if(TARGET sim_mujoco)
+  add_dependencies(walknet_walk sim_mujoco)
+endif()
 # ./scripts/walk --view (viewer/ builds it only where its packages are).
 if(TARGET walknet_view)
   add_dependencies(walknet_walk walknet_view)

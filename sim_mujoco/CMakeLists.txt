@@ -25,7 +25,14 @@ add_library(walknet::sim_mujoco_core ALIAS walknet_sim_mujoco_core)
 add_executable(sim_mujoco src/main.cpp)
 target_link_libraries(sim_mujoco PRIVATE walknet::sim_mujoco_core walknet::sim_kinematic_node walknet::lcm_bus
                                          walknet::program walknet::config_file CLI11::CLI11 spdlog::spdlog walknet::warnings)
-add_executable(mujoco_probe bench/probe.cpp)
-target_link_libraries(mujoco_probe PRIVATE walknet::sim_mujoco_core walknet::robustness_core walknet::config_file)
-add_executable(mujoco_swing_probe bench/swing_probe.cpp)
-target_link_libraries(mujoco_swing_probe PRIVATE walknet::sim_mujoco_core walknet::config_file)
+# mujoco_walk_probe [v_ref duration beta_kp alpha_gamma_kp friction cone impratio noslip]:
+# the closed loop in the physical world on flat ground; prints distance, falls, slip.
+add_executable(mujoco_walk_probe bench/walk_probe.cpp)
+target_link_libraries(mujoco_walk_probe PRIVATE walknet::sim_mujoco_core walknet::robustness_core walknet::config_file
+                                                walknet::warnings)
+
+if(WALKNET_BUILD_BENCHMARKS)
+  add_executable(sim_mujoco_bench bench/physics_bench.cpp)
+  target_link_libraries(sim_mujoco_bench PRIVATE walknet::sim_mujoco_core walknet::robustness_core walknet::config_file
+                                                 benchmark::benchmark walknet::warnings)
+endif()

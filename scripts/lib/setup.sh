@@ -14,6 +14,7 @@ WALKNET_BUILD_PACKAGES=(
   libsodium-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libwebsocketpp-dev libasio-dev nodejs
+  libmujoco-dev
 )
 # npm installs three.js for walknet_view's page and the tests' browser driver and protocol
 # clients (from the committed package-lock.json files). Asked for only without an npm: a
