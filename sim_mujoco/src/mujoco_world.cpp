@@ -257,6 +257,10 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   for (JointAngles& w : still) w.setZero();
   const int settle_steps = static_cast<int>(std::lround(options_.settle_time / options_.physics_dt));
   for (int k = 0; k < settle_steps; ++k) physicsStep(still);
+  // Tick 0's sensors: the last tick's length of the settling.
+  startTick();
+  for (int k = 0; k < substeps_; ++k) physicsStep(still);
+  force_steps_ = substeps_;
   slip_.fill(0.0);
   physics_steps_ = 0;
   d->time = 0;
@@ -271,6 +275,12 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
 }
 
 MujocoWorld::~MujocoWorld() = default;
+
+void MujocoWorld::startTick() {
+  slip_.fill(0.0);
+  force_sum_.fill(0.0);
+  body_touched_ = false;
+}
 
 double MujocoWorld::totalMass() const {
   double sum = 0;
@@ -327,7 +337,9 @@ void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity
   // Slip: the speed over the ground of the foot's material point at its contact, while it
   // carries load (a foot that rolls on its sphere as the tibia turns does not slip).
   const GroundContacts contacts = groundContacts();
+  body_touched_ = body_touched_ || contacts.body_on_ground;
   for (int i = 0; i < kLegCount; ++i) {
+    force_sum_[std::size_t(i)] += contacts.normal_force[std::size_t(i)];
     if (contacts.normal_force[std::size_t(i)] <= options_.contact_force) continue;
     mjtNum velocity6[6];  // angular then linear, world frame, at the geom's centre
     mj_objectVelocity(m, d, mjOBJ_GEOM, mj_->foot_geom[std::size_t(i)], velocity6, 0);
@@ -360,8 +372,9 @@ void MujocoWorld::step(const LegCommands& commands) {
     previous_angles[std::size_t(i)] = legs_[std::size_t(i)].angles;
   }
   const Pose previous_pose = body_.pose;
-  slip_.fill(0.0);
+  startTick();
   for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
+  force_steps_ = substeps_;
   ++tick_;
   ++counters_.steps;
   updateOutputs(previous_angles, previous_pose, true);
@@ -391,9 +404,13 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
                                 bool count_events) {
   const mjData* d = mj_->data;
   const double dt = config_.dt;
-  const GroundContacts contacts = groundContacts();
-  const std::array<double, kLegCount>& normal_force = contacts.normal_force;
-  const bool body_on_ground = contacts.body_on_ground;
+  // The load is the mean normal force over the tick's physics steps, as a force sensor
+  // filtered at the tick's rate reports it: the force at one instant drops to 0 for a
+  // single 1 ms step now and then in a loaded stance (the contact's chatter), and a
+  // contact sensor read at that instant reported a lift-off in mid-stance.
+  std::array<double, kLegCount> normal_force{};
+  for (int i = 0; i < kLegCount; ++i) normal_force[std::size_t(i)] = force_sum_[std::size_t(i)] / force_steps_;
+  const bool body_on_ground = body_touched_;
   const Pose pose = bodyPose();
   int on_ground = 0;
   double largest_slip = 0;

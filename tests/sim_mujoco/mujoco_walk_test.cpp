@@ -21,7 +21,7 @@ struct PhysicalWalk {
   int falls = 0;
   double x = 0, y = 0;
   double slip = 0;                    // summed over the feet [m]
-  std::array<int, kLegCount> steps{};  // touch-downs per leg
+  std::array<int, kLegCount> swings{};  // the controller's swing phases per leg
   double lowest = 1e9;                // body height [m]
 };
 
@@ -32,21 +32,23 @@ PhysicalWalk walk(double v_ref, double duration) {
   MujocoWorld world(loop.world_robot, loop.world);
   PhysicalWalk w;
   bool fallen = false;
-  std::array<bool, kLegCount> contact{};
-  for (LegId leg : kAllLegs) contact[std::size_t(index(leg))] = world.leg(leg).ground_contact;
-  robustness::runClosedLoopIn(world, loop, [&](const World& now) {
+  const analysis::RunRecord record = robustness::runClosedLoopIn(world, loop, [&](const World& now) {
     const BodyOutput& b = now.body();
     if (b.fallen && !fallen) ++w.falls;
     fallen = b.fallen;
     w.lowest = std::min(w.lowest, b.height);
-    for (LegId leg : kAllLegs) {
-      const int i = index(leg);
-      const LegOutput& out = now.leg(leg);
-      w.slip += out.slip;
-      if (out.ground_contact && !contact[std::size_t(i)]) ++w.steps[std::size_t(i)];
-      contact[std::size_t(i)] = out.ground_contact;
-    }
+    for (LegId leg : kAllLegs) w.slip += now.leg(leg).slip;
   });
+  // Steps by the controllers' state, not by the contact sensor: a swinging foot that the
+  // body's sag keeps on the ground is still a step.
+  for (LegId leg : kAllLegs) {
+    bool swinging = false;
+    for (const analysis::LegCommandSample& c : record.command(leg)) {
+      const bool now_swinging = c.state == analysis::ControllerState::Swing;
+      if (now_swinging && !swinging) ++w.swings[std::size_t(index(leg))];
+      swinging = now_swinging;
+    }
+  }
   w.x = world.body().pose.translation.x();
   w.y = world.body().pose.translation.y();
   return w;
@@ -56,18 +58,19 @@ TEST(MujocoWalk, TheLegControllersWalkOnFlatGroundAtTheDefaultReference) {
   const PhysicalWalk w = walk(0.15, 20.0);
   EXPECT_EQ(w.falls, 0);
   EXPECT_GT(w.lowest, 0.15) << "the body never sags far";
-  // Measured 2.47 m in 20 s (0.124 m/s against 0.15).
-  EXPECT_GT(w.x, 2.0);
-  EXPECT_LT(w.x, 3.0);
+  // Measured 2.30 m in 20 s (0.115 m/s against 0.15; the kinematic world: 2.99 m).
+  EXPECT_GT(w.x, 1.8);
+  EXPECT_LT(w.x, 2.8);
   EXPECT_LT(std::abs(w.y), 0.5) << "roughly straight";
   for (LegId leg : kAllLegs) {
-    // Measured 70-80 touch-downs per leg (contact counts the bounces of a touch-down too).
-    EXPECT_GT(w.steps[std::size_t(index(leg))], 15) << name(leg) << " steps";
-    EXPECT_LT(w.steps[std::size_t(index(leg))], 150) << name(leg);
+    // Measured 16-22 swing phases per leg (the kinematic world: 17-18).
+    EXPECT_GE(w.swings[std::size_t(index(leg))], 12) << name(leg) << " steps";
+    EXPECT_LE(w.swings[std::size_t(index(leg))], 30) << name(leg);
   }
-  // The feet slip: measured 4.3 m summed over the six feet for 2.5 m walked. The stance
-  // legs' commands do not agree as a rigid body's would; the kinematic world makes them
-  // agree, here the ground's friction has to.
+  // The feet slip: measured 3.9 m summed over the six feet for 2.3 m walked (the
+  // kinematic world: none). The stance legs' commands do not agree as a rigid body's
+  // would, and swinging feet are dragged while the body sags onto them
+  // (docs/simulator.md, "Does Walknet walk with dynamics?").
   EXPECT_GT(w.slip / w.x, 0.5);
   EXPECT_LT(w.slip / w.x, 3.0);
 }

@@ -101,6 +101,7 @@ class MujocoWorld : public World {
     bool body_on_ground = false;
   };
   GroundContacts groundContacts() const;
+  void startTick();
   void physicsStep(const std::array<JointAngles, kLegCount>& velocity);
   void updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
                      bool count_events);
@@ -118,6 +119,9 @@ class MujocoWorld : public World {
   std::array<JointAngles, kLegCount> target_{};
   std::array<JointAngles, kLegCount> torque_{};
   std::array<double, kLegCount> slip_{};  // of each foot over the current tick [m]
+  std::array<double, kLegCount> force_sum_{};  // normal force summed over the tick's physics steps [N]
+  int force_steps_ = 1;
+  bool body_touched_ = false;  // the body box touched the ground in one of the tick's physics steps
   std::array<LegOutput, kLegCount> legs_{};
   BodyOutput body_;
   WorldCounters counters_;
