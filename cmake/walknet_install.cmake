@@ -12,6 +12,11 @@ install(TARGETS
   walknet_record walknet_analyse walknet_behaviour walknet_latency walknet_lcm_baseline walknet_robustness
   train_target_net
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The physical world (sim_mujoco/, where MuJoCo is; the package then depends on libmujoco
+# by its shared-library dependencies). Its library is not exported yet.
+if(TARGET sim_mujoco)
+  install(TARGETS sim_mujoco RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 # The view (viewer/, where its packages are): the programs and the page with the two files
 # of three.js it loads, where walknet_view looks (<bin>/../share/walknet/viewer).
 if(TARGET walknet_view)
