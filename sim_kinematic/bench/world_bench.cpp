@@ -9,6 +9,7 @@
 #include "scripted_legs.hpp"
 #include "walknet/config_dir.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 
 namespace walknet {

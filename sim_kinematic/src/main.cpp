@@ -16,6 +16,7 @@
 #include "walknet/program/process_options.hpp"
 #include "walknet/program/realtime.hpp"
 #include "walknet/sim_kinematic/can_motors_node.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 
 namespace {

@@ -10,6 +10,7 @@
 #include "walknet/body_supervisor/supervisor_node.hpp"
 #include "walknet/leg_agent/leg_agent_node.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 
 namespace walknet {

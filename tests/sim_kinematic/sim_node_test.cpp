@@ -10,6 +10,7 @@
 #include "scripted_legs.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_status.hpp"
+#include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
 
 namespace walknet {
