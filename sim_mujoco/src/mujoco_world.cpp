@@ -261,6 +261,7 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   startTick();
   for (int k = 0; k < substeps_; ++k) physicsStep(still);
   force_steps_ = substeps_;
+  positionsOfTheState();
   slip_.fill(0.0);
   physics_steps_ = 0;
   d->time = 0;
@@ -275,6 +276,14 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
 }
 
 MujocoWorld::~MujocoWorld() = default;
+
+// mj_step computes the bodies' and geoms' positions before it integrates: after it, they
+// are the state of 1 ms ago while qpos is the new one. The outputs read both, so the
+// positions are brought up to the state (the contact forces stay the step's).
+void MujocoWorld::positionsOfTheState() {
+  mj_kinematics(mj_->model, mj_->data);
+  mj_comPos(mj_->model, mj_->data);
+}
 
 void MujocoWorld::startTick() {
   slip_.fill(0.0);
@@ -375,6 +384,7 @@ void MujocoWorld::step(const LegCommands& commands) {
   startTick();
   for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
   force_steps_ = substeps_;
+  positionsOfTheState();
   ++tick_;
   ++counters_.steps;
   updateOutputs(previous_angles, previous_pose, true);

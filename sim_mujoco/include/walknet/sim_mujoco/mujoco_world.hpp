@@ -102,6 +102,7 @@ class MujocoWorld : public World {
   };
   GroundContacts groundContacts() const;
   void startTick();
+  void positionsOfTheState();
   void physicsStep(const std::array<JointAngles, kLegCount>& velocity);
   void updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
                      bool count_events);
