@@ -84,9 +84,9 @@ int main(int argc, char** argv) {
       }
     });
     std::printf("v_ref %.2f m/s, %.0f s: x %.3f y %.3f m, falls %d, touch-downs %llu, slip %.3f m (loaded feet %.3f m), "
-                "height [%.3f, %.3f] m\n",
+                "height [%.3f, %.3f] m, yaw %.2f rad\n",
                 v_ref, duration, world.body().pose.translation.x(), world.body().pose.translation.y(), falls,
-                static_cast<unsigned long long>(world.counters().touch_downs), slip, loaded_slip, lowest, highest);
+                static_cast<unsigned long long>(world.counters().touch_downs), slip, loaded_slip, lowest, highest, world.body().roll_pitch_yaw.z());
     std::printf("contact changes per leg:");
     for (int c : contact_changes) std::printf(" %d", c);
     std::printf("\n");

@@ -26,11 +26,11 @@ struct PhysicalWalk {
   double lowest = 1e9;                // body height [m]
 };
 
-PhysicalWalk walk(double v_ref, double duration) {
+PhysicalWalk walk(double v_ref, double duration, const PhysicalModelOptions& model = {}) {
   const auto setup = robustness::loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml",
                                                     kConfig + "robots/stick_insect.yaml");
   const auto loop = robustness::scenarioLoopSetup(setup, kConfig + "scenarios/flat.yaml", v_ref, 0.0, duration);
-  MujocoWorld world(loop.world_robot, loop.world);
+  MujocoWorld world(loop.world_robot, loop.world, model);
   PhysicalWalk w;
   bool fallen = false;
   const analysis::RunRecord record = robustness::runClosedLoopIn(world, loop, [&](const World& now) {
@@ -79,6 +79,25 @@ TEST(MujocoWalk, TheLegControllersWalkOnFlatGroundAtTheDefaultReference) {
   // (docs/simulator.md, "Does Walknet walk with dynamics?").
   EXPECT_GT(w.slip / distance, 0.5);
   EXPECT_LT(w.slip / distance, 3.0);
+}
+
+// Stiffer motors (kp 150 N m/rad at beta, 100 at alpha and gamma, within the AK motors'
+// range): the body sags less onto a lifting leg, swinging feet leave the ground sooner,
+// and the walk goes as far and as straight as in the kinematic world.
+TEST(MujocoWalk, WithStifferMotorsItWalksAsFarAndAsStraightAsTheKinematicWorld) {
+  PhysicalModelOptions stiff;
+  stiff.drive[0].kp = stiff.drive[2].kp = 100.0;
+  stiff.drive[1].kp = 150.0;
+  const PhysicalWalk w = walk(0.15, 20.0, stiff);
+  EXPECT_EQ(w.falls, 0);
+  // Measured x 3.00 m, y -0.03 m, heading 0.02 rad (the kinematic world: 2.99 m, 0.00).
+  EXPECT_GT(w.x, 2.6);
+  EXPECT_LT(w.x, 3.3);
+  EXPECT_LT(std::abs(w.y), 0.3);
+  EXPECT_LT(std::abs(w.yaw), 0.2);
+  // Measured 2.7 m of slip: less than with the joint map's gains, not none.
+  EXPECT_GT(w.slip / w.x, 0.4);
+  EXPECT_LT(w.slip / w.x, 1.5);
 }
 
 }  // namespace
