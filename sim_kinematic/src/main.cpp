@@ -18,6 +18,7 @@
 #include "walknet/sim_kinematic/can_motors_node.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
+#include "walknet/sim_kinematic/world_program.hpp"
 
 namespace {
 
@@ -63,31 +64,11 @@ int main(int argc, char** argv) {
   addBusOptions(app, bus_options);
   RealtimeOptions realtime_options;
   addRealtimeOptions(app, realtime_options);
-  std::string scenario_file, robot_file, mode = "realtime", io = "lcm";
+  std::string io = "lcm";
   std::string joint_map_file = configFile("hardware/joint_map.yaml");
   SimNodeOptions options;
-  app.add_option("--scenario", scenario_file, "scenario YAML (config/scenarios/*.yaml); default: flat ground")
-      ->check(CLI::ExistingFile);
-  app.add_option("--robot", robot_file, "robot geometry YAML, overrides the scenario's; default: " + defaultRobotFile())
-      ->check(CLI::ExistingFile);
-  app.add_option("--mode", mode,
-                 "realtime: fixed rate by the wall clock, late commands = joints still; lockstep: next tick as soon as "
-                 "all six commands arrived (deterministic)")
-      ->check(CLI::IsMember({"realtime", "lockstep"}))
-      ->capture_default_str();
-  app.add_option("--duration", options.duration, "simulated seconds to run; 0 = until Ctrl-C")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--rate", options.rate_hz, "realtime steps per wall second; default 1/dt of the scenario")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--wait-for-agents", options.wait_for_agents,
-                 "lockstep: leg agents that must report ready (STATUS_leg_agent_<leg>) before tick 0")
-      ->check(CLI::Range(0, 6))
-      ->capture_default_str();
-  app.add_option("--command-timeout", options.command_timeout,
-                 "lockstep: a leg silent this long [s] is treated as absent (joints still) so the world does not hang")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  WorldProgramOptions world_options;
+  addWorldProgramOptions(app, world_options, options);
   app.add_option("--hold-stance-ticks", options.hold_stance_ticks,
                  "realtime: a stance leg whose command is missing (lost packet) keeps its last command for up to N "
                  "ticks instead of stopping; for lossy networks (docs/operations.md)")
@@ -105,11 +86,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   setUpLogging("sim_kinematic", bus_options.log_level);
   applyAndLogRealtime(realtime_options);
-  options.mode = mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
+  options.mode = world_options.mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
 
   try {
-    const WorldConfig config = scenario_file.empty() ? WorldConfig{} : loadScenario(scenario_file);
-    if (robot_file.empty()) robot_file = config.robot_file.empty() ? defaultRobotFile() : config.robot_file;
+    const WorldConfig config = loadWorldProgramScenario(world_options);
+    const std::string& robot_file = world_options.robot_file;
     KinematicWorld world(loadRobotGeometry(robot_file), config);
     LcmBus bus(bus_options.lcm_url);
     applyKey(bus, bus_options);
@@ -117,7 +98,7 @@ int main(int argc, char** argv) {
     SteadyClock clock;
     installStopHandlers();
     spdlog::info("scenario '{}' ({}), robot {}, {} mode, dt {} s, duration {}", config.name, config.description,
-                 robot_file, mode, config.dt, options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
+                 robot_file, world_options.mode, config.dt, options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
     if (io == "can") {
       runCanMotors(world, joint_map_file, options.rate_hz > 0 ? options.rate_hz : 1.0 / config.dt, options.duration,
                    options.mode == SimMode::Lockstep, bus, channels);

@@ -11,6 +11,7 @@
 #include "walknet/program/process_options.hpp"
 #include "walknet/program/realtime.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
+#include "walknet/sim_kinematic/world_program.hpp"
 #include "walknet/sim_mujoco/mujoco_world.hpp"
 
 int main(int argc, char** argv) {
@@ -22,32 +23,11 @@ int main(int argc, char** argv) {
   addBusOptions(app, bus_options);
   RealtimeOptions realtime_options;
   addRealtimeOptions(app, realtime_options);
-  std::string scenario_file, robot_file, mode = "realtime";
   SimNodeOptions options;
+  WorldProgramOptions world_options;
   options.process_name = "sim_mujoco";
   PhysicalModelOptions model;
-  app.add_option("--scenario", scenario_file, "scenario YAML (config/scenarios/*.yaml); default: flat ground")
-      ->check(CLI::ExistingFile);
-  app.add_option("--robot", robot_file, "robot geometry YAML, overrides the scenario's; default: " + defaultRobotFile())
-      ->check(CLI::ExistingFile);
-  app.add_option("--mode", mode,
-                 "realtime: fixed rate by the wall clock, late commands = joints still; lockstep: next tick as soon as "
-                 "all six commands arrived (deterministic)")
-      ->check(CLI::IsMember({"realtime", "lockstep"}))
-      ->capture_default_str();
-  app.add_option("--duration", options.duration, "simulated seconds to run; 0 = until Ctrl-C")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--rate", options.rate_hz, "realtime steps per wall second; default 1/dt of the scenario")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--wait-for-agents", options.wait_for_agents,
-                 "lockstep: leg agents that must report ready (STATUS_leg_agent_<leg>) before tick 0")
-      ->check(CLI::Range(0, 6))
-      ->capture_default_str();
-  app.add_option("--command-timeout", options.command_timeout,
-                 "lockstep: a leg silent this long [s] is treated as absent (joints still) so the world does not hang")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  addWorldProgramOptions(app, world_options, options);
   app.add_option("--friction", model.friction, "sliding friction coefficient of the feet on the ground")
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
@@ -60,11 +40,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   setUpLogging("sim_mujoco", bus_options.log_level);
   applyAndLogRealtime(realtime_options);
-  options.mode = mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
+  options.mode = world_options.mode == "lockstep" ? SimMode::Lockstep : SimMode::Realtime;
 
   try {
-    const WorldConfig config = scenario_file.empty() ? WorldConfig{} : loadScenario(scenario_file);
-    if (robot_file.empty()) robot_file = config.robot_file.empty() ? defaultRobotFile() : config.robot_file;
+    const WorldConfig config = loadWorldProgramScenario(world_options);
+    const std::string& robot_file = world_options.robot_file;
     MujocoWorld world(loadRobotGeometry(robot_file), config, model);
     LcmBus bus(bus_options.lcm_url);
     applyKey(bus, bus_options);
@@ -72,7 +52,7 @@ int main(int argc, char** argv) {
     SteadyClock clock;
     installStopHandlers();
     spdlog::info("scenario '{}' ({}), robot {} ({:.2f} kg), {} mode, dt {} s ({} physics steps of {} s), duration {}",
-                 config.name, config.description, robot_file, world.totalMass(), mode, config.dt,
+                 config.name, config.description, robot_file, world.totalMass(), world_options.mode, config.dt,
                  world.physicsStepsPerTick(), model.physics_dt,
                  options.duration > 0 ? std::to_string(options.duration) + " s" : "unlimited");
     SimNode node(bus, clock, world, channels, options);
