@@ -7,58 +7,27 @@
 #include <string>
 #include <vector>
 
-#include "scripted_legs.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 #include "walknet/message_bus/process_status.hpp"
 #include "walknet/sim_kinematic/kinematic_world.hpp"
 #include "walknet/sim_kinematic/sim_node.hpp"
+#include "sim_node_harness.hpp"
 
 namespace walknet {
 namespace {
 
-const std::string kRobotFile = std::string(WALKNET_SOURCE_DIR) + "/config/robots/stick_insect.yaml";
+using sim_test::kRobotFile;
+using sim_test::WorldMessageRecorder;
+using Recorder = WorldMessageRecorder;
+using sim_test::legCommandFor;
 
-SimNodeOptions lockstep(double duration) {
-  SimNodeOptions o;
-  o.mode = SimMode::Lockstep;
-  o.duration = duration;
-  o.print_status = false;
-  o.command_timeout = 0.3;
-  return o;
-}
+SimNodeOptions lockstep(double duration) { return sim_test::lockstepNodeOptions(duration); }
 
-// Every body_state / leg_sensor payload in arrival order.
-struct Recorder {
-  Recorder(MessageBus& bus, const Channels& channels)
-      : subscription(bus.subscribeRaw(channels.prefix() + "(BODY_STATE|LEG_SENSOR_..)",
-                                      [this](const std::string& channel, const void* data, std::size_t size) {
-                                        const auto* bytes = static_cast<const unsigned char*>(data);
-                                        log.push_back({channel, std::vector<unsigned char>(bytes, bytes + size)});
-                                      })),
-        bus(&bus) {}
-  ~Recorder() { bus->unsubscribe(subscription); }
-  std::vector<std::pair<std::string, std::vector<unsigned char>>> log;
-  SubscriptionId subscription;
-  MessageBus* bus;
-};
-
-std::vector<std::pair<std::string, std::vector<unsigned char>>> runWithScriptedLegs(double duration) {
-  LcmBus bus("memq://");
-  const Channels channels("T_");
-  SteadyClock clock;
-  const RobotGeometry robot = loadRobotGeometry(kRobotFile);
-  KinematicWorld world(robot, WorldConfig{});
-  ScriptedLegs legs(bus, channels, robot, 0.01);
-  Recorder recorder(bus, channels);
-  SimNode node(bus, clock, world, channels, lockstep(duration));
-  legs.announce(0);
-  node.run([] { return false; });
-  bus.handle(std::chrono::milliseconds(10));  // deliver the last tick to the recorder
-  EXPECT_EQ(node.stats().ticks, static_cast<int64_t>(std::lround(duration / 0.01)));
-  EXPECT_EQ(node.stats().commands_missing, 0u);
+sim_test::MessageLog runWithScriptedLegs(double duration) {
+  KinematicWorld world(loadRobotGeometry(kRobotFile), WorldConfig{});
+  const sim_test::MessageLog log = sim_test::lockstepRunWithScriptedLegs(world, lockstep(duration));
   EXPECT_GT(world.body().pose.translation.x(), 0.1) << "the scripted tripod walks forward";
-  EXPECT_EQ(world.counters().falls, 0u);
-  return recorder.log;
+  return log;
 }
 
 TEST(SimNode, LockstepRunsAreIdenticalBitForBit) {
@@ -92,46 +61,13 @@ TEST(SimNode, EachTickPublishesBodyStateFirstThenSixSensorsWithSimTime) {
   EXPECT_EQ(body.legs_in_stance, 6);
 }
 
-leg_command_t commandFor(LegId leg, int64_t tick, double alpha) {
-  leg_command_t c{};
-  c.tick = tick;
-  c.leg = static_cast<int8_t>(index(leg));
-  c.velocity[0] = alpha;
-  return c;
-}
-
+// A duplicate, a command for another tick and one with the wrong leg id are counted and
+// dropped, a non-finite one never reaches the world; the good ones move the legs.
 TEST(SimNode, CommandsAreCheckedCountedAndAppliedOnlyForTheirTick) {
-  LcmBus bus("memq://");
-  const Channels channels("T_");
-  SteadyClock clock;
   KinematicWorld world(loadRobotGeometry(kRobotFile), WorldConfig{});
-  SimNode node(bus, clock, world, channels, lockstep(0));
-  for (LegId leg : kAllLegs) bus.publish(channels.legCommand(leg), commandFor(leg, 0, -0.3));
-  bus.publish(channels.legCommand(LegId::L1), commandFor(LegId::L1, 0, 5.0));   // duplicate
-  bus.publish(channels.legCommand(LegId::L2), commandFor(LegId::L2, 7, 5.0));   // another tick
-  bus.publish(channels.legCommand(LegId::L3), commandFor(LegId::R3, 0, 5.0));   // wrong leg id
-  bus.handle(std::chrono::milliseconds(10));
-  EXPECT_TRUE(node.commandsComplete());
-  EXPECT_EQ(node.stats().duplicate_commands, 1u);
-  EXPECT_EQ(node.stats().stale_commands, 1u);
-  EXPECT_EQ(node.stats().rejected_commands, 1u);
-  EXPECT_EQ(bus.drops().on("T_LEG_COMMAND_L3"), 1u);
-  node.stepWorld();
-  EXPECT_EQ(world.tick(), 1);
-  EXPECT_GT(world.body().pose.translation.x(), 0.0) << "all stance legs retracted: the body moved forward";
-  EXPECT_NEAR(world.leg(LegId::L1).velocity.x(), -0.3, 0.05) << "the duplicate was ignored";
-
-  // A non-finite command is dropped by the bus's wire check before the node sees it: that
-  // leg keeps its joints still.
-  leg_command_t bad = commandFor(LegId::R1, 1, 0.0);
-  bad.velocity[1] = std::nan("");
-  bus.publish(channels.legCommand(LegId::R1), bad);
-  bus.handle(std::chrono::milliseconds(10));
-  EXPECT_EQ(bus.drops().on("T_LEG_COMMAND_R1"), 1u);
-  EXPECT_EQ(node.stats().rejected_commands, 1u);
-  node.stepWorld();
-  EXPECT_TRUE(world.leg(LegId::R1).velocity.allFinite());
-  EXPECT_EQ(world.counters().non_finite_commands, 0u) << "never reached the world";
+  sim_test::expectHostileCommandsCountedAndDropped(world, "sim_kinematic", -0.3, [&] {
+    EXPECT_GT(world.body().pose.translation.x(), 0.0) << "all stance legs retracted: the body moved forward";
+  });
 }
 
 TEST(SimNode, ASilentLegIsTreatedAsAbsentAfterTheTimeout) {
@@ -148,7 +84,7 @@ TEST(SimNode, ASilentLegIsTreatedAsAbsentAfterTheTimeout) {
   for (LegId leg : kAllLegs) {
     if (leg == LegId::R3) continue;
     answers.push_back(bus.subscribe<leg_sensor_t>(channels.legSensor(leg), [&bus, &channels, leg](const leg_sensor_t& s) {
-      bus.publish(channels.legCommand(leg), commandFor(leg, s.tick, 0.0));
+      bus.publish(channels.legCommand(leg), legCommandFor(leg, s.tick, 0.0));
     }));
   }
   const TimePoint start = clock.now();
@@ -170,13 +106,13 @@ TEST(SimNode, EmergencyStopKeepsAllJointsStill) {
   stop.engaged = true;
   stop.source = "test";
   bus.publish(channels.emergencyStop(), stop);
-  for (LegId leg : kAllLegs) bus.publish(channels.legCommand(leg), commandFor(leg, 0, -0.5));
+  for (LegId leg : kAllLegs) bus.publish(channels.legCommand(leg), legCommandFor(leg, 0, -0.5));
   bus.handle(std::chrono::milliseconds(10));
   node.stepWorld();
   for (LegId leg : kAllLegs) EXPECT_LT(world.leg(leg).velocity.norm(), 1e-9);
   stop.engaged = false;
   bus.publish(channels.emergencyStop(), stop);
-  for (LegId leg : kAllLegs) bus.publish(channels.legCommand(leg), commandFor(leg, 1, -0.5));
+  for (LegId leg : kAllLegs) bus.publish(channels.legCommand(leg), legCommandFor(leg, 1, -0.5));
   bus.handle(std::chrono::milliseconds(10));
   node.stepWorld();
   EXPECT_LT(world.leg(LegId::L1).velocity.x(), -0.1);

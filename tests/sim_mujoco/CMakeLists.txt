@@ -7,3 +7,5 @@ walknet_add_test(mujoco_walk_test.cpp LABELS behaviour LIBS walknet::sim_mujoco_
 # Starts the real sim_mujoco (and scripted_legs over udpm://239.255.76.67:7792, prefix SIMMJ_).
 walknet_add_test(mujoco_program_test.cpp LABELS integration LIBS walknet::lcm_bus)
 add_dependencies(mujoco_program_test sim_mujoco scripted_legs)
+# The node harness both worlds' node tests share.
+target_include_directories(mujoco_node_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim_kinematic)
