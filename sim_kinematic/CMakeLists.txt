@@ -3,6 +3,7 @@
 #   describes (walknet::scenario); plain C++/Eigen, no LCM.
 add_library(walknet_sim_kinematic_core
   src/terrain.cpp
+  src/world.cpp
   src/kinematic_world.cpp)
 target_include_directories(walknet_sim_kinematic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walknet_sim_kinematic_core

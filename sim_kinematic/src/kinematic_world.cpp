@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "walknet/kinematics/angles.hpp"
@@ -90,16 +89,7 @@ KinematicWorld::KinematicWorld(RobotGeometry robot, WorldConfig config)
     const Eigen::Vector3d offset(start.foot_x[i], sideSign(leg) * start.stance_width, -start.height);
     Eigen::Vector3d foot = pose_.toWorld(g.insertion + offset);
     foot.z() = terrain_.surfaceHeight(foot.x(), foot.y());
-    const IkSolution ik = kinematics_[i].inverse(pose_.toBody(foot));
-    if (!ik.reachable || !ik.within_limits) {
-      std::ostringstream msg;
-      msg << "start posture: leg " << name(leg) << " of robot '" << robot_.name << "' cannot put its foot at ("
-          << offset.x() << ", " << offset.y() << ", " << (pose_.toBody(foot) - g.insertion).z()
-          << ") m from its insertion " << (ik.reachable ? "within its joint limits" : "at all")
-          << "; change world.start (height, stance_width, foot_x." << name(leg) << ") in the scenario";
-      throw std::invalid_argument(msg.str());
-    }
-    angles_[i] = ik.angles;
+    angles_[i] = startPostureAngles(robot_, leg, pose_.toBody(foot));
     contact_[i] = true;
     ground_point_[i] = foot;
   }

@@ -240,28 +240,16 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
     const int i = index(leg);
     const LegGeometry& g = robot_.legs[std::size_t(i)];
     const Eigen::Vector3d offset(start.foot_x[std::size_t(i)], sideSign(leg) * start.stance_width, -start.height);
-    const IkSolution ik = LegKinematics(g).inverse(g.insertion + offset);
-    if (!ik.reachable || !ik.within_limits) {
-      std::ostringstream msg;
-      msg << "start posture: leg " << name(leg) << " of robot '" << robot_.name << "' cannot put its foot at ("
-          << offset.x() << ", " << offset.y() << ", " << offset.z() << ") m from its insertion "
-          << (ik.reachable ? "within its joint limits" : "at all")
-          << "; change world.start (height, stance_width, foot_x." << name(leg) << ") in the scenario";
-      throw std::invalid_argument(msg.str());
-    }
-    target_[std::size_t(i)] = ik.angles;
-    for (int j = 0; j < 3; ++j) d->qpos[mj_->qpos[std::size_t(i)][std::size_t(j)]] = ik.angles[j];
+    target_[std::size_t(i)] = startPostureAngles(robot_, leg, g.insertion + offset);
+    for (int j = 0; j < 3; ++j) d->qpos[mj_->qpos[std::size_t(i)][std::size_t(j)]] = target_[std::size_t(i)][j];
   }
   mj_forward(m, d);
   std::array<JointAngles, kLegCount> still;
   for (JointAngles& w : still) w.setZero();
   const int settle_steps = static_cast<int>(std::lround(options_.settle_time / options_.physics_dt));
   for (int k = 0; k < settle_steps; ++k) physicsStep(still);
-  // Tick 0's sensors: the last tick's length of the settling.
-  startTick();
-  for (int k = 0; k < substeps_; ++k) physicsStep(still);
-  force_steps_ = substeps_;
-  positionsOfTheState();
+  // Tick 0's sensors: the last tick's length of the settling (its slip is not the walk's).
+  runTick(still);
   slip_.fill(0.0);
   physics_steps_ = 0;
   d->time = 0;
@@ -285,10 +273,14 @@ void MujocoWorld::positionsOfTheState() {
   mj_comPos(mj_->model, mj_->data);
 }
 
-void MujocoWorld::startTick() {
+// One tick of physics: substeps_ servo periods, what the sensors sum over them from zero,
+// and the positions brought up to the state.
+void MujocoWorld::runTick(const std::array<JointAngles, kLegCount>& velocity) {
   slip_.fill(0.0);
   force_sum_.fill(0.0);
   body_touched_ = false;
+  for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
+  positionsOfTheState();
 }
 
 double MujocoWorld::totalMass() const {
@@ -381,10 +373,7 @@ void MujocoWorld::step(const LegCommands& commands) {
     previous_angles[std::size_t(i)] = legs_[std::size_t(i)].angles;
   }
   const Pose previous_pose = body_.pose;
-  startTick();
-  for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
-  force_steps_ = substeps_;
-  positionsOfTheState();
+  runTick(velocity);
   ++tick_;
   ++counters_.steps;
   updateOutputs(previous_angles, previous_pose, true);
@@ -419,7 +408,7 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
   // single 1 ms step now and then in a loaded stance (the contact's chatter), and a
   // contact sensor read at that instant reported a lift-off in mid-stance.
   std::array<double, kLegCount> normal_force{};
-  for (int i = 0; i < kLegCount; ++i) normal_force[std::size_t(i)] = force_sum_[std::size_t(i)] / force_steps_;
+  for (int i = 0; i < kLegCount; ++i) normal_force[std::size_t(i)] = force_sum_[std::size_t(i)] / substeps_;
   const bool body_on_ground = body_touched_;
   const Pose pose = bodyPose();
   int on_ground = 0;

@@ -62,6 +62,15 @@ class ChildProcess {
     pid_ = -1;
     return -1;
   }
+  // Whether it has ended by itself, without waiting; its exit code then in `code` (-1 if
+  // a signal ended it).
+  bool ended(int& code) {
+    int status = 0;
+    if (pid_ <= 0 || waitpid(pid_, &status, WNOHANG) != pid_) return false;
+    pid_ = -1;
+    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return true;
+  }
   // True once its output holds `text` (within `patience`).
   bool said(const std::string& text, std::chrono::seconds patience = std::chrono::seconds(30)) const {
     const auto deadline = std::chrono::steady_clock::now() + patience;

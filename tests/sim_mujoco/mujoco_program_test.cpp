@@ -3,17 +3,15 @@
 // sensors, as sim_kinematic does (tests/sim_kinematic/lockstep_determinism_test.cpp).
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
-#include <cstdio>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "../common/child_process.hpp"
 #include "walknet/message_bus/lcm_bus.hpp"
 
 namespace walknet {
@@ -28,31 +26,21 @@ struct Output {
   std::string text;  // stdout and stderr
 };
 
-Output run(const std::string& arguments) {
+// sim_mujoco with these arguments, to its end (at most 60 s).
+Output run(const std::vector<std::string>& arguments) {
+  std::vector<std::string> args{kProgram};
+  args.insert(args.end(), arguments.begin(), arguments.end());
+  const auto log = std::filesystem::temp_directory_path() / ("sim_mujoco_test_" + std::to_string(getpid()) + ".log");
+  test::ChildProcess program(args, log);
   Output out;
-  FILE* pipe = popen((kProgram + " " + arguments + " 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) out.text += buffer.data();
-  const int status = pclose(pipe);
-  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  out.status = program.waitForExit(std::chrono::seconds(60));
+  out.text = program.output();
+  std::filesystem::remove(log);
   return out;
 }
 
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 TEST(SimMujocoProgram, HelpSaysWhatItIs) {
-  const Output out = run("--help");
+  const Output out = run({"--help"});
   EXPECT_EQ(out.status, 0) << out.text;
   EXPECT_NE(out.text.find("physical world"), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("--mode"), std::string::npos) << out.text;
@@ -60,7 +48,7 @@ TEST(SimMujocoProgram, HelpSaysWhatItIs) {
 
 TEST(SimMujocoProgram, AScenarioWithTerrainIsRefusedByName) {
   const Output out =
-      run("--scenario " + std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/behaviour/compliant.yaml --duration 1");
+      run({"--scenario", std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/behaviour/compliant.yaml", "--duration", "1"});
   EXPECT_EQ(out.status, 2) << out.text;
   EXPECT_NE(out.text.find("sim_mujoco: error:"), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("compliant"), std::string::npos) << out.text;
@@ -79,25 +67,24 @@ TEST(SimMujocoProgram, LockstepWithScriptedLegsPublishesEveryTick) {
                                                seen.insert({channel, tick});
                                              });
   const double duration = 2.0;
-  const pid_t legs = spawn({WALKNET_BINARY_DIR "/bin/scripted_legs", "--lcm-url", kUrl, "--prefix", kPrefix,
-                            "--log-level", "warn"});
-  const pid_t sim = spawn({kProgram, "--lcm-url", kUrl, "--prefix", kPrefix, "--mode", "lockstep", "--duration",
-                           std::to_string(duration), "--log-level", "warn"});
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(getpid());
+  test::ChildProcess legs({WALKNET_BINARY_DIR "/bin/scripted_legs", "--lcm-url", kUrl, "--prefix", kPrefix, "--log-level",
+                           "warn"},
+                          dir / ("sim_mujoco_test_legs_" + tag + ".log"));
+  test::ChildProcess sim({kProgram, "--lcm-url", kUrl, "--prefix", kPrefix, "--mode", "lockstep", "--duration",
+                          std::to_string(duration), "--log-level", "warn"},
+                         dir / ("sim_mujoco_test_sim_" + tag + ".log"));
   int status = -1;
+  bool ended = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (waitpid(sim, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() < deadline)
+  while (!(ended = sim.ended(status)) && std::chrono::steady_clock::now() < deadline)
     bus.handle(std::chrono::milliseconds(20));
   for (int k = 0; k < 10; ++k) bus.handle(std::chrono::milliseconds(20));
-  kill(legs, SIGTERM);
-  int legs_status = -1;
-  waitpid(legs, &legs_status, 0);
-  if (!WIFEXITED(status)) {
-    kill(sim, SIGKILL);
-    waitpid(sim, &status, 0);
+  if (!ended)
     ADD_FAILURE() << "sim_mujoco did not finish within 60 s";
-  } else {
-    EXPECT_EQ(WEXITSTATUS(status), 0);
-  }
+  else
+    EXPECT_EQ(status, 0) << sim.output();
   bus.unsubscribe(id);
   EXPECT_EQ(seen.size(), 7 * (static_cast<std::size_t>(duration / 0.01) + 1))
       << "every tick's body state and six sensors";

@@ -72,6 +72,11 @@ struct WorldCounters {
   std::uint64_t slips = 0;            // foot-steps with slip > 1e-6 m
 };
 
+// The joint angles that put `leg`'s foot at `foot` (body frame) at the start of a world;
+// throws std::invalid_argument naming the leg and the scenario's fields to change if it
+// cannot reach it within its limits. Both worlds start their legs with it.
+JointAngles startPostureAngles(const RobotGeometry& robot, LegId leg, const Eigen::Vector3d& foot);
+
 class World {
  public:
   virtual ~World() = default;

@@ -101,7 +101,7 @@ class MujocoWorld : public World {
     bool body_on_ground = false;
   };
   GroundContacts groundContacts() const;
-  void startTick();
+  void runTick(const std::array<JointAngles, kLegCount>& velocity);
   void positionsOfTheState();
   void physicsStep(const std::array<JointAngles, kLegCount>& velocity);
   void updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
@@ -121,7 +121,6 @@ class MujocoWorld : public World {
   std::array<JointAngles, kLegCount> torque_{};
   std::array<double, kLegCount> slip_{};  // of each foot over the current tick [m]
   std::array<double, kLegCount> force_sum_{};  // normal force summed over the tick's physics steps [N]
-  int force_steps_ = 1;
   bool body_touched_ = false;  // the body box touched the ground in one of the tick's physics steps
   std::array<LegOutput, kLegCount> legs_{};
   BodyOutput body_;
