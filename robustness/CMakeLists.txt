@@ -17,3 +17,8 @@ add_library(walknet::robustness_core ALIAS walknet_robustness_core)
 
 add_executable(walknet_robustness app/robustness_main.cpp)
 target_link_libraries(walknet_robustness PRIVATE walknet::robustness_core walknet::config_file CLI11::CLI11 walknet::warnings)
+# --world mujoco where the physical world is built (sim_mujoco/CMakeLists.txt).
+if(TARGET walknet::sim_mujoco_core)
+  target_link_libraries(walknet_robustness PRIVATE walknet::sim_mujoco_core)
+  target_compile_definitions(walknet_robustness PRIVATE WALKNET_WITH_MUJOCO)
+endif()

@@ -17,6 +17,9 @@
 #include "walknet/analysis/plots.hpp"
 #include "walknet/config_dir.hpp"
 #include "walknet/config_file.hpp"
+#ifdef WALKNET_WITH_MUJOCO
+#include "walknet/sim_mujoco/mujoco_world.hpp"
+#endif
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/leg_trace.hpp"
 #include "walknet/robustness/report.hpp"
@@ -150,6 +153,12 @@ int main(int argc, char** argv) {
   app.add_option("--yaw-rate", yaw_rate_ref, "with --scenario: the held yaw rate [rad/s]")
       ->check(CLI::Range(-1.0, 1.0))
       ->capture_default_str();
+  std::string world = "kinematic";
+  app.add_option("--world", world,
+                 "kinematic: the paper's world (sim_kinematic's); mujoco: the physical world (sim_mujoco's: masses, "
+                 "motors, contact forces; every ground but compliant)")
+      ->check(CLI::IsMember({"kinematic", "mujoco"}))
+      ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   CLI11_PARSE(app, argc, argv);
   // The legs --trace names.
@@ -161,6 +170,16 @@ int main(int argc, char** argv) {
     BenchmarkSetup setup = loadBenchmarkSetup(controller_file, target_net_file, robot_file);
     setup.seed_set = seed_set;
     setup.ranges.duration_s = duration;
+    if (world == "mujoco") {
+#ifdef WALKNET_WITH_MUJOCO
+      setup.make_world = [](const walknet::RobotGeometry& robot, const walknet::WorldConfig& config) {
+        return std::make_unique<walknet::MujocoWorld>(robot, config);
+      };
+#else
+      throw std::invalid_argument("--world mujoco: this walknet_robustness was built without MuJoCo (Debian: "
+                                  "libmujoco-dev; ./scripts/test installs it)");
+#endif
+    }
     const std::map<std::string, GroundKind> kinds = {{"flat", GroundKind::Flat},
                                                      {"compliant", GroundKind::Compliant},
                                                      {"tiles", GroundKind::Tiles},

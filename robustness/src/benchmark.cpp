@@ -47,6 +47,7 @@ ClosedLoopSetup closedLoopSetup(const BenchmarkSetup& setup, const Episode& epis
   loop.world = std::move(parsed.world);
   loop.profile = std::move(parsed.profile);
   loop.duration_s = episode.duration_s;
+  loop.make_world = setup.make_world;
   return loop;
 }
 
@@ -60,6 +61,7 @@ ClosedLoopSetup scenarioLoopSetup(const BenchmarkSetup& setup, const std::string
   loop.world = loadScenario(scenario_file);
   loop.profile = SetpointProfile::constant(true, v_ref, yaw_rate_ref);
   loop.duration_s = duration_s;
+  loop.make_world = setup.make_world;
   return loop;
 }
 
@@ -69,7 +71,7 @@ WalkSummary walkSummary(const ClosedLoopSetup& setup) {
   bool fallen = false;
   double next_sample = 0.0;
   Eigen::Vector3d last = Eigen::Vector3d::Zero();
-  runClosedLoop(setup, [&](const KinematicWorld& w) {
+  runClosedLoop(setup, [&](const World& w) {
     const BodyOutput& b = w.body();
     if (b.fallen && !fallen) ++walk.falls;
     fallen = b.fallen;

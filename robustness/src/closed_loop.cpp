@@ -35,12 +35,10 @@ T accepted(std::optional<T> value, const std::string& why) {
 
 }  // namespace
 
-analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
-                                  const std::function<void(const KinematicWorld&)>& observe) {
-  KinematicWorld world(setup.world_robot, setup.world);
-  std::function<void(const World&)> observe_world;
-  if (observe) observe_world = [&](const World&) { observe(world); };
-  return runClosedLoopIn(world, setup, observe_world);
+analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup, const std::function<void(const World&)>& observe) {
+  const std::unique_ptr<World> world = setup.make_world ? setup.make_world(setup.world_robot, setup.world)
+                                                        : std::make_unique<KinematicWorld>(setup.world_robot, setup.world);
+  return runClosedLoopIn(*world, setup, observe);
 }
 
 analysis::RunRecord runClosedLoopIn(World& world, const ClosedLoopSetup& setup,

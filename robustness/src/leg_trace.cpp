@@ -27,7 +27,7 @@ const char* stateName(analysis::ControllerState s) {
 
 std::string legTraceCsv(const ClosedLoopSetup& setup, LegId leg) {
   std::vector<Row> rows;
-  const analysis::RunRecord record = runClosedLoop(setup, [&](const KinematicWorld& w) {
+  const analysis::RunRecord record = runClosedLoop(setup, [&](const World& w) {
     const LegOutput& o = w.leg(leg);
     rows.push_back({w.tick(), w.time(), o, w.terrain().surfaceHeight(o.foot_world.x(), o.foot_world.y()),
                     w.body().pose.translation.z()});

@@ -44,6 +44,14 @@ Block Terrain::TileGrid::cell(int i, int j) const {
           tops[std::size_t(j) * std::size_t(nx) + std::size_t(i)]};
 }
 
+std::vector<Block> Terrain::columns() const {
+  std::vector<Block> all = blocks_;
+  for (const TileGrid& grid : grids_)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) all.push_back(grid.cell(i, j));
+  return all;
+}
+
 template <class Visit>
 bool Terrain::anyColumnNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, Visit visit) const {
   for (const Block& b : blocks_)
@@ -66,9 +74,14 @@ bool Terrain::anyColumnNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi
   return false;
 }
 
-double Terrain::surfaceHeight(double x, double y) const {
+double Terrain::floorHeight(double x, double y) const {
   double z = floor_;
   for (const Ramp& r : ramps_) z += r.heightAt(x, y);
+  return z;
+}
+
+double Terrain::surfaceHeight(double x, double y) const {
+  double z = floorHeight(x, y);
   const Eigen::Vector2d p(x, y);
   anyColumnNear(p, p, [&](const Block& b) {
     if (b.coversXY(x, y)) z = std::max(z, b.height);

@@ -51,27 +51,67 @@ void requirePositive(double value, const std::string& what) {
 }
 
 // What the physical world does not model yet: named, so that a scenario is never walked
-// on flat ground while its file says otherwise.
+// on other ground than its file says.
 void requireModelled(const WorldConfig& c) {
-  std::vector<std::string> unmodelled;
-  if (!c.blocks.empty()) unmodelled.push_back("blocks");
-  if (!c.steps.empty()) unmodelled.push_back("steps");
-  if (!c.ramps.empty()) unmodelled.push_back("ramps");
-  if (!c.tiles.empty()) unmodelled.push_back("tiles");
-  if (!c.compliant.empty()) unmodelled.push_back("compliant");
-  if (!c.clamp_foot.empty()) unmodelled.push_back("clamp_foot");
-  if (!c.block_stance.empty()) unmodelled.push_back("block_stance");
-  if (!c.pull.empty()) unmodelled.push_back("pull");
-  if (unmodelled.empty()) return;
-  std::string list;
-  for (const auto& u : unmodelled) list += (list.empty() ? "" : ", ") + u;
-  throw std::invalid_argument("scenario '" + c.name + "': the physical world models flat ground only so far; not " +
-                              "modelled: " + list + " (run it in sim_kinematic)");
+  if (!c.compliant.empty())
+    throw std::invalid_argument("scenario '" + c.name + "': the physical world does not model compliant ground yet " +
+                                "(run it in sim_kinematic)");
+  bool along_x = false, along_y = false;
+  for (const Ramp& r : c.ramps) (r.along_y ? along_y : along_x) = true;
+  if (along_x && along_y)
+    throw std::invalid_argument("scenario '" + c.name + "': the physical world builds a sloped floor from ramps along " +
+                                "one axis only; this one has ramps along x and along y");
+}
+
+// Each column is a MuJoCo box: more than this many (a tile field of fine tiles) would
+// make a model of megabytes and a slow start for nothing a walk of minutes meets.
+constexpr std::size_t kMaxColumns = 20000;
+// The ground's geoms reach this far below its lowest point [m].
+constexpr double kGroundDepth = 1.0;
+
+// A static box of the ground: half sizes, centre, orientation.
+void groundBox(std::ostream& x, int& count, const Eigen::Vector3d& half, const Eigen::Vector3d& centre,
+               const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity()) {
+  x << "    <geom name=\"ground_" << count++ << "\" type=\"box\" size=\"" << vec(half) << "\" pos=\"" << vec(centre)
+    << "\" quat=\"" << quat(rotation) << "\" contype=\"1\" conaffinity=\"1\"/>\n";
+}
+
+// The floor: a plane at the terrain's floor, or with ramps (all along one axis, see
+// requireModelled) its piecewise-linear profile as one box per straight piece, each
+// turned about the other axis so that its top face is the piece; the pieces meet at
+// their top edges, and the outer two run level to the world's extent.
+void floorXml(std::ostream& x, int& count, const Terrain& terrain, double bottom) {
+  const std::vector<Ramp>& ramps = terrain.ramps();
+  if (ramps.empty()) {
+    x << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << terrain.floor()
+      << "\" contype=\"1\" conaffinity=\"1\"/>\n";
+    return;
+  }
+  const bool along_y = ramps.front().along_y;
+  std::vector<double> breaks{-kWorldExtent, kWorldExtent};
+  for (const Ramp& r : ramps) breaks.insert(breaks.end(), {r.from, r.to});
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const auto level = [&](double s) { return along_y ? terrain.floorHeight(0, s) : terrain.floorHeight(s, 0); };
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double s0 = breaks[k], s1 = breaks[k + 1], h0 = level(s0), h1 = level(s1);
+    const double length = std::hypot(s1 - s0, h1 - h0), slope = std::atan2(h1 - h0, s1 - s0);
+    // In the (s, z) plane: the top edge's middle, and the box's centre a half depth below it
+    // along the piece's normal.
+    const double depth = std::max(kGroundDepth, 0.5 * (std::max(h0, h1) - bottom));
+    const double sm = 0.5 * (s0 + s1) + 0.5 * depth * std::sin(slope), zm = 0.5 * (h0 + h1) - 0.5 * depth * std::cos(slope);
+    if (along_y)
+      groundBox(x, count, {kWorldExtent, 0.5 * length, 0.5 * depth}, {0, sm, zm},
+                Eigen::AngleAxisd(slope, Eigen::Vector3d::UnitX()).toRotationMatrix());
+    else
+      groundBox(x, count, {0.5 * length, kWorldExtent, 0.5 * depth}, {sm, 0, zm},
+                Eigen::AngleAxisd(-slope, Eigen::Vector3d::UnitY()).toRotationMatrix());
+  }
 }
 
 }  // namespace
 
-std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& o) {
+std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& o, const Terrain& terrain) {
   requirePositive(o.physics_dt, "physics_dt");
   requirePositive(robot.body.mass, "body mass");
   requirePositive(robot.body.length, "body length");
@@ -84,6 +124,11 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
   if (!(o.armature >= 0) || !std::isfinite(o.armature)) throw std::invalid_argument("physical model: armature must be >= 0");
   for (int j = 0; j < 3; ++j) requirePositive(o.drive[std::size_t(j)].max_torque, std::string(kJointNames[j]) + " max_torque");
   if (!robot.body.centre_of_mass.allFinite()) throw std::invalid_argument("physical model: body centre_of_mass is not finite");
+  const std::vector<Block> columns = terrain.columns();
+  if (columns.size() > kMaxColumns)
+    throw std::invalid_argument("physical model: the terrain has " + std::to_string(columns.size()) +
+                                " columns (blocks, levels, tiles); the physical world builds each as a box, at most " +
+                                std::to_string(kMaxColumns) + ": use larger tiles or a smaller field");
 
   std::ostringstream x;
   x.precision(17);
@@ -94,12 +139,23 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
     << "  <option timestep=\"" << o.physics_dt << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\" cone=\"" << o.friction_cone << "\" impratio=\"" << o.impratio << "\" noslip_iterations=\"" << o.noslip_iterations << "\"/>\n"
     << "  <default>\n"
     << "    <joint type=\"hinge\" armature=\"" << o.armature << "\" limited=\"true\"/>\n"
-    // Only the feet and the body box collide, with the ground alone: the segments are
-    // visual, so that a leg crossing its neighbour or the body is not a collision.
+    // Only the ground collides with the robot (body box, feet, femurs and tibias): a leg
+    // crossing its neighbour or the body is not a collision.
     << "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\" friction=\"" << o.friction << " 0.005 0.0001\"/>\n"
     << "  </default>\n"
-    << "  <worldbody>\n"
-    << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 0\" contype=\"1\" conaffinity=\"1\"/>\n"
+    << "  <worldbody>\n";
+  // The ground: the floor, and every column as a box from below the floor to its top.
+  double lowest = terrain.floor();
+  for (const Ramp& r : terrain.ramps()) lowest += std::min(0.0, r.rise);
+  const double bottom = lowest - kGroundDepth;
+  int ground_geoms = 0;
+  floorXml(x, ground_geoms, terrain, bottom);
+  for (const Block& b : columns) {
+    const Eigen::Vector3d lo(b.x_lo, b.y_lo, bottom), hi(b.x_hi, b.y_hi, b.height);
+    if (!(hi.array() > lo.array()).all()) continue;  // a column below the floor's bottom is no ground
+    groundBox(x, ground_geoms, 0.5 * (hi - lo), 0.5 * (hi + lo));
+  }
+  x
     << "    <body name=\"torso\" pos=\"0 0 0\">\n"
     << "      <freejoint name=\"root\"/>\n"
     << "      <geom name=\"torso\" type=\"box\" pos=\"" << vec(robot.body.centre_of_mass) << "\" size=\""
@@ -141,12 +197,12 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
       << "\" mass=\"" << o.leg_linear_density * g.coxa << "\"/>\n"
       << "        <body name=\"" << n << "_femur\" pos=\"" << g.coxa << " 0 0\" quat=\"" << quat(femur_frame) << "\">\n"
       << "          <joint name=\"" << n << "_beta\" axis=\"0 -1 0\" range=\"" << range(1) << "\"/>\n"
-      << "          <geom type=\"capsule\" fromto=\"0 0 0 " << g.femur << " 0 0\" size=\"" << o.segment_radius
-      << "\" mass=\"" << o.leg_linear_density * g.femur << "\"/>\n"
+      << "          <geom name=\"" << n << "_femur\" type=\"capsule\" fromto=\"0 0 0 " << g.femur << " 0 0\" size=\""
+      << o.segment_radius << "\" mass=\"" << o.leg_linear_density * g.femur << "\" contype=\"1\"/>\n"
       << "          <body name=\"" << n << "_tibia\" pos=\"" << g.femur << " 0 0\" quat=\"" << quat(tibia_frame) << "\">\n"
       << "            <joint name=\"" << n << "_gamma\" axis=\"0 -1 0\" range=\"" << range(2) << "\"/>\n"
-      << "            <geom type=\"capsule\" fromto=\"0 0 0 " << g.tibia << " 0 0\" size=\"" << o.segment_radius
-      << "\" mass=\"" << o.leg_linear_density * g.tibia << "\"/>\n"
+      << "            <geom name=\"" << n << "_tibia\" type=\"capsule\" fromto=\"0 0 0 " << g.tibia << " 0 0\" size=\""
+      << o.segment_radius << "\" mass=\"" << o.leg_linear_density * g.tibia << "\" contype=\"1\"/>\n"
       // The foot's centre is the kinematic foot point; its sphere is massless (its mass
       // belongs to the tibia's density).
       << "            <geom name=\"" << n << "_foot\" type=\"sphere\" pos=\"" << g.tibia << " 0 0\" size=\""
@@ -165,6 +221,13 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
         << -cap << ' ' << cap << "\"/>\n";
     }
   x << "  </actuator>\n"
+    // A clamped foot (scenario clamp_foot): its centre held at a point of the world,
+    // switched on and placed while the clamp holds (MujocoWorld::clampFeet).
+    << "  <equality>\n";
+  for (const LegGeometry& g : robot.legs)
+    x << "    <connect name=\"" << name(g.leg) << "_clamp\" body1=\"" << name(g.leg) << "_tibia\" anchor=\"" << g.tibia
+      << " 0 0\" active=\"false\"/>\n";
+  x << "  </equality>\n"
     << "</mujoco>\n";
   return x.str();
 }
@@ -174,11 +237,13 @@ struct MujocoWorld::Mujoco {
   mjData* data = nullptr;
   int torso_body = -1;
   int torso_geom = -1;
-  int floor_geom = -1;
-  std::array<int, kLegCount> foot_geom{};
+  std::array<int, kLegCount> foot_geom{}, tibia_geom{}, femur_geom{};
+  std::array<int, kLegCount> clamp{};  // the foot's connect constraint
   std::array<std::array<int, 3>, kLegCount> qpos{};  // address of each joint's angle in qpos
   std::array<std::array<int, 3>, kLegCount> dof{};   // ... of its velocity in qvel
   std::array<std::array<int, 3>, kLegCount> actuator{};
+  // The world body's geoms are the ground.
+  bool ground(int geom) const { return model->geom_bodyid[geom] == 0; }
   ~Mujoco() {
     if (data) mj_deleteData(data);
     if (model) mj_deleteModel(model);
@@ -186,11 +251,16 @@ struct MujocoWorld::Mujoco {
 };
 
 MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelOptions options)
-    : robot_(std::move(robot)), config_(std::move(config)), options_(options), mj_(std::make_unique<Mujoco>()) {
+    : robot_(std::move(robot)),
+      config_(std::move(config)),
+      options_(options),
+      mj_(std::make_unique<Mujoco>()),
+      terrain_(config_.blocks, config_.steps, config_.tiles, config_.ramps),
+      pull_start_(config_.pull.size()) {
   if (!(config_.dt > 0) || !std::isfinite(config_.dt))
     throw std::invalid_argument("world dt must be a positive number of seconds");
   requireModelled(config_);
-  const std::string xml = mujocoModelXml(robot_, options_);
+  const std::string xml = mujocoModelXml(robot_, options_, terrain_);
   const double ratio = config_.dt / options_.physics_dt;
   substeps_ = static_cast<int>(std::lround(ratio));
   if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6)
@@ -214,10 +284,13 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   const mjModel* m = mj_->model;
   mj_->torso_body = mj_name2id(m, mjOBJ_BODY, "torso");
   mj_->torso_geom = mj_name2id(m, mjOBJ_GEOM, "torso");
-  mj_->floor_geom = mj_name2id(m, mjOBJ_GEOM, "floor");
   for (LegId leg : kAllLegs) {
     const int i = index(leg);
-    mj_->foot_geom[std::size_t(i)] = mj_name2id(m, mjOBJ_GEOM, (std::string(name(leg)) + "_foot").c_str());
+    const std::string n(name(leg));
+    mj_->foot_geom[std::size_t(i)] = mj_name2id(m, mjOBJ_GEOM, (n + "_foot").c_str());
+    mj_->tibia_geom[std::size_t(i)] = mj_name2id(m, mjOBJ_GEOM, (n + "_tibia").c_str());
+    mj_->femur_geom[std::size_t(i)] = mj_name2id(m, mjOBJ_GEOM, (n + "_femur").c_str());
+    mj_->clamp[std::size_t(i)] = mj_name2id(m, mjOBJ_EQUALITY, (n + "_clamp").c_str());
     for (int j = 0; j < 3; ++j) {
       const int joint = mj_name2id(m, mjOBJ_JOINT, jointName(leg, j).c_str());
       mj_->qpos[std::size_t(i)][std::size_t(j)] = m->jnt_qposadr[joint];
@@ -226,21 +299,23 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
     }
   }
 
-  // The start posture as the kinematic world puts it, on flat ground: the body origin at
-  // start.height (plus the foot's radius, on which the foot's centre stands), each foot at
-  // its offset from its insertion. Then dropped into physics and left to settle.
+  // The start posture as the kinematic world puts it: the body origin start.height above
+  // the ground under it (plus the foot's radius, on which the foot's centre stands), each
+  // foot at its offset from its insertion, on the ground under it. Then left to settle.
   mjData* d = mj_->data;
   const StartPosture& start = config_.start;
+  const double body_z = terrain_.surfaceHeight(0, 0) + start.height + options_.foot_radius;
   d->qpos[0] = 0;
   d->qpos[1] = 0;
-  d->qpos[2] = start.height + options_.foot_radius;
+  d->qpos[2] = body_z;
   d->qpos[3] = 1;
   d->qpos[4] = d->qpos[5] = d->qpos[6] = 0;
   for (LegId leg : kAllLegs) {
     const int i = index(leg);
     const LegGeometry& g = robot_.legs[std::size_t(i)];
-    const Eigen::Vector3d offset(start.foot_x[std::size_t(i)], sideSign(leg) * start.stance_width, -start.height);
-    target_[std::size_t(i)] = startPostureAngles(robot_, leg, g.insertion + offset);
+    Eigen::Vector3d foot = g.insertion + Eigen::Vector3d(start.foot_x[std::size_t(i)], sideSign(leg) * start.stance_width, 0);
+    foot.z() = terrain_.surfaceHeight(foot.x(), foot.y()) + options_.foot_radius - body_z;
+    target_[std::size_t(i)] = startPostureAngles(robot_, leg, foot);
     for (int j = 0; j < 3; ++j) d->qpos[mj_->qpos[std::size_t(i)][std::size_t(j)]] = target_[std::size_t(i)][j];
   }
   mj_forward(m, d);
@@ -279,6 +354,9 @@ void MujocoWorld::runTick(const std::array<JointAngles, kLegCount>& velocity) {
   slip_.fill(0.0);
   force_sum_.fill(0.0);
   body_touched_ = false;
+  for (Eigen::Vector3d& n : face_normal_) n.setZero();
+  tibia_touched_.fill(false);
+  femur_touched_.fill(false);
   for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
   positionsOfTheState();
 }
@@ -333,6 +411,7 @@ void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity
       d->ctrl[mj_->actuator[std::size_t(i)][std::size_t(j)]] = tau;
     }
   }
+  applyPull();
   mj_step(m, d);
   ++physics_steps_;
   // Slip: the speed over the ground of the foot's material point at its contact, while it
@@ -340,8 +419,12 @@ void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity
   const GroundContacts contacts = groundContacts();
   body_touched_ = body_touched_ || contacts.body_on_ground;
   for (int i = 0; i < kLegCount; ++i) {
-    force_sum_[std::size_t(i)] += contacts.normal_force[std::size_t(i)];
-    if (contacts.normal_force[std::size_t(i)] <= options_.contact_force) continue;
+    const std::size_t l = std::size_t(i);
+    force_sum_[l] += contacts.load[l];
+    if (!contacts.face_normal[l].isZero()) face_normal_[l] = contacts.face_normal[l];
+    tibia_touched_[l] = tibia_touched_[l] || contacts.tibia_touches[l];
+    femur_touched_[l] = femur_touched_[l] || contacts.femur_touches[l];
+    if (contacts.load[l] <= options_.contact_force) continue;
     mjtNum velocity6[6];  // angular then linear, world frame, at the geom's centre
     mj_objectVelocity(m, d, mjOBJ_GEOM, mj_->foot_geom[std::size_t(i)], velocity6, 0);
     const Eigen::Vector3d angular(velocity6[0], velocity6[1], velocity6[2]);
@@ -355,12 +438,67 @@ void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity
       throw std::runtime_error("MuJoCo diverged (non-finite state) at tick " + std::to_string(tick_));
 }
 
+bool MujocoWorld::active(const std::vector<LegWindow>& windows, int leg) const {
+  return std::any_of(windows.begin(), windows.end(),
+                     [&](const LegWindow& w) { return index(w.leg) == leg && w.window.contains(time()); });
+}
+
+// Scenario clamp_foot: a foot on the ground while its window is open is held where it
+// stands (a connect constraint to the world at its centre) until the window closes.
+void MujocoWorld::clampFeet() {
+  mjModel* m = mj_->model;
+  for (int i = 0; i < kLegCount; ++i) {
+    const std::size_t l = std::size_t(i);
+    const bool hold = active(config_.clamp_foot, i) && (clamped_[l] || legs_[l].ground_contact);
+    if (hold == clamped_[l]) continue;
+    const int eq = mj_->clamp[l];
+    if (hold) {
+      const double* centre = mj_->data->geom_xpos + 3 * mj_->foot_geom[l];
+      for (int k = 0; k < 3; ++k) m->eq_data[mjNEQDATA * eq + 3 + k] = centre[k];  // the anchor on the world
+    }
+    m->eq_active[eq] = hold ? 1 : 0;
+    clamped_[l] = hold;
+  }
+}
+
+// Scenario pull: the body's origin is pulled along the pull's line to a point that moves
+// at the pull's velocity from where the body was when the pull began (the kinematic world
+// moves the body at it): a critically damped spring of the robot's mass and natural
+// period 2 pi pull_time_constant, its force capped, as a hand that tugs.
+void MujocoWorld::applyPull() {
+  mjData* d = mj_->data;
+  mjtNum* force = d->xfrc_applied + 6 * mj_->torso_body;
+  std::fill(force, force + 6, 0.0);
+  const Eigen::Vector3d at = bodyPose().translation;
+  for (std::size_t p = 0; p < config_.pull.size(); ++p) {
+    const BodyPull& pull = config_.pull[p];
+    if (!pull.window.contains(time()) || pull.velocity.norm() == 0) {
+      pull_start_[p].reset();
+      continue;
+    }
+    if (!pull_start_[p]) pull_start_[p] = std::make_pair(at, d->time);
+    const Eigen::Vector3d along = pull.velocity.normalized();
+    mjtNum velocity6[6];
+    mj_objectVelocity(mj_->model, d, mjOBJ_BODY, mj_->torso_body, velocity6, 0);
+    const double speed = Eigen::Vector3d(velocity6[3], velocity6[4], velocity6[5]).dot(along);
+    const double behind = (pull_start_[p]->first + pull.velocity * (d->time - pull_start_[p]->second) - at).dot(along);
+    const double omega = 1.0 / options_.pull_time_constant, mass = totalMass();
+    const double cap = options_.max_pull_weights * mass * 9.81;
+    const double f =
+        std::clamp(mass * (omega * omega * behind + 2 * omega * (pull.velocity.norm() - speed)), -cap, cap);
+    for (int k = 0; k < 3; ++k) force[k] += f * along[k];
+  }
+}
+
 void MujocoWorld::step(const LegCommands& commands) {
   std::array<JointAngles, kLegCount> velocity{};
   for (int i = 0; i < kLegCount; ++i) {
     const LegCommandInput& c = commands[std::size_t(i)];
     velocity[std::size_t(i)].setZero();
     if (!c.valid) continue;
+    // Scenario block_stance: a leg standing in its window is held where it is (its motors
+    // keep their targets), whatever it is commanded.
+    if (legs_[std::size_t(i)].ground_contact && active(config_.block_stance, i)) continue;
     // NaN never reaches a motor: a non-finite command keeps the leg's targets where they are.
     if (!c.velocity.allFinite()) {
       ++counters_.non_finite_commands;
@@ -373,6 +511,7 @@ void MujocoWorld::step(const LegCommands& commands) {
     previous_angles[std::size_t(i)] = legs_[std::size_t(i)].angles;
   }
   const Pose previous_pose = body_.pose;
+  clampFeet();
   runTick(velocity);
   ++tick_;
   ++counters_.steps;
@@ -383,17 +522,29 @@ MujocoWorld::GroundContacts MujocoWorld::groundContacts() const {
   const mjModel* m = mj_->model;
   const mjData* d = mj_->data;
   GroundContacts g;
+  for (Eigen::Vector3d& n : g.face_normal) n.setZero();  // Eigen's vectors start uninitialised
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& contact = d->contact[c];
-    const int other = contact.geom1 == mj_->floor_geom ? contact.geom2 : contact.geom2 == mj_->floor_geom ? contact.geom1 : -1;
-    if (other < 0) continue;
+    const bool ground_first = mj_->ground(contact.geom1);
+    if (!ground_first && !mj_->ground(contact.geom2)) continue;
+    const int other = ground_first ? contact.geom2 : contact.geom1;
     if (other == mj_->torso_geom) g.body_on_ground = true;
     for (int i = 0; i < kLegCount; ++i) {
-      if (other != mj_->foot_geom[std::size_t(i)]) continue;
-      mjtNum force[6];
-      mj_contactForce(m, d, c, force);  // in the contact frame: force[0] along the normal
-      g.normal_force[std::size_t(i)] += std::abs(force[0]);
-      g.point[std::size_t(i)] = Eigen::Vector3d(contact.pos[0], contact.pos[1], contact.pos[2]);
+      const std::size_t l = std::size_t(i);
+      if (other == mj_->tibia_geom[l]) g.tibia_touches[l] = true;
+      if (other == mj_->femur_geom[l]) g.femur_touches[l] = true;
+      if (other != mj_->foot_geom[l]) continue;
+      // The contact frame's rows: the normal (from geom1 to geom2), two tangents; the force
+      // in it pushes geom2 along the normal. The ground's force on the foot, world frame:
+      mjtNum f[6];
+      mj_contactForce(m, d, c, f);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(contact.frame);
+      const double sign = ground_first ? 1.0 : -1.0;
+      const Eigen::Vector3d on_foot = sign * frame.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
+      const Eigen::Vector3d outward = sign * frame.row(0).transpose();
+      g.load[l] += std::max(0.0, on_foot.z());
+      g.point[l] = Eigen::Vector3d(contact.pos[0], contact.pos[1], contact.pos[2]);
+      if (std::abs(outward.z()) < options_.face_normal_z) g.face_normal[l] = outward;
     }
   }
   return g;
@@ -403,12 +554,12 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
                                 bool count_events) {
   const mjData* d = mj_->data;
   const double dt = config_.dt;
-  // The load is the mean normal force over the tick's physics steps, as a force sensor
+  // The load is the mean vertical force of the ground over the tick's physics steps, as a force sensor
   // filtered at the tick's rate reports it: the force at one instant drops to 0 for a
   // single 1 ms step now and then in a loaded stance (the contact's chatter), and a
   // contact sensor read at that instant reported a lift-off in mid-stance.
-  std::array<double, kLegCount> normal_force{};
-  for (int i = 0; i < kLegCount; ++i) normal_force[std::size_t(i)] = force_sum_[std::size_t(i)] / substeps_;
+  std::array<double, kLegCount> load{};
+  for (int i = 0; i < kLegCount; ++i) load[std::size_t(i)] = force_sum_[std::size_t(i)] / substeps_;
   const bool body_on_ground = body_touched_;
   const Pose pose = bodyPose();
   int on_ground = 0;
@@ -421,10 +572,23 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
     // The mean over the tick, as the kinematic world reports it (and as an encoder's
     // difference would), not the instant's velocity at the last physics step.
     out.velocity = (out.angles - previous_angles[std::size_t(i)]) / dt;
-    out.load = normal_force[std::size_t(i)];
+    out.load = load[std::size_t(i)];
     out.tarsus = 0.0;  // no tarsus spring: the compliance is the motors'
     out.ground_contact = out.load > options_.contact_force;
     out.obstacle = {};
+    if (!out.ground_contact) {
+      // What the avoidance reflex is told of a leg off the ground (as the kinematic world
+      // tells it of a swinging one): r1 / r4 a side face the foot touched, in front of it
+      // or across (not one behind it: a ledge it has passed); r2 the tibia, r3 the femur
+      // (the knee's segment) on the ground.
+      const Eigen::Vector3d normal = pose.rotation.transpose() * face_normal_[std::size_t(i)];
+      if (!normal.isZero() && !(normal.x() > std::abs(normal.y())))
+        out.obstacle[std::abs(normal.x()) >= std::abs(normal.y()) ? kFootBlockedForward : kFootBlockedSideways] = 1.0;
+      if (tibia_touched_[std::size_t(i)]) out.obstacle[kTibiaInBlock] = 1.0;
+      if (femur_touched_[std::size_t(i)]) out.obstacle[kKneeInBlock] = 1.0;
+      if (count_events && std::any_of(out.obstacle.begin(), out.obstacle.end(), [](double r) { return r > 0; }))
+        ++counters_.obstacle_hits;
+    }
     out.foot_world = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * mj_->foot_geom[std::size_t(i)]);
     out.slip = slip_[std::size_t(i)];
     if (out.ground_contact) {
@@ -444,7 +608,7 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
   const Eigen::Vector3d moved = pose.translation - previous_pose.translation;
   body_.forward_speed = moved.dot(pose.rotation.col(0)) / dt;
   body_.yaw_rate = wrapAngle(body_.roll_pitch_yaw.z() - previous_pose.rollPitchYaw().z()) / dt;
-  body_.height = pose.translation.z();  // flat ground at z = 0
+  body_.height = pose.translation.z() - terrain_.surfaceHeight(pose.translation.x(), pose.translation.y());
   body_.legs_in_stance = on_ground;
   body_.fallen = body_on_ground || body_.height < options_.fallen_height;
   const int b = mj_->torso_body;

@@ -46,7 +46,7 @@ TEST(SimMujocoProgram, HelpSaysWhatItIs) {
   EXPECT_NE(out.text.find("--mode"), std::string::npos) << out.text;
 }
 
-TEST(SimMujocoProgram, AScenarioWithTerrainIsRefusedByName) {
+TEST(SimMujocoProgram, ACompliantGroundScenarioIsRefusedByName) {
   const Output out =
       run({"--scenario", std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/behaviour/compliant.yaml", "--duration", "1"});
   EXPECT_EQ(out.status, 2) << out.text;

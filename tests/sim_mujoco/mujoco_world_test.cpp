@@ -1,6 +1,6 @@
 // The physical world's core (sim_mujoco/, docs/simulator.md "The physical world"): the
 // generated model, standing under gravity, a swing joint that follows its command, bad
-// commands, falls, and what it refuses.
+// commands, falls, and what it refuses (its ground: mujoco_terrain_test.cpp).
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -234,22 +234,6 @@ TEST(MujocoWorld, ABodyThatAllLegsLetGoOfFallsOntoTheGround) {
   EXPECT_EQ(world.counters().falls, 1u);
   EXPECT_EQ(world.body().legs_in_stance, 0);
   EXPECT_FALSE(world.body().supported);
-}
-
-TEST(MujocoWorld, AScenarioItDoesNotModelIsRejectedByName) {
-  WorldConfig config;
-  config.name = "blocky";
-  config.blocks.push_back(Block{0.5, 0.6, -1, 1, 0.05});
-  config.pull.push_back(BodyPull{});
-  try {
-    MujocoWorld world(loadRobotGeometry(kRobotFile), config);
-    FAIL() << "blocks were accepted";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("blocks"), std::string::npos) << what;
-    EXPECT_NE(what.find("pull"), std::string::npos) << what;
-    EXPECT_NE(what.find("blocky"), std::string::npos) << what;
-  }
 }
 
 TEST(MujocoWorld, ADtThatIsNotAWholeNumberOfPhysicsStepsIsRejected) {

@@ -24,6 +24,7 @@ struct BenchmarkSetup {
   std::string nominal_robot_yaml;  // its file's text, the base of every episode's robot file
   EpisodeRanges ranges;
   std::string seed_set = "A";
+  WorldFactory make_world;  // the world the episodes run in; empty: the kinematic world
 };
 
 // Reads config/controller.yaml, config/target_net.yaml and the robot file of a config

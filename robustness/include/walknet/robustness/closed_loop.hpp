@@ -9,6 +9,7 @@
 // scenario run by the programs give the same summary (tests/robustness).
 
 #include <functional>
+#include <memory>
 
 #include "walknet/analysis/run_record.hpp"
 #include "walknet/body_supervisor/setpoint_profile.hpp"
@@ -20,6 +21,9 @@
 
 namespace walknet::robustness {
 
+// Builds the world a loop runs in, moving `robot` in `config`'s world.
+using WorldFactory = std::function<std::unique_ptr<World>(const RobotGeometry& robot, const WorldConfig& config)>;
+
 struct ClosedLoopSetup {
   RobotGeometry world_robot;       // the robot the world moves
   RobotGeometry controller_robot;  // the nominal geometry the leg controllers know
@@ -28,12 +32,13 @@ struct ClosedLoopSetup {
   WorldConfig world;
   SetpointProfile profile = SetpointProfile::constant(true, 0.0, 0.0);
   double duration_s = 30.0;
+  WorldFactory make_world;  // empty: the kinematic world
 };
 
-// Runs the loop until the world's time reaches duration_s (the last tick is recorded, as
-// the world publishes it, but not stepped). `observe` sees the world after every step.
-analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup,
-                                  const std::function<void(const KinematicWorld&)>& observe = {});
+// Runs the loop in the world setup.make_world builds (of world_robot and world) until its
+// time reaches duration_s (the last tick is recorded, as the world publishes it, but not
+// stepped). `observe` sees the world after every step.
+analysis::RunRecord runClosedLoop(const ClosedLoopSetup& setup, const std::function<void(const World&)>& observe = {});
 // The same loop in a world built by the caller (the physical world of sim_mujoco);
 // setup.world_robot and setup.world are then the caller's business, setup.world.dt must
 // be the world's step.

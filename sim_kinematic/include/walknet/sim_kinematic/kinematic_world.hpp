@@ -56,7 +56,7 @@ class KinematicWorld : public World {
   const WorldCounters& counters() const override { return counters_; }
   const RobotGeometry& robot() const override { return robot_; }
   const WorldConfig& config() const override { return config_; }
-  const Terrain& terrain() const { return terrain_; }
+  const Terrain& terrain() const override { return terrain_; }
   const LegKinematics& kinematics(LegId id) const { return kinematics_[index(id)]; }
   // The fixed world point of a foot on the ground (meaningful while ground_contact).
   const Eigen::Vector3d& groundPoint(LegId id) const { return ground_point_[index(id)]; }

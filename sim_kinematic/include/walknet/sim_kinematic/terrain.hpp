@@ -23,8 +23,14 @@ class Terrain {
   // Height of the surface under (x, y): the highest column covering it (its edges
   // included), else the floor there [m].
   double surfaceHeight(double x, double y) const;
+  // Height of the floor under (x, y): its level raised or lowered by the ramps [m].
+  double floorHeight(double x, double y) const;
   // The floor's level where no ramp has raised or lowered it [m].
   double floor() const { return floor_; }
+  const std::vector<Ramp>& ramps() const { return ramps_; }
+  // Every column standing on the floor: the blocks, the levels the steps raise above it,
+  // each tile (for a world that builds its ground from them: sim_mujoco).
+  std::vector<Block> columns() const;
   // True if `point` is inside a column, deeper than `margin` below its faces and top (a
   // negative margin grows the column: a point on a face counts as inside).
   bool insideBlock(const Eigen::Vector3d& point, double margin) const;

@@ -14,6 +14,7 @@
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/legs.hpp"
 #include "walknet/scenario/scenario.hpp"
+#include "walknet/sim_kinematic/terrain.hpp"
 
 namespace walknet {
 
@@ -89,6 +90,8 @@ class World {
   virtual const WorldCounters& counters() const = 0;
   virtual const RobotGeometry& robot() const = 0;
   virtual const WorldConfig& config() const = 0;
+  // The ground the scenario gives (the physical world builds its geometry from it).
+  virtual const Terrain& terrain() const = 0;
 };
 
 }  // namespace walknet

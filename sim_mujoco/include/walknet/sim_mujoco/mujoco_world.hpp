@@ -13,11 +13,15 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "walknet/kinematics/geometry.hpp"
 #include "walknet/kinematics/leg_kinematics.hpp"
 #include "walknet/scenario/scenario.hpp"
+#include "walknet/sim_kinematic/terrain.hpp"
 #include "walknet/sim_kinematic/world.hpp"
 
 namespace walknet {
@@ -53,21 +57,33 @@ struct PhysicalModelOptions {
   // The body has fallen when its box touches the ground or its origin is below this [m].
   double fallen_height = 0.08;
   double settle_time = 1.0;         // physics time the robot stands in its start posture before tick 0 [s]
+  // A pull (scenario pull) draws the body along the pull's line to a point moving at the
+  // pull's velocity: a critically damped spring of this time constant [s] (MujocoWorld::
+  // applyPull), by a force of at most max_pull_weights times the robot's weight.
+  double pull_time_constant = 0.02;
+  double max_pull_weights = 3.0;
+  // A foot touches a side face (r1, r4) where the ground's normal is within this of the
+  // horizontal (|n_z| below it): steeper than 60 degrees.
+  double face_normal_z = 0.5;
 };
 
 // The MJCF model of `robot` (body box, per leg coxa/femur/tibia capsules on hinges with
-// the geometry's axes, axis errors and limits, foot spheres, a ground plane, one torque
-// motor per joint named <leg>_<joint>). Throws std::invalid_argument for an unusable
-// geometry (non-positive lengths or masses, non-finite numbers).
-std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& options);
+// the geometry's axes, axis errors and limits, foot spheres, one torque motor per joint
+// named <leg>_<joint>, a clamp per foot) on `terrain`'s ground (the floor: a plane, or
+// boxes along a ramped profile; each column a box). Throws std::invalid_argument for an
+// unusable geometry (non-positive lengths or masses, non-finite numbers) or a terrain of
+// more columns than the physical world builds.
+std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& options,
+                           const Terrain& terrain = Terrain());
 
 class MujocoWorld : public World {
  public:
   static constexpr double kNoSupportPolygon = -1.0;
 
-  // Puts the robot in config.start on flat ground and lets it settle. Throws
+  // Puts the robot in config.start on the scenario's terrain and lets it settle. Throws
   // std::invalid_argument naming the problem for a scenario the physical world does not
-  // model (terrain, disturbances), an unreachable start posture or a model MuJoCo rejects.
+  // model (compliant ground, ramps along both axes), an unreachable start posture or a
+  // model MuJoCo rejects.
   MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelOptions options = {});
   ~MujocoWorld() override;
   MujocoWorld(const MujocoWorld&) = delete;
@@ -85,6 +101,9 @@ class MujocoWorld : public World {
   const RobotGeometry& robot() const override { return robot_; }
   const WorldConfig& config() const override { return config_; }
   const PhysicalModelOptions& options() const { return options_; }
+  const Terrain& terrain() const override { return terrain_; }
+  // Whether the clamp of scenario clamp_foot holds the leg's foot now.
+  bool clamped(LegId id) const { return clamped_[index(id)]; }
 
   // The motors' torques of the last physics step [N m]; the targets of the MIT law [rad].
   const JointAngles& jointTorque(LegId id) const { return torque_[index(id)]; }
@@ -96,10 +115,16 @@ class MujocoWorld : public World {
  private:
   struct Mujoco;
   struct GroundContacts {
-    std::array<double, kLegCount> normal_force{};  // of the ground on each foot [N]
-    std::array<Eigen::Vector3d, kLegCount> point{};  // where (meaningful where the force is > 0)
+    std::array<double, kLegCount> load{};  // vertical force of the ground on each foot [N]
+    std::array<Eigen::Vector3d, kLegCount> point{};  // where (meaningful where the load is > 0)
+    // The outward normal of a side face the foot touches (zero if none), world frame.
+    std::array<Eigen::Vector3d, kLegCount> face_normal{};
+    std::array<bool, kLegCount> tibia_touches{}, femur_touches{};
     bool body_on_ground = false;
   };
+  bool active(const std::vector<LegWindow>& windows, int leg) const;
+  void clampFeet();
+  void applyPull();
   GroundContacts groundContacts() const;
   void runTick(const std::array<JointAngles, kLegCount>& velocity);
   void positionsOfTheState();
@@ -120,8 +145,16 @@ class MujocoWorld : public World {
   std::array<JointAngles, kLegCount> target_{};
   std::array<JointAngles, kLegCount> torque_{};
   std::array<double, kLegCount> slip_{};  // of each foot over the current tick [m]
-  std::array<double, kLegCount> force_sum_{};  // normal force summed over the tick's physics steps [N]
+  std::array<double, kLegCount> force_sum_{};  // vertical ground force on each foot summed over the tick's physics steps [N]
   bool body_touched_ = false;  // the body box touched the ground in one of the tick's physics steps
+  // Of the tick's physics steps: the last side face each foot touched (zero: none), and
+  // whether its tibia or femur touched the ground.
+  std::array<Eigen::Vector3d, kLegCount> face_normal_{};
+  std::array<bool, kLegCount> tibia_touched_{}, femur_touched_{};
+  std::array<bool, kLegCount> clamped_{};
+  Terrain terrain_;
+  // Of each pull in its window: where the body was and the physics time when it began.
+  std::vector<std::optional<std::pair<Eigen::Vector3d, double>>> pull_start_;
   std::array<LegOutput, kLegCount> legs_{};
   BodyOutput body_;
   WorldCounters counters_;
