@@ -50,6 +50,7 @@ LegCommandInput fromLegCommandMessage(const leg_command_t& msg) {
   LegCommandInput input;
   input.velocity = JointAngles(msg.velocity[0], msg.velocity[1], msg.velocity[2]);
   input.valid = input.velocity.allFinite();
+  input.stance = msg.state == 0;
   if (!input.valid) input.velocity.setZero();
   return input;
 }

@@ -17,6 +17,7 @@ namespace walknet {
 namespace {
 
 constexpr double kHalfPi = 1.5707963267948966;
+constexpr double kGravity = 9.81;  // the model's gravity [m/s^2]
 constexpr const char* kJointNames[3] = {"alpha", "beta", "gamma"};
 // Slips smaller than this are rounding, not slip [m] (as in the kinematic world).
 constexpr double kSlipCounted = 1e-6;
@@ -136,7 +137,7 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     // Euler: the MIT law's damping is explicit in the torque; at 1 kHz and these inertias
     // it is far inside the step's stability bound (docs/simulator.md).
-    << "  <option timestep=\"" << o.physics_dt << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\" cone=\"" << o.friction_cone << "\" impratio=\"" << o.impratio << "\" noslip_iterations=\"" << o.noslip_iterations << "\"/>\n"
+    << "  <option timestep=\"" << o.physics_dt << "\" integrator=\"Euler\" gravity=\"0 0 " << -kGravity << "\" cone=\"" << o.friction_cone << "\" impratio=\"" << o.impratio << "\" noslip_iterations=\"" << o.noslip_iterations << "\"/>\n"
     << "  <default>\n"
     << "    <joint type=\"hinge\" armature=\"" << o.armature << "\" limited=\"true\"/>\n"
     // Only the ground collides with the robot (body box, feet, femurs and tibias): a leg
@@ -353,7 +354,7 @@ void MujocoWorld::positionsOfTheState() {
 void MujocoWorld::runTick(const std::array<JointAngles, kLegCount>& velocity) {
   slip_.fill(0.0);
   force_sum_.fill(0.0);
-  body_touched_ = false;
+  body_load_sum_ = 0.0;
   for (Eigen::Vector3d& n : face_normal_) n.setZero();
   tibia_touched_.fill(false);
   femur_touched_.fill(false);
@@ -417,7 +418,7 @@ void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity
   // Slip: the speed over the ground of the foot's material point at its contact, while it
   // carries load (a foot that rolls on its sphere as the tibia turns does not slip).
   const GroundContacts contacts = groundContacts();
-  body_touched_ = body_touched_ || contacts.body_on_ground;
+  body_load_sum_ += contacts.body_load;
   for (int i = 0; i < kLegCount; ++i) {
     const std::size_t l = std::size_t(i);
     force_sum_[l] += contacts.load[l];
@@ -483,7 +484,7 @@ void MujocoWorld::applyPull() {
     const double speed = Eigen::Vector3d(velocity6[3], velocity6[4], velocity6[5]).dot(along);
     const double behind = (pull_start_[p]->first + pull.velocity * (d->time - pull_start_[p]->second) - at).dot(along);
     const double omega = 1.0 / options_.pull_time_constant, mass = totalMass();
-    const double cap = options_.max_pull_weights * mass * 9.81;
+    const double cap = options_.max_pull_weights * mass * kGravity;
     const double f =
         std::clamp(mass * (omega * omega * behind + 2 * omega * (pull.velocity.norm() - speed)), -cap, cap);
     for (int k = 0; k < 3; ++k) force[k] += f * along[k];
@@ -499,6 +500,13 @@ void MujocoWorld::step(const LegCommands& commands) {
     // Scenario block_stance: a leg standing in its window is held where it is (its motors
     // keep their targets), whatever it is commanded.
     if (legs_[std::size_t(i)].ground_contact && active(config_.block_stance, i)) continue;
+    // A swing starts its targets from where the joints are, as hw_bridge's do (its stance
+    // targets start from the measured angles every cycle): in stance they lag the angles by
+    // the load's deflection (tau / kp, 0.12 rad at beta), which the lift would otherwise
+    // spend unloading the leg with the foot still on the ground (measured at 0.15 m/s:
+    // 44 % of the swing ticks loaded, 2.23 m in 20 s; from the angles: 28 %, 2.82 m).
+    if (commanded_stance_[std::size_t(i)] && !c.stance) target_[std::size_t(i)] = measuredAngles(i);
+    commanded_stance_[std::size_t(i)] = c.stance;
     // NaN never reaches a motor: a non-finite command keeps the leg's targets where they are.
     if (!c.velocity.allFinite()) {
       ++counters_.non_finite_commands;
@@ -528,21 +536,21 @@ MujocoWorld::GroundContacts MujocoWorld::groundContacts() const {
     const bool ground_first = mj_->ground(contact.geom1);
     if (!ground_first && !mj_->ground(contact.geom2)) continue;
     const int other = ground_first ? contact.geom2 : contact.geom1;
-    if (other == mj_->torso_geom) g.body_on_ground = true;
+    // The contact frame's rows: the normal (from geom1 to geom2), two tangents; the force
+    // in it pushes geom2 along the normal. The ground's force on `other`, world frame:
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(contact.frame);
+    const double sign = ground_first ? 1.0 : -1.0;
+    const Eigen::Vector3d on_other = sign * frame.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
+    const Eigen::Vector3d outward = sign * frame.row(0).transpose();
+    if (other == mj_->torso_geom) g.body_load += std::max(0.0, on_other.z());
     for (int i = 0; i < kLegCount; ++i) {
       const std::size_t l = std::size_t(i);
       if (other == mj_->tibia_geom[l]) g.tibia_touches[l] = true;
       if (other == mj_->femur_geom[l]) g.femur_touches[l] = true;
       if (other != mj_->foot_geom[l]) continue;
-      // The contact frame's rows: the normal (from geom1 to geom2), two tangents; the force
-      // in it pushes geom2 along the normal. The ground's force on the foot, world frame:
-      mjtNum f[6];
-      mj_contactForce(m, d, c, f);
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(contact.frame);
-      const double sign = ground_first ? 1.0 : -1.0;
-      const Eigen::Vector3d on_foot = sign * frame.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
-      const Eigen::Vector3d outward = sign * frame.row(0).transpose();
-      g.load[l] += std::max(0.0, on_foot.z());
+      g.load[l] += std::max(0.0, on_other.z());
       g.point[l] = Eigen::Vector3d(contact.pos[0], contact.pos[1], contact.pos[2]);
       if (std::abs(outward.z()) < options_.face_normal_z) g.face_normal[l] = outward;
     }
@@ -560,7 +568,9 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
   // contact sensor read at that instant reported a lift-off in mid-stance.
   std::array<double, kLegCount> load{};
   for (int i = 0; i < kLegCount; ++i) load[std::size_t(i)] = force_sum_[std::size_t(i)] / substeps_;
-  const bool body_on_ground = body_touched_;
+  // Lying on the ground: the body box carries a good part of the weight (a belly that only
+  // brushes a step's edge while the legs carry it has not fallen).
+  const bool body_on_ground = body_load_sum_ / substeps_ > options_.fallen_weight_share * totalMass() * kGravity;
   const Pose pose = bodyPose();
   int on_ground = 0;
   double largest_slip = 0;
@@ -574,7 +584,10 @@ void MujocoWorld::updateOutputs(const std::array<JointAngles, kLegCount>& previo
     out.velocity = (out.angles - previous_angles[std::size_t(i)]) / dt;
     out.load = load[std::size_t(i)];
     out.tarsus = 0.0;  // no tarsus spring: the compliance is the motors'
-    out.ground_contact = out.load > options_.contact_force;
+    // A Schmitt trigger, as a foot switch or a thresholded force sensor has: a foot that
+    // lands softly carries a few newtons for a tick or two before the body's weight comes
+    // onto it, and one threshold made it touch down, lift off and touch down again.
+    out.ground_contact = out.load > (out.ground_contact ? options_.release_force : options_.contact_force);
     out.obstacle = {};
     if (!out.ground_contact) {
       // What the avoidance reflex is told of a leg off the ground (as the kinematic world

@@ -23,6 +23,9 @@ namespace walknet {
 struct LegCommandInput {
   JointAngles velocity = JointAngles::Zero();  // alpha, beta, gamma [rad/s]
   bool valid = false;
+  // The agent is in stance (leg_command_t.state 0). The kinematic world does not read it;
+  // the physical world's motors start a swing's position targets from the measured angles.
+  bool stance = false;
 };
 using LegCommands = std::array<LegCommandInput, kLegCount>;
 

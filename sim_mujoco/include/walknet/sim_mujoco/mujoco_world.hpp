@@ -53,8 +53,11 @@ struct PhysicalModelOptions {
   std::string friction_cone = "elliptic";  // pyramidal or elliptic
   double impratio = 10.0;           // frictional over normal impedance (> 1: stiffer friction)
   int noslip_iterations = 0;        // MuJoCo's post-solver that removes the soft contacts' creep
-  double contact_force = 3.0;       // a foot touches the ground above this normal force [N]
-  // The body has fallen when its box touches the ground or its origin is below this [m].
+  double contact_force = 3.0;       // a foot touches the ground above this vertical force [N]
+  double release_force = 1.0;       // ... and leaves it below this one [N]
+  // The body has fallen when its box carries more than this share of the robot's weight
+  // (tick mean), or its origin is less than fallen_height above the surface under it [m].
+  double fallen_weight_share = 0.25;
   double fallen_height = 0.08;
   double settle_time = 1.0;         // physics time the robot stands in its start posture before tick 0 [s]
   // A pull (scenario pull) draws the body along the pull's line to a point moving at the
@@ -120,7 +123,7 @@ class MujocoWorld : public World {
     // The outward normal of a side face the foot touches (zero if none), world frame.
     std::array<Eigen::Vector3d, kLegCount> face_normal{};
     std::array<bool, kLegCount> tibia_touches{}, femur_touches{};
-    bool body_on_ground = false;
+    double body_load = 0.0;  // vertical force of the ground on the body box [N]
   };
   bool active(const std::vector<LegWindow>& windows, int leg) const;
   void clampFeet();
@@ -146,12 +149,13 @@ class MujocoWorld : public World {
   std::array<JointAngles, kLegCount> torque_{};
   std::array<double, kLegCount> slip_{};  // of each foot over the current tick [m]
   std::array<double, kLegCount> force_sum_{};  // vertical ground force on each foot summed over the tick's physics steps [N]
-  bool body_touched_ = false;  // the body box touched the ground in one of the tick's physics steps
+  double body_load_sum_ = 0.0;  // the ground's vertical force on the body box, summed over the tick [N]
   // Of the tick's physics steps: the last side face each foot touched (zero: none), and
   // whether its tibia or femur touched the ground.
   std::array<Eigen::Vector3d, kLegCount> face_normal_{};
   std::array<bool, kLegCount> tibia_touched_{}, femur_touched_{};
   std::array<bool, kLegCount> clamped_{};
+  std::array<bool, kLegCount> commanded_stance_{};  // the leg's last valid command was a stance one
   Terrain terrain_;
   // Of each pull in its window: where the body was and the physics time when it began.
   std::vector<std::optional<std::pair<Eigen::Vector3d, double>>> pull_start_;
