@@ -15,7 +15,46 @@ double jointVelocity(const JointImpedance& c, double angle, double dt) {
   return (error + c.velocity / rate) * -std::expm1(-rate * dt) / dt;
 }
 
+LegCommands KinematicMotorWorld::jointVelocities(const JointImpedances& commands, double dt) const {
+  LegCommands velocities;
+  for (LegId leg : kAllLegs) {
+    LegCommandInput& in = velocities[static_cast<std::size_t>(index(leg))];
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const auto& c = commands[static_cast<std::size_t>(index(leg))][static_cast<std::size_t>(j)];
+      if (!c) continue;  // a motor out of motor mode gives no torque: its joint stays
+      in.velocity[j] = jointVelocity(*c, world_.leg(leg).angles[j], dt);
+      in.valid = true;
+    }
+  }
+  return velocities;
+}
+
+void KinematicMotorWorld::step(const JointImpedances& commands, double dt) { world_.step(jointVelocities(commands, dt), dt); }
+
+JointState KinematicMotorWorld::joint(LegId id, int joint) const {
+  const LegOutput& leg = world_.leg(id);
+  return {leg.angles[joint], leg.velocity[joint], jointTorques(id)[joint]};
+}
+
+Eigen::Vector3d KinematicMotorWorld::jointTorques(LegId id) const {
+  const LegOutput& leg = world_.leg(id);
+  if (!leg.ground_contact) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d force_body = world_.body().pose.rotation.transpose() * Eigen::Vector3d(0.0, 0.0, leg.load);
+  // Static balance, the relation hw_bridge inverts for its load estimate.
+  return -world_.kinematics(id).jacobian(leg.angles).transpose() * force_body;
+}
+
 WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& codec,
+                         std::map<std::string, CanBus*> buses)
+    : WorldMotors(std::make_unique<KinematicMotorWorld>(world), std::move(map), codec, std::move(buses)) {}
+
+WorldMotors::WorldMotors(std::unique_ptr<MotorWorld> owned, JointMap map, const MotorCodec& codec,
+                         std::map<std::string, CanBus*> buses)
+    : WorldMotors(*owned, std::move(map), codec, std::move(buses)) {
+  owned_world_ = std::move(owned);
+}
+
+WorldMotors::WorldMotors(MotorWorld& world, JointMap map, const MotorCodec& codec,
                          std::map<std::string, CanBus*> buses)
     : world_(world), map_(std::move(map)), codec_(codec), buses_(std::move(buses)) {
   std::map<std::string, std::vector<CanFilter>> filters;
@@ -94,43 +133,36 @@ void WorldMotors::handle(CanBus& bus, const CanFrame& frame) {
 
 ShaftState WorldMotors::shaft(const Motor& m) const {
   const JointConfig& c = *m.config;
-  const LegOutput& leg = world_.leg(c.leg);
-  return {c.motorPosition(leg.angles[c.joint]), c.motorVelocity(leg.velocity[c.joint]),
-          c.motorTorque(jointTorques(c.leg)[c.joint])};
+  const JointState joint = world_.joint(c.leg, c.joint);
+  return {c.motorPosition(joint.angle), c.motorVelocity(joint.velocity), c.motorTorque(joint.torque)};
 }
 
 JointImpedance WorldMotors::jointCommand(const Motor& m) const {
   const JointConfig& c = *m.config;
   const MotorCommand& command = m.firmware->command();
-  // Motor side -> joint side: the gains back through the gear (JointConfig::motorGain).
+  // Motor side -> joint side: the gains back through the gear (JointConfig::motorGain),
+  // the torques forward through it (a reversed motor swaps the ends of its range).
   const double g2 = c.gear_ratio * c.gear_ratio;
-  return {c.jointAngle(command.position), c.jointVelocity(command.velocity), command.kp * g2, command.kd * g2};
+  const MotorRanges& ranges = m.firmware->ranges();
+  const double a = c.jointTorque(ranges.torque.min), b = c.jointTorque(ranges.torque.max);
+  return {c.jointAngle(command.position), c.jointVelocity(command.velocity), command.kp * g2, command.kd * g2,
+          c.jointTorque(command.torque), std::min(a, b), std::max(a, b)};
 }
 
-Eigen::Vector3d WorldMotors::jointTorques(LegId id) const {
-  const LegOutput& leg = world_.leg(id);
-  if (!leg.ground_contact) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d force_body = world_.body().pose.rotation.transpose() * Eigen::Vector3d(0.0, 0.0, leg.load);
-  // Static balance, the relation hw_bridge inverts for its load estimate.
-  return -world_.kinematics(id).jacobian(leg.angles).transpose() * force_body;
-}
-
-LegCommands WorldMotors::jointVelocities(double dt) const {
-  LegCommands commands;
-  for (LegId leg : kAllLegs) {
-    LegCommandInput& in = commands[static_cast<std::size_t>(index(leg))];
-    for (int j = 0; j < kJointsPerLeg; ++j) {
-      const Motor& m = motors_[slot(leg, j)];
-      if (!m.firmware->motorMode()) continue;  // a motor out of motor mode gives no torque: its joint stays
-      in.velocity[j] = jointVelocity(jointCommand(m), world_.leg(leg).angles[j], dt);
-      in.valid = true;
-    }
-  }
+JointImpedances WorldMotors::commands() const {
+  JointImpedances commands;
+  for (const Motor& m : motors_)
+    if (m.firmware->motorMode())
+      commands[static_cast<std::size_t>(index(m.config->leg))][static_cast<std::size_t>(m.config->joint)] = jointCommand(m);
   return commands;
 }
 
+Eigen::Vector3d WorldMotors::jointTorques(LegId leg) const {
+  return {world_.joint(leg, 0).torque, world_.joint(leg, 1).torque, world_.joint(leg, 2).torque};
+}
+
 void WorldMotors::step(double dt) {
-  world_.step(jointVelocities(dt), dt);
+  world_.step(commands(), dt);
   ++counters_.steps;
 }
 

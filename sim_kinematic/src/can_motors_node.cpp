@@ -10,11 +10,8 @@
 #include "walknet/sim_kinematic/sim_messages.hpp"
 
 namespace walknet {
-namespace {
-constexpr const char* kProcessName = "sim_kinematic";
-}  // namespace
 
-CanMotorsNode::CanMotorsNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, WorldMotors& motors,
+CanMotorsNode::CanMotorsNode(MessageBus& bus, const Clock& clock, const World& world, WorldMotors& motors,
                              const Channels& channels, CanMotorsNodeOptions options)
     : bus_(bus), clock_(clock), world_(world), motors_(motors), channels_(channels), options_(std::move(options)) {
   start_x_ = world_.body().pose.translation.x();
@@ -108,7 +105,7 @@ std::string CanMotorsNode::summaryLine() const {
   const double wall = seconds(clock_.now() - started_);
   std::ostringstream s;
   s.precision(4);
-  s << "sim_kinematic (CAN) done: " << c.steps << " steps, " << world_.time() << " s simulated in " << wall
+  s << options_.process_name << " (CAN) done: " << c.steps << " steps, " << world_.time() << " s simulated in " << wall
     << " s; body at x=" << b.pose.translation.x() << " y=" << b.pose.translation.y() << " m, moved "
     << std::hypot(b.pose.translation.x() - start_x_, b.pose.translation.y() - start_y_) << " m; falls "
     << world_.counters().falls << ", touch-downs " << world_.counters().touch_downs << "; frames " << c.frames_received
@@ -133,7 +130,7 @@ void CanMotorsNode::maybeReportStatus(bool force) {
   status.messages_received = static_cast<int64_t>(motors_.counters().frames_received);
   status.messages_dropped = static_cast<int64_t>(motors_.counters().unknown_frames);
   status.detail = statusLine();
-  publishProcessStatus(bus_, channels_, kProcessName, status, options_.wall_utime());
+  publishProcessStatus(bus_, channels_, options_.process_name, status, options_.wall_utime());
   if (options_.print_status && !force) std::fprintf(stderr, "%s\n", status.detail.c_str());
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// The CAN-mode sim_kinematic process without its main() (docs/simulator.md, "CAN mode"):
+// The CAN-mode world process (sim_kinematic, sim_mujoco --io can) without its main()
+// (docs/simulator.md, "CAN mode"):
 // answers the motors' CAN frames as they arrive, steps the world when frames come at least
 // 3/4 of a period after the last step (and at a fixed rate of the injected clock while none
 // come), and publishes on the message bus only what is not the robot's: the true
@@ -29,6 +30,7 @@ struct CanMotorsNodeOptions {
   // e-stop): a stalled VM must not step it.
   bool lockstep = false;
   std::function<std::int64_t()> wall_utime = wallClockUtime;  // stamps SIM_GROUND_TRUTH and status
+  std::string process_name = "sim_kinematic";  // of STATUS_<name> and the summary
 };
 
 class CanMotorsNode {
@@ -39,7 +41,8 @@ class CanMotorsNode {
   // must not turn into one huge step.
   static constexpr double kMaxStepPeriods = 3.0;
 
-  CanMotorsNode(MessageBus& bus, const Clock& clock, KinematicWorld& world, WorldMotors& motors,
+  // `world` is what `motors` drive (its body and counters are reported).
+  CanMotorsNode(MessageBus& bus, const Clock& clock, const World& world, WorldMotors& motors,
                 const Channels& channels, CanMotorsNodeOptions options);
 
   // Until `stop()` or the duration: answer frames, step on time. `wait(timeout)` blocks
@@ -58,7 +61,7 @@ class CanMotorsNode {
 
   MessageBus& bus_;
   const Clock& clock_;
-  KinematicWorld& world_;
+  const World& world_;
   WorldMotors& motors_;
   Channels channels_;
   CanMotorsNodeOptions options_;

@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <optional>
 
 #include "walknet/kinematics/body_fit.hpp"
 #include "walknet/kinematics/geometry.hpp"
@@ -24,6 +26,24 @@ struct LegCommandInput {
   bool valid = false;
 };
 using LegCommands = std::array<LegCommandInput, kLegCount>;
+
+// One motor's impedance command on the joint side (the joint map's direction, zero offset
+// and gear ratio applied): the motor's torque is
+// tau = clamp(kp (position - q) + kd (velocity - q') + torque, min_torque, max_torque).
+// The CAN mode (docs/simulator.md) drives the worlds with what the motors got on the wire.
+struct JointImpedance {
+  double position = 0.0;  // p* [rad]
+  double velocity = 0.0;  // v* [rad/s]
+  double kp = 0.0;        // [N m/rad]
+  double kd = 0.0;        // [N m s/rad]
+  double torque = 0.0;    // feed-forward [N m]
+  // The motor's torque range on the joint side, which the firmware clamps to [N m].
+  double min_torque = -std::numeric_limits<double>::infinity();
+  double max_torque = std::numeric_limits<double>::infinity();
+};
+// Per leg and joint (alpha, beta, gamma) the command in force; none: the motor is out of
+// motor mode and gives no torque.
+using JointImpedances = std::array<std::array<std::optional<JointImpedance>, 3>, kLegCount>;
 
 // Obstacle inputs of the swing net's avoidance reflex (docs/model.md, "Avoidance reflex").
 enum ObstacleInput : int {
