@@ -21,9 +21,18 @@ target_link_libraries(walknet_sim_mujoco_core
   PRIVATE walknet_mujoco_lib walknet::warnings)
 add_library(walknet::sim_mujoco_core ALIAS walknet_sim_mujoco_core)
 
-# The process: SimNode (sim_kinematic's node, on any World) over LCM.
+#   walknet::sim_mujoco_can  the CAN mode: MujocoMotorWorld, the physical world behind
+#   sim_kinematic's WorldMotors (the robot's 18 motors on CAN for hw_bridge); no LCM.
+add_library(walknet_sim_mujoco_can src/mujoco_motors.cpp)
+target_link_libraries(walknet_sim_mujoco_can
+  PUBLIC walknet::sim_mujoco_core walknet::sim_kinematic_can
+  PRIVATE walknet::warnings)
+add_library(walknet::sim_mujoco_can ALIAS walknet_sim_mujoco_can)
+
+# The process: SimNode (sim_kinematic's node, on any World) over LCM, or CanMotorsNode
+# (--io can).
 add_executable(sim_mujoco src/main.cpp)
-target_link_libraries(sim_mujoco PRIVATE walknet::sim_mujoco_core walknet::sim_kinematic_node walknet::lcm_bus
+target_link_libraries(sim_mujoco PRIVATE walknet::sim_mujoco_core walknet::sim_mujoco_can walknet::sim_kinematic_node walknet::lcm_bus
                                          walknet::program walknet::config_file CLI11::CLI11 spdlog::spdlog walknet::warnings)
 # mujoco_walk_probe [v_ref duration beta_kp alpha_gamma_kp friction cone impratio noslip]:
 # the closed loop in the physical world on flat ground; prints distance, falls, slip.

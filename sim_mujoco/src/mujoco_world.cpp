@@ -246,10 +246,11 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   mj_forward(m, d);
   std::array<JointAngles, kLegCount> still;
   for (JointAngles& w : still) w.setZero();
+  const Drive hold = [&] { return velocityDrive(still); };
   const int settle_steps = static_cast<int>(std::lround(options_.settle_time / options_.physics_dt));
-  for (int k = 0; k < settle_steps; ++k) physicsStep(still);
+  for (int k = 0; k < settle_steps; ++k) physicsStep(hold());
   // Tick 0's sensors: the last tick's length of the settling (its slip is not the walk's).
-  runTick(still);
+  runTick(hold);
   slip_.fill(0.0);
   physics_steps_ = 0;
   d->time = 0;
@@ -275,11 +276,11 @@ void MujocoWorld::positionsOfTheState() {
 
 // One tick of physics: substeps_ servo periods, what the sensors sum over them from zero,
 // and the positions brought up to the state.
-void MujocoWorld::runTick(const std::array<JointAngles, kLegCount>& velocity) {
+void MujocoWorld::runTick(const Drive& drive) {
   slip_.fill(0.0);
   force_sum_.fill(0.0);
   body_touched_ = false;
-  for (int k = 0; k < substeps_; ++k) physicsStep(velocity);
+  for (int k = 0; k < substeps_; ++k) physicsStep(drive());
   positionsOfTheState();
 }
 
@@ -311,24 +312,45 @@ Pose MujocoWorld::bodyPose() const {
   return pose;
 }
 
-// One servo period: the MIT law at each joint, tau = kp (q_des - q) + kd (qd_des - qd),
-// q_des advanced by the commanded velocity qd_des over the period.
-void MujocoWorld::physicsStep(const std::array<JointAngles, kLegCount>& velocity) {
+// The velocity commands as the MIT law's targets: q_des advanced by the commanded velocity
+// qd_des over the period, within the limits and the tracking error, the joint map's gains.
+JointImpedances MujocoWorld::velocityDrive(const std::array<JointAngles, kLegCount>& velocity) {
+  const double h = options_.physics_dt;
+  JointImpedances drive;
+  for (int i = 0; i < kLegCount; ++i) {
+    const LegGeometry& g = robot_.legs[std::size_t(i)];
+    const JointAngles q = measuredAngles(i);
+    JointAngles& target = target_[std::size_t(i)];
+    for (int j = 0; j < 3; ++j) {
+      const JointDrive& motor = options_.drive[std::size_t(j)];
+      double t = g.limits[std::size_t(j)].clamp(target[j] + velocity[std::size_t(i)][j] * h);
+      t = std::clamp(t, q[j] - options_.max_tracking_error, q[j] + options_.max_tracking_error);
+      target[j] = t;
+      drive[std::size_t(i)][std::size_t(j)] =
+          JointImpedance{t, velocity[std::size_t(i)][j], motor.kp, motor.kd, 0.0, -motor.max_torque, motor.max_torque};
+    }
+  }
+  return drive;
+}
+
+// One servo period: the MIT law at each joint, tau = kp (q_des - q) + kd (qd_des - qd) + tau_ff,
+// within the command's torque range and the model's motor limit (so that the torque
+// reported is the one applied); no command, no torque.
+void MujocoWorld::physicsStep(const JointImpedances& drive) {
   const mjModel* m = mj_->model;
   mjData* d = mj_->data;
   const double h = options_.physics_dt;
   for (int i = 0; i < kLegCount; ++i) {
-    const LegGeometry& g = robot_.legs[std::size_t(i)];
     const JointAngles q = measuredAngles(i);
     const JointAngles qd = measuredVelocity(i);
-    JointAngles& target = target_[std::size_t(i)];
     for (int j = 0; j < 3; ++j) {
-      const JointDrive& drive = options_.drive[std::size_t(j)];
-      double t = g.limits[std::size_t(j)].clamp(target[j] + velocity[std::size_t(i)][j] * h);
-      t = std::clamp(t, q[j] - options_.max_tracking_error, q[j] + options_.max_tracking_error);
-      target[j] = t;
-      const double tau = std::clamp(drive.kp * (t - q[j]) + drive.kd * (velocity[std::size_t(i)][j] - qd[j]),
-                                    -drive.max_torque, drive.max_torque);
+      const std::optional<JointImpedance>& c = drive[std::size_t(i)][std::size_t(j)];
+      const double cap = options_.drive[std::size_t(j)].max_torque;
+      const double tau =
+          c ? std::clamp(std::clamp(c->kp * (c->position - q[j]) + c->kd * (c->velocity - qd[j]) + c->torque,
+                                    c->min_torque, c->max_torque),
+                         -cap, cap)
+            : 0.0;
       torque_[std::size_t(i)][j] = tau;
       d->ctrl[mj_->actuator[std::size_t(i)][std::size_t(j)]] = tau;
     }
@@ -368,12 +390,34 @@ void MujocoWorld::step(const LegCommands& commands) {
     }
     velocity[std::size_t(i)] = c.velocity.cwiseMax(-config_.max_joint_speed).cwiseMin(config_.max_joint_speed);
   }
+  advance([&] { return velocityDrive(velocity); });
+}
+
+void MujocoWorld::stepMotors(const JointImpedances& commands) {
+  JointImpedances drive = commands;
+  for (auto& leg : drive)
+    for (std::optional<JointImpedance>& c : leg) {
+      if (!c) continue;
+      const bool finite = std::isfinite(c->position) && std::isfinite(c->velocity) && std::isfinite(c->kp) &&
+                          std::isfinite(c->kd) && std::isfinite(c->torque) && !std::isnan(c->min_torque) &&
+                          !std::isnan(c->max_torque);
+      if (!finite) {
+        ++counters_.non_finite_commands;
+        c.reset();
+      }
+    }
+  // The firmware holds its command: the same at every physics step of the tick.
+  advance([&] { return drive; });
+}
+
+// One tick: its physics, then the outputs against the tick before.
+void MujocoWorld::advance(const Drive& drive) {
   std::array<JointAngles, kLegCount> previous_angles;
   for (int i = 0; i < kLegCount; ++i) {
     previous_angles[std::size_t(i)] = legs_[std::size_t(i)].angles;
   }
   const Pose previous_pose = body_.pose;
-  runTick(velocity);
+  runTick(drive);
   ++tick_;
   ++counters_.steps;
   updateOutputs(previous_angles, previous_pose, true);

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -76,6 +77,12 @@ class MujocoWorld : public World {
   // config().dt of physics: dt / physics_dt MuJoCo steps, the MIT law at each. Throws
   // std::runtime_error if the simulation diverges (non-finite state).
   void step(const LegCommands& commands) override;
+  // The CAN mode (docs/simulator.md, "CAN mode"): config().dt of physics with each joint
+  // driven by its motor's own impedance command at every physics step (the motor's servo
+  // loop), tau = clamp(kp (p* - q) + kd (v* - q') + tau_ff, the command's torque range,
+  // the model's motor limit); a joint without a command gets no torque. A command with a
+  // non-finite number is none (counted in non_finite_commands): NaN never reaches MuJoCo.
+  void stepMotors(const JointImpedances& commands);
 
   double time() const override { return double(tick_) * config_.dt; }
   std::int64_t tick() const override { return tick_; }
@@ -88,6 +95,8 @@ class MujocoWorld : public World {
 
   // The motors' torques of the last physics step [N m]; the targets of the MIT law [rad].
   const JointAngles& jointTorque(LegId id) const { return torque_[index(id)]; }
+  // The joints' velocities at the last physics step (an encoder's, not the tick's mean) [rad/s].
+  JointAngles jointVelocity(LegId id) const { return measuredVelocity(index(id)); }
   const JointAngles& jointTarget(LegId id) const { return target_[index(id)]; }
   std::int64_t physicsSteps() const { return physics_steps_; }
   int physicsStepsPerTick() const { return substeps_; }
@@ -101,9 +110,14 @@ class MujocoWorld : public World {
     bool body_on_ground = false;
   };
   GroundContacts groundContacts() const;
-  void runTick(const std::array<JointAngles, kLegCount>& velocity);
+  // The motors' commands of one physics step.
+  using Drive = std::function<JointImpedances()>;
+  void advance(const Drive& drive);
+  void runTick(const Drive& drive);
   void positionsOfTheState();
-  void physicsStep(const std::array<JointAngles, kLegCount>& velocity);
+  // The velocity commands' drive: q_des advanced by one physics step, the joint map's gains.
+  JointImpedances velocityDrive(const std::array<JointAngles, kLegCount>& velocity);
+  void physicsStep(const JointImpedances& drive);
   void updateOutputs(const std::array<JointAngles, kLegCount>& previous_angles, const Pose& previous_pose,
                      bool count_events);
   JointAngles measuredAngles(int leg) const;
