@@ -9,3 +9,5 @@ walknet_add_test(mujoco_program_test.cpp LABELS integration LIBS walknet::lcm_bu
 add_dependencies(mujoco_program_test sim_mujoco scripted_legs)
 # The node harness both worlds' node tests share.
 target_include_directories(mujoco_node_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim_kinematic)
+# The CAN mode: the physical world behind WorldMotors on fake CAN buses.
+walknet_add_test(mujoco_motors_test.cpp LABELS unit LIBS walknet::sim_mujoco_can walknet::config_file)
