@@ -11,3 +11,9 @@ add_dependencies(mujoco_program_test sim_mujoco scripted_legs)
 target_include_directories(mujoco_node_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim_kinematic)
 # The CAN mode: the physical world behind WorldMotors on fake CAN buses.
 walknet_add_test(mujoco_motors_test.cpp LABELS unit LIBS walknet::sim_mujoco_can walknet::config_file)
+# The bridge through the physical world in one process: hw_bridge's node, the six agents and
+# the supervisor walk MujocoWorld behind WorldMotors (bridge_walk.hpp, fake CAN, fake clock).
+walknet_add_test(mujoco_bridge_walk_test.cpp LABELS unit
+  LIBS walknet::sim_mujoco_can walknet::bridge_rig walknet::hw_bridge_messages walknet::leg_agent_node
+       walknet::body_supervisor_node walknet::lcm_bus walknet::config_file)
+target_include_directories(mujoco_bridge_walk_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/hw_bridge)

@@ -1,0 +1,96 @@
+// Walking the physical world through hw_bridge in one process (fake CAN, fake clock): the
+// real bridge core and node, the six leg agents and the supervisor, with MujocoWorld
+// behind WorldMotors as the robot's 18 motors (docs/simulator.md, "CAN mode"). The
+// harness is bridge_walk_odometry_test's (bridge_walk.hpp); here the motors are physical:
+// the joints obey the bridge's impedance commands at every physics step, and the replies'
+// torques, from which the bridge estimates the feet's loads, are the ones applied.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "bridge_walk.hpp"
+#include "walknet/sim_mujoco/mujoco_motors.hpp"
+
+namespace walknet {
+namespace {
+
+using namespace bridge_walk;
+
+// The physical world on flat ground at the tick `dt` [s] (a whole number of physics steps).
+class MujocoWalkedWorld : public WalkedWorld {
+ public:
+  explicit MujocoWalkedWorld(double dt)
+      : world_(robot(), flatAt(dt), withJointMapTorques({}, loadJointMap(kLoopMap))), motors_(world_) {}
+  const World& world() const override { return world_; }
+  MotorWorld& motors() override { return motors_; }
+  void stepDirect(const LegCommands& commands, double dt) override {
+    if (std::abs(dt - world_.config().dt) > 1e-12) throw std::invalid_argument("the direct path steps one tick");
+    world_.step(commands);
+  }
+
+ private:
+  static WorldConfig flatAt(double dt) {
+    WorldConfig c = loadScenario(kConfig + "scenarios/flat.yaml");
+    c.dt = dt;
+    return c;
+  }
+  MujocoWorld world_;
+  MujocoMotorWorld motors_;
+};
+
+// The full loop's map with the bridge's stance as `compliant`.
+JointMap loopMap(bool compliant) {
+  JointMap map = loadJointMap(kLoopMap);
+  map.settings.compliant_stance = compliant;
+  return map;
+}
+
+// The robot's 100 Hz: the bridge every 10 ms, the world ticking at its 1 ms servo rate.
+AgentBridgeWalk throughCan(bool compliant_stance) {
+  return AgentBridgeWalk(0.01, 1, 0.15, Path::Sampled, 1, std::make_unique<MujocoWalkedWorld>(0.001),
+                         loopMap(compliant_stance));
+}
+
+// With integrated stance targets (compliant_stance false) the agents walk through the
+// bridge as far as straight on the physical world, and the bridge's odometry and load
+// estimate follow the physics. Measured (2026-12-25): 1.627 m in 12 s (directly 1.603 m),
+// odometry 1.531 m (-5.9 %), mean speed 0.128 reported against 0.136 m/s, 9 of 1200
+// cycles undetermined, the load estimate 2.2 N below the feet's true load on average
+// (rms 3.8 N; the legs' own weight and their swing dynamics are not in its static balance).
+TEST(MujocoBridgeWalk, TheAgentsWalkThePhysicalWorldThroughCanAndTheOdometryFollows) {
+  AgentBridgeWalk bridged = throughCan(false);
+  AgentBridgeWalk direct(0.01, 1, 0.15, Path::Direct, 1, std::make_unique<MujocoWalkedWorld>(0.01));
+  const WalkRecord r = bridged.walk(12.0), d = direct.walk(12.0);
+  SCOPED_TRACE(describe(r));
+  std::cout << "bridge: " << describe(r) << "\ndirect: " << describe(d) << "\n";
+  EXPECT_FALSE(r.fell);
+  EXPECT_FALSE(d.fell);
+  EXPECT_NEAR(r.true_distance, 1.63, 0.3);
+  EXPECT_GT(r.true_distance, 0.9 * d.true_distance);
+  EXPECT_NEAR(r.odometry_distance, r.true_distance, 0.1 * r.true_distance);
+  EXPECT_NEAR(r.reported_mean_speed, r.true_mean_speed, 0.1 * r.true_mean_speed);
+  EXPECT_NEAR(r.odometry_y, r.true_y, 0.1);
+  EXPECT_NEAR(r.odometry_yaw, r.true_yaw, 0.15);
+  EXPECT_LE(r.undetermined, 30);
+  EXPECT_NEAR(r.load_error_mean, -2.2, 1.2);
+  EXPECT_NEAR(r.load_error_rms, 3.8, 1.5);
+}
+
+// The bridge's shipped stance (compliant_stance true: each cycle's target is the measured
+// angle + v dt) gives a stance leg no stiffness, only damping: harmless in the kinematic
+// world, whose legs carry no weight through their motors, but in physics the body sinks
+// under its weight onto its joint stops and does not walk (measured: 0.199 m to 0.124 m
+// in 0.2 s, 0.097 m after 2 s, 5 mm moved in 12 s). Hence the test above without it.
+TEST(MujocoBridgeWalk, TheCompliantStanceGivesTheStanceLegsNoStiffnessAndTheBodySinks) {
+  AgentBridgeWalk bridged = throughCan(true);
+  const WalkRecord r = bridged.walk(3.0);
+  SCOPED_TRACE(describe(r));
+  EXPECT_LT(std::abs(r.true_distance), 0.1);
+  EXPECT_GT(r.undetermined, r.cycles / 2) << "the feet's loads are lost: the stance legs carry no torque";
+}
+
+}  // namespace
+}  // namespace walknet
