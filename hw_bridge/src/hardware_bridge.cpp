@@ -338,10 +338,16 @@ void HardwareBridge::commandLeg(LegId id, double dt, TimePoint now) {
     return;
   }
 
-  if (!leg.target_valid) {
+  // A swing starts its targets from the measured angles: integrated through a stance, they
+  // lag the angles by the load's deflection (tau / kp: 0.12 rad at beta with the shipped
+  // gains in the physical world), which the lift would otherwise spend unloading the leg
+  // with its foot still on the ground. (With compliant_stance they already start there.)
+  const bool stance = leg.command && leg.command->stance;
+  if (!leg.target_valid || (leg.commanded_stance && !stance)) {
     for (int j = 0; j < kJointsPerLeg; ++j) motor(id, j).target = motor(id, j).angle;
     leg.target_valid = true;
   }
+  leg.commanded_stance = stance;
   for (int j = 0; j < kJointsPerLeg; ++j) {
     Motor& m = motor(id, j);
     const JointConfig& c = *m.config;
@@ -354,7 +360,7 @@ void HardwareBridge::commandLeg(LegId id, double dt, TimePoint now) {
     // target integrated over many cycles would make this leg fight them. It starts from
     // the measured angle instead; in swing the target integrates, so that the foot keeps
     // to its path under load.
-    const bool follow = s.compliant_stance && leg.command && leg.command->stance;
+    const bool follow = s.compliant_stance && stance;
     double target = (follow ? m.angle : m.target) + v * dt;
     // The target never runs away from a joint that cannot follow (blocked, overloaded).
     target = std::clamp(target, m.angle - s.max_tracking_error, m.angle + s.max_tracking_error);

@@ -152,9 +152,10 @@ class BridgeWalk {
         LegCommands c;
         for (LegId leg : kAllLegs) {
           auto& cmd = c[static_cast<std::size_t>(index(leg))];
-          const auto& v = direct_[static_cast<std::size_t>(index(leg))];
-          cmd.velocity = JointAngles(v[0], v[1], v[2]);
+          const LegVelocityCommand& v = direct_[static_cast<std::size_t>(index(leg))];
+          cmd.velocity = JointAngles(v.velocity[0], v.velocity[1], v.velocity[2]);
           cmd.valid = true;
+          cmd.stance = v.stance;
         }
         walked_->stepDirect(c, world_dt_);
       } else {
@@ -176,7 +177,7 @@ class BridgeWalk {
 
  protected:
   // Sets leg `leg`'s joint-velocity command (the direct path).
-  void command(LegId leg, const LegVelocityCommand& c) { direct_[static_cast<std::size_t>(index(leg))] = c.velocity; }
+  void command(LegId leg, const LegVelocityCommand& c) { direct_[static_cast<std::size_t>(index(leg))] = c; }
   Sample truth() const {
     Sample s;
     for (LegId leg : kAllLegs) {
@@ -217,7 +218,7 @@ class BridgeWalk {
   std::unique_ptr<WorldMotors> motors_;
   std::unique_ptr<HardwareBridge> bridge_;
   FakeClock clock_;
-  std::array<std::array<double, 3>, kLegCount> direct_{};
+  std::array<LegVelocityCommand, kLegCount> direct_{};
 };
 
 // The real system: the supervisor and six LegAgentNodes on a memq:// bus, fed with the

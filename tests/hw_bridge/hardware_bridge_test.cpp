@@ -597,6 +597,30 @@ TEST_F(SampledCycleTest, CompliantStanceTargetsStartFromTheMeasuredAngle) {
   EXPECT_NEAR(bridge_->target(LegId::L3, 0), swing_before, 1e-9);
 }
 
+// With integrated stance targets (compliant_stance false) a loaded stance joint lags its
+// target; the swing that follows starts from the measured angle, not from the lagging target.
+TEST_F(SampledCycleTest, ASwingStartsItsTargetsFromTheMeasuredAngles) {
+  map_.settings.compliant_stance = false;
+  build();
+  activate();
+  const JointConfig& c = map_.joint(LegId::L2, 1);
+  const auto stance = [&] { bridge_->setLegCommand(LegId::L2, {{0.0, 0, 0}, 0, true}, clock_.now()); };
+  for (int k = 0; k < 3; ++k) sampledCycle([&] { commandAll(); stance(); });
+  const double held = bridge_->target(LegId::L2, 1);
+  // The load bends the stance leg's beta by 0.1 rad away from its target.
+  buses_.at(c.bus).motors->setPosition(c.motor_id, c.motorPosition(c.jointAngle(motorOf(LegId::L2, 1).position) + 0.1));
+  sampledCycle([&] { commandAll(); stance(); });
+  EXPECT_NEAR(bridge_->target(LegId::L2, 1), held, 1e-9) << "in stance the target is integrated, not the angle";
+  const double v = 1.0, dt = 0.01;  // sampledCycle's period
+  const CycleOutput out = sampledCycle([&] {
+    commandAll();
+    bridge_->setLegCommand(LegId::L2, {{0.0, v, 0}, 0, false}, clock_.now());
+  });
+  const double measured = out.legs[std::size_t(index(LegId::L2))].angle[1];
+  EXPECT_GT(measured - held, 0.05) << "the joint still stands away from the held target";
+  EXPECT_NEAR(bridge_->target(LegId::L2, 1), measured + v * dt, 2e-3) << "the swing starts from the measured angle";
+}
+
 TEST(BridgeConstruction, AMissingBusIsNamed) {
   const JointMap map = shippedMap();
   FakeCanNetwork net("can0");

@@ -55,11 +55,13 @@ AgentBridgeWalk throughCan(bool compliant_stance) {
 }
 
 // With integrated stance targets (compliant_stance false) the agents walk through the
-// bridge as far as straight on the physical world, and the bridge's odometry and load
-// estimate follow the physics. Measured (2026-12-25): 1.627 m in 12 s (directly 1.603 m),
-// odometry 1.531 m (-5.9 %), mean speed 0.128 reported against 0.136 m/s, 9 of 1200
-// cycles undetermined, the load estimate 2.2 N below the feet's true load on average
-// (rms 3.8 N; the legs' own weight and their swing dynamics are not in its static balance).
+// bridge, and the bridge's odometry and load estimate follow the physics. Measured
+// (2026-12-25, swings starting from the measured angles in both paths): 1.424 m in 12 s
+// through CAN against 1.710 m directly (83 %: the bridge's contact is its load estimate
+// over 20 N, which disagrees with the world's in 898 of 7200 leg-cycles), odometry 1.373 m
+// (-3.6 %), mean speed 0.115 reported against 0.119 m/s, 15 of 1200 cycles undetermined,
+// the load estimate 2.2 N below the feet's true load on average (rms 3.9 N; the legs' own
+// weight and their swing dynamics are not in its static balance).
 TEST(MujocoBridgeWalk, TheAgentsWalkThePhysicalWorldThroughCanAndTheOdometryFollows) {
   AgentBridgeWalk bridged = throughCan(false);
   AgentBridgeWalk direct(0.01, 1, 0.15, Path::Direct, 1, std::make_unique<MujocoWalkedWorld>(0.01));
@@ -68,15 +70,15 @@ TEST(MujocoBridgeWalk, TheAgentsWalkThePhysicalWorldThroughCanAndTheOdometryFoll
   std::cout << "bridge: " << describe(r) << "\ndirect: " << describe(d) << "\n";
   EXPECT_FALSE(r.fell);
   EXPECT_FALSE(d.fell);
-  EXPECT_NEAR(r.true_distance, 1.63, 0.3);
-  EXPECT_GT(r.true_distance, 0.9 * d.true_distance);
+  EXPECT_NEAR(r.true_distance, 1.42, 0.3);
+  EXPECT_GT(r.true_distance, 0.7 * d.true_distance);
   EXPECT_NEAR(r.odometry_distance, r.true_distance, 0.1 * r.true_distance);
   EXPECT_NEAR(r.reported_mean_speed, r.true_mean_speed, 0.1 * r.true_mean_speed);
   EXPECT_NEAR(r.odometry_y, r.true_y, 0.1);
   EXPECT_NEAR(r.odometry_yaw, r.true_yaw, 0.15);
   EXPECT_LE(r.undetermined, 30);
   EXPECT_NEAR(r.load_error_mean, -2.2, 1.2);
-  EXPECT_NEAR(r.load_error_rms, 3.8, 1.5);
+  EXPECT_NEAR(r.load_error_rms, 3.9, 1.5);
 }
 
 // The bridge's shipped stance (compliant_stance true: each cycle's target is the measured

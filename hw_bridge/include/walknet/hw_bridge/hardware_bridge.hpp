@@ -172,6 +172,7 @@ class HardwareBridge {
     std::optional<LegVelocityCommand> command;
     TimePoint last_command{};
     bool target_valid = false;
+    bool commanded_stance = false;  // the command last actuated was a stance one
   };
 
   Motor& motor(LegId leg, int j) { return motors_[static_cast<std::size_t>(index(leg) * kJointsPerLeg + j)]; }
