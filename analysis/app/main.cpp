@@ -86,12 +86,20 @@ int main(int argc, char** argv) {
   app.add_option("--gait-window", gait_options.window_s, "the gait diagram shows the last W simulated seconds [s]")
       ->capture_default_str()
       ->check(secondsAtLeast(0.0, false));
+  std::string stance_from = "contact";
+  app.add_option("--stance-from", stance_from,
+                 "contact: a leg stands while its foot touches the ground (the sensors'; the controllers' state where "
+                 "a leg has no sensor messages); controller: while its controller is in stance (the coordination's "
+                 "intent; in the physical world contact also comes and goes within a swing or a stance)")
+      ->check(CLI::IsMember({"contact", "controller"}))
+      ->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   walknet::BusOptions key;
   walknet::addKeyOption(app, key);
   CLI11_PARSE(app, argc, argv);
   setUpLogging("walknet_analyse", log_level);
+  options.stance_source = stance_from == "controller" ? StanceSource::ControllerState : StanceSource::GroundContact;
   installStopHandlers();
 
   try {
@@ -126,7 +134,7 @@ int main(int argc, char** argv) {
     if (log.damage.any()) spdlog::warn("{} is damaged: {}; read what could be read", log_path, describe(log.damage));
 
     const RunSummary summary = summarise(log.record, options);
-    const GaitTimeline timeline = buildGaitTimeline(log.record);
+    const GaitTimeline timeline = buildGaitTimeline(log.record, options.stance_source);
     const std::filesystem::path out(out_dir);
     std::filesystem::create_directories(out);
     writeOutputFile(out / "summary.json", toJson(summary).dump(2) + "\n");

@@ -37,7 +37,7 @@ int GaitTimeline::legsInStance(std::size_t i) const {
   return n;
 }
 
-GaitTimeline buildGaitTimeline(const RunRecord& record) {
+GaitTimeline buildGaitTimeline(const RunRecord& record, StanceSource prefer) {
   GaitTimeline t;
   t.ticks.reserve(record.body.size());
   t.time_s.reserve(record.body.size());
@@ -47,7 +47,8 @@ GaitTimeline buildGaitTimeline(const RunRecord& record) {
   }
   for (LegId leg : kAllLegs) {
     const int i = index(leg);
-    if (!record.sensor(leg).empty()) {
+    const bool by_state = prefer == StanceSource::ControllerState && !record.command(leg).empty();
+    if (!record.sensor(leg).empty() && !by_state) {
       t.source[i] = StanceSource::GroundContact;
       t.contact[i] = holdOntoTicks(t.ticks, record.sensor(leg), [](const LegSensorSample& s) {
         return s.ground_contact ? Contact::Stance : Contact::Swing;

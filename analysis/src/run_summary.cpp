@@ -323,7 +323,7 @@ RunSummary summarise(const RunRecord& record, const AnalysisOptions& options) {
   s.duplicate_ticks = record.duplicate_ticks;
   s.rejected_samples = record.rejected_samples;
 
-  const GaitTimeline timeline = buildGaitTimeline(record);
+  const GaitTimeline timeline = buildGaitTimeline(record, options.stance_source);
   s.tick_period_s = medianSpacing(timeline.time_s);
   s.window.start_s = std::min(options.skip_s, s.duration_s);
   s.window.end_s = s.duration_s;

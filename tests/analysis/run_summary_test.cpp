@@ -282,6 +282,33 @@ TEST(RunSummary, ControllerStateIsTheFallbackWithoutSensors) {
   for (const LegSummary& leg : s.legs) EXPECT_EQ(leg.stance_source, StanceSource::ControllerState);
 }
 
+// --stance-from controller: the gait from the controllers' state although the sensors
+// report every foot on the ground (as a foot dragged through a swing does in physics).
+TEST(RunSummary, TheGaitCanBeTakenFromTheControllersStateOverTheSensors) {
+  const RunRecord base = makeRecord(testing::tripodRun(), /*with_sensors=*/false);
+  RunRecordBuilder b;
+  for (const BodySample& body : base.body) {
+    b.addBody(body);
+    for (LegId leg : kAllLegs) {
+      LegSensorSample sensor;
+      sensor.tick = body.tick;
+      sensor.utime = body.utime;
+      sensor.angles = JointAngles(0.0, -0.3, 0.2);
+      sensor.ground_contact = true;
+      b.addSensor(leg, sensor);
+    }
+  }
+  for (LegId leg : kAllLegs)
+    for (const LegCommandSample& command : base.command(leg)) b.addCommand(leg, command);
+  const RunRecord dragged = std::move(b).build();
+  EXPECT_NE(summarise(dragged, AnalysisOptions{}).coordination.gait.gait, "tripod") << "by contact: all feet down";
+  AnalysisOptions by_state;
+  by_state.stance_source = StanceSource::ControllerState;
+  const RunSummary s = summarise(dragged, by_state);
+  EXPECT_EQ(s.coordination.gait.gait, "tripod");
+  for (const LegSummary& leg : s.legs) EXPECT_EQ(leg.stance_source, StanceSource::ControllerState);
+}
+
 TEST(RunSummary, NonFiniteSamplesAreDroppedNotPropagated) {
   RunRecordBuilder b;
   RunRecord base = makeRecord(testing::tripodRun());

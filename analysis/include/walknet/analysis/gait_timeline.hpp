@@ -31,7 +31,11 @@ struct GaitTimeline {
   int legsInStance(std::size_t i) const;
 };
 
-GaitTimeline buildGaitTimeline(const RunRecord& record);
+// Each leg's stance from its sensors' ground contact where the record has them (the
+// feet's truth), else from its controller's state; with `prefer` ControllerState from the
+// controller's state where the record has it (the coordination's intent: in the physical
+// world a foot's contact also comes and goes within a swing or a stance).
+GaitTimeline buildGaitTimeline(const RunRecord& record, StanceSource prefer = StanceSource::GroundContact);
 
 // One complete step cycle: lift-off, touch-down, next lift-off [s].
 struct StepCycle {

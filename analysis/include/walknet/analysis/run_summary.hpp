@@ -25,6 +25,8 @@ struct AnalysisOptions {
   std::vector<Perturbation> perturbations;
   // The robot's geometry, for the stance-foot heights (none without it).
   std::optional<RobotGeometry> robot;
+  // Where the gait's stance comes from (buildGaitTimeline).
+  StanceSource stance_source = StanceSource::GroundContact;
 };
 
 // The part of the run the gait metrics look at: from skip_s after the first tick to the last.
