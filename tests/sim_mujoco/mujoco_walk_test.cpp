@@ -2,13 +2,16 @@
 // robustness/closed_loop.cpp drives them with the kinematic world) in the physical world,
 // on flat ground. The bounds are what was measured (docs/simulator.md, "The physical
 // world"), on both sides: a walk that suddenly went much further would be as suspect as
-// one that stalled.
+// one that stalled. Also on the scenarios' ground, and from a start that is no gait.
 #include <gtest/gtest.h>
 
 #include <array>
+#include <memory>
+#include <utility>
 #include <cmath>
 #include <string>
 
+#include "walknet/analysis/run_summary.hpp"
 #include "walknet/robustness/benchmark.hpp"
 #include "walknet/robustness/closed_loop.hpp"
 #include "walknet/sim_mujoco/mujoco_world.hpp"
@@ -60,25 +63,25 @@ TEST(MujocoWalk, TheLegControllersWalkOnFlatGroundAtTheDefaultReference) {
   const PhysicalWalk w = walk(0.15, 20.0);
   EXPECT_EQ(w.falls, 0);
   EXPECT_GT(w.lowest, 0.15) << "the body never sags far";
-  // Measured 2.35 m from the start in 20 s (0.118 m/s against 0.15; the kinematic
-  // world: 2.99 m, straight). The heading is not held: it drifted 0.68 rad (to the left)
-  // over the 20 s; a walk in circles would fail here.
+  // Measured 2.74 m from the start in 20 s (x 2.67, y 0.63; 0.137 m/s against 0.15; the
+  // kinematic world: 2.99 m, straight). The heading is not held: it drifted 0.39 rad (to
+  // the left) over the 20 s; a walk in circles would fail here.
   const double distance = std::hypot(w.x, w.y);
-  EXPECT_GT(distance, 1.8);
-  EXPECT_LT(distance, 2.8);
+  EXPECT_GT(distance, 2.3);
+  EXPECT_LT(distance, 3.2);
   EXPECT_GT(w.x, 1.5) << "forward";
   EXPECT_LT(std::abs(w.yaw), 1.0) << "heading drifts, but it does not turn round";
   for (LegId leg : kAllLegs) {
-    // Measured 16-22 swing phases per leg (the kinematic world: 17-18).
+    // Measured 15-22 swing phases per leg (the kinematic world: 17-18).
     EXPECT_GE(w.swings[std::size_t(index(leg))], 12) << name(leg) << " steps";
     EXPECT_LE(w.swings[std::size_t(index(leg))], 30) << name(leg);
   }
-  // The feet slip: measured 4.1 m summed over the six feet for 2.35 m walked (the
+  // The feet slip: measured 3.1 m summed over the six feet for 2.74 m walked (the
   // kinematic world: none). The stance legs' commands do not agree as a rigid body's
   // would, and swinging feet are dragged while the body sags onto them
   // (docs/simulator.md, "Does Walknet walk with dynamics?").
-  EXPECT_GT(w.slip / distance, 0.5);
-  EXPECT_LT(w.slip / distance, 3.0);
+  EXPECT_GT(w.slip / distance, 0.6);
+  EXPECT_LT(w.slip / distance, 2.0);
 }
 
 // Stiffer motors (kp 150 N m/rad at beta, 100 at alpha and gamma, within the AK motors'
@@ -90,14 +93,111 @@ TEST(MujocoWalk, WithStifferMotorsItWalksAsFarAndAsStraightAsTheKinematicWorld) 
   stiff.drive[1].kp = 150.0;
   const PhysicalWalk w = walk(0.15, 20.0, stiff);
   EXPECT_EQ(w.falls, 0);
-  // Measured x 3.00 m, y -0.03 m, heading 0.02 rad (the kinematic world: 2.99 m, 0.00).
+  // Measured x 3.06 m, y 0.19 m, heading 0.14 rad (the kinematic world: 2.99 m, 0.00).
   EXPECT_GT(w.x, 2.6);
   EXPECT_LT(w.x, 3.3);
   EXPECT_LT(std::abs(w.y), 0.3);
   EXPECT_LT(std::abs(w.yaw), 0.2);
-  // Measured 2.7 m of slip: less than with the joint map's gains, not none.
-  EXPECT_GT(w.slip / w.x, 0.4);
-  EXPECT_LT(w.slip / w.x, 1.5);
+  // Measured 1.7 m of slip: less than with the joint map's gains, not none.
+  EXPECT_GT(w.slip / w.x, 0.3);
+  EXPECT_LT(w.slip / w.x, 1.0);
+}
+
+// A walk from a start posture that is no gait (every foot at the middle of its step, as a
+// new user's first try was) on flat ground, summarised by the controllers' state (the
+// coordination; the feet's contacts come and go within a swing or a stance here) over
+// the run after its first `skip` seconds.
+struct GaitWalk {
+  int falls = 0;
+  analysis::RunSummary summary;
+};
+GaitWalk walkFromMidStep(double v_ref, double duration, double skip) {
+  const auto setup = robustness::loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml",
+                                                    kConfig + "robots/stick_insect.yaml");
+  auto loop = robustness::scenarioLoopSetup(setup, kConfig + "scenarios/flat.yaml", v_ref, 0.0, duration);
+  const StepParameters& step = setup.parameters.step;
+  for (LegId leg : kAllLegs)
+    loop.world.start.foot_x[std::size_t(index(leg))] = step.aep_x[std::size_t(segment(leg))] - 0.5 * step.step_length;
+  MujocoWorld world(loop.world_robot, loop.world);
+  GaitWalk w;
+  bool fallen = false;
+  const analysis::RunRecord record = robustness::runClosedLoopIn(world, loop, [&](const World& now) {
+    if (now.body().fallen && !fallen) ++w.falls;
+    fallen = now.body().fallen;
+  });
+  analysis::AnalysisOptions options;
+  options.skip_s = skip;
+  options.stance_source = analysis::StanceSource::ControllerState;
+  w.summary = analysis::summarise(record, options);
+  return w;
+}
+
+// The slow gait emerges in physics too, from a start that is no gait: four legs or more
+// on the ground, waves from back to front on both sides (the issue's emergence claims at
+// v_ref <= 0.1). Measured (2026-12-25, 40 s, after the first 10 s): no fall, >= 4 legs
+// 100 % of the time, waves on both sides, contralateral phases 0.56 / 0.63 / 0.72 (front,
+// middle, hind: the hind pair 0.22 away from alternation), duty factor 0.87, speed
+// 0.069 m/s (38 % over v_ref: the speed is not held in this world).
+TEST(MujocoWalk, FromEveryFootAtMidStepTheSlowWalkKeepsFourLegsDownInBackToFrontWaves) {
+  const GaitWalk w = walkFromMidStep(0.05, 40.0, 10.0);
+  const analysis::CoordinationSummary& c = w.summary.coordination;
+  EXPECT_EQ(w.falls, 0);
+  EXPECT_GE(c.evidence.fraction_time_ge4_stance, 0.95);
+  EXPECT_TRUE(c.back_to_front_left);
+  EXPECT_TRUE(c.back_to_front_right);
+  for (const auto& pair : c.evidence.contralateral) {
+    ASSERT_TRUE(pair.phase.has_value());
+    EXPECT_NEAR(*pair.phase, 0.6, 0.15) << "contralateral legs about in alternation";
+  }
+  ASSERT_TRUE(c.evidence.mean_duty_factor.has_value());
+  EXPECT_NEAR(*c.evidence.mean_duty_factor, 0.87, 0.05);
+  ASSERT_TRUE(w.summary.motion.mean_speed_mps.has_value());
+  EXPECT_NEAR(*w.summary.motion.mean_speed_mps, 0.069, 0.015);
+}
+
+// At the top speed the coordination is not yet the kinematic world's tripod: ipsilateral
+// neighbours step in antiphase, but the stance lasts 70 % of the cycle (a tripod's is
+// half) because the body goes at 0.28 of the 0.45 m/s the stance legs ask: their
+// commands do not agree as a rigid body's motion would and the feet slip
+// (docs/simulator.md, "Does Walknet walk with dynamics?"). Measured (40 s from mid-step,
+// after the first 10 s): no fall, ipsilateral phases 0.50 / 0.45 / 0.44 / 0.45,
+// contralateral 0.32 / 0.47 / 0.46, duty factor 0.70, speed 0.284 m/s, >= 4 legs 86 %.
+TEST(MujocoWalk, FromEveryFootAtMidStepTheFastWalkStepsIpsilateralNeighboursInAntiphase) {
+  const GaitWalk w = walkFromMidStep(0.45, 40.0, 10.0);
+  const analysis::GaitEvidence& e = w.summary.coordination.evidence;
+  EXPECT_EQ(w.falls, 0);
+  for (const auto& pair : e.ipsilateral) {
+    ASSERT_TRUE(pair.phase.has_value());
+    EXPECT_NEAR(*pair.phase, 0.5, 0.1);
+  }
+  ASSERT_TRUE(e.mean_duty_factor.has_value());
+  EXPECT_NEAR(*e.mean_duty_factor, 0.70, 0.05);
+  ASSERT_TRUE(w.summary.motion.mean_speed_mps.has_value());
+  EXPECT_NEAR(*w.summary.motion.mean_speed_mps, 0.284, 0.04);
+  EXPECT_NEAR(e.fraction_time_ge4_stance, 0.86, 0.08);
+}
+
+// The terrain scenarios (config/scenarios/) the physical world walks without a fall at
+// 0.1, 0.2 and 0.3 m/s for 30 s (measured 2026-12-25; docs/simulator.md has the table of
+// every terrain scenario in both worlds): down a full-width step of 10 cm and a 15 degree
+// ramp (the body ends 2.4-5.8 m on, beyond both), and across a 15 degree slope (0.96-2.42 m
+// on). Up a step or a ramp it does not yet: see the table.
+TEST(MujocoWalk, DownAStepOf10cmAndARampOf15DegreesAndAcrossTheRampWithoutAFall) {
+  auto setup = robustness::loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml",
+                                              kConfig + "robots/stick_insect.yaml");
+  setup.make_world = [](const RobotGeometry& robot, const WorldConfig& config) {
+    return std::make_unique<MujocoWorld>(robot, config);
+  };
+  const std::array<std::pair<const char*, double>, 3> scenarios{
+      {{"step_down_0.10", 2.0}, {"ramp_down_15", 2.0}, {"ramp_across_15", 0.8}}};
+  for (const auto& [scenario, beyond] : scenarios)
+    for (double v : {0.1, 0.2, 0.3}) {
+      SCOPED_TRACE(std::string(scenario) + " at " + std::to_string(v) + " m/s");
+      const robustness::WalkSummary walked = robustness::walkSummary(
+          robustness::scenarioLoopSetup(setup, kConfig + "scenarios/" + scenario + ".yaml", v, 0.0, 30.0));
+      EXPECT_EQ(walked.falls, 0);
+      EXPECT_GT(walked.end.x(), beyond);
+    }
 }
 
 }  // namespace
