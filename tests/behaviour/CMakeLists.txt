@@ -26,6 +26,16 @@ set(walknet_behaviours
   standing_and_starting:WalkingOnStartsTheWalkFromStanding
   pull:NoWalkingBackwardsAfterAPullWithThePositiveFeedbackOn
   changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
+# In the physical world (where sim_mujoco is built): the behaviours that hold there.
+if(TARGET sim_mujoco)
+  add_dependencies(behaviour_test sim_mujoco)
+  list(APPEND walknet_behaviours
+    physical.medium_speed:WalksAtTheMediumSpeed
+    physical.curve_walking:CurveWalkingFollowsTheYawReference
+    physical.injured_leg:KeepsWalkingWithHalfATibia
+    physical.standing_and_starting:WalkingOnStartsTheWalkFromStanding
+    physical.changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
+endif()
 # Behaviours that do not emerge yet at the current controller tuning (measured, see the
 # report in docs/behaviour.md); remove a name here once its test passes.
 set(walknet_behaviours_pending)
@@ -34,8 +44,12 @@ foreach(entry ${walknet_behaviours})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 behaviour)
   list(GET parts 1 gtest_name)
+  set(suite Behaviour)
+  if(behaviour MATCHES "^physical\\.")
+    set(suite BehaviourPhysical)
+  endif()
   add_test(NAME behaviour.${behaviour}
-    COMMAND behaviour_test --gtest_filter=Behaviour.${gtest_name}
+    COMMAND behaviour_test --gtest_filter=${suite}.${gtest_name}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set(labels behaviour)
   if(behaviour IN_LIST walknet_behaviours_pending)

@@ -33,15 +33,16 @@ std::string scenarioFile(const std::string& name) {
   return std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/behaviour/" + name + ".yaml";
 }
 
-// Runs one scenario with the real programs and checks its expect: claims.
-ScenarioRun runScenario(const std::string& name, int port) {
-  const fs::path out = fs::path(WALKNET_BINARY_DIR) / "behaviour_runs" / name;
+// Runs one scenario with the real programs in `world` (scripts/walk --world) and checks
+// its expect: claims.
+ScenarioRun runScenario(const std::string& name, int port, const std::string& world = "kinematic") {
+  const fs::path out = fs::path(WALKNET_BINARY_DIR) / (world == "kinematic" ? "behaviour_runs" : "behaviour_runs_" + world) / name;
   fs::remove_all(out);
   fs::create_directories(out);
   std::string prefix = "BH" + std::to_string(port) + "_";
   const std::string transcript_file = out.string() + ".txt";
   const std::string command = "WALKNET_BUILD='" WALKNET_BINARY_DIR "' '" WALKNET_SOURCE_DIR
-                              "/scripts/walk' --no-build --scenario '" + scenarioFile(name) + "' --out '" +
+                              "/scripts/walk' --no-build --world " + world + " --scenario '" + scenarioFile(name) + "' --out '" +
                               out.string() + "' --port " + std::to_string(port) + " --prefix " + prefix + " > '" +
                               transcript_file + "' 2>&1";
   const int rc = std::system(command.c_str());
@@ -104,16 +105,21 @@ TEST(Behaviour, SpeedSweepTetrapodToTripodStanceShortensSwingConstant) {
 
 TEST(Behaviour, PerturbedLegRecoversWithinAboutTwoSteps) { runScenario("block_stance", 7966); }
 
+// Tighter for larger references: a smaller radius, a faster heading change.
+void expectTighterForTheLargerReference(const ScenarioRun& left1, const ScenarioRun& left2, const ScenarioRun& right1,
+                                        const ScenarioRun& right2) {
+  EXPECT_LT(numberAt(left2, "turning.radius_m"), numberAt(left1, "turning.radius_m"));
+  EXPECT_LT(numberAt(right2, "turning.radius_m"), numberAt(right1, "turning.radius_m"));
+  EXPECT_GT(numberAt(left2, "turning.heading_rate_deg_per_s"), numberAt(left1, "turning.heading_rate_deg_per_s"));
+  EXPECT_LT(numberAt(right2, "turning.heading_rate_deg_per_s"), numberAt(right1, "turning.heading_rate_deg_per_s"));
+}
+
 TEST(Behaviour, CurveWalkingFollowsTheYawReference) {
   const ScenarioRun left1 = runScenario("curve_left_0.1", 7967), left2 = runScenario("curve_left_0.2", 7968);
   const ScenarioRun right1 = runScenario("curve_right_0.1", 7969), right2 = runScenario("curve_right_0.2", 7970);
   const ScenarioRun straight = runScenario("curve_straight", 7971);
   for (const ScenarioRun* r : {&left1, &left2, &right1, &right2, &straight}) ASSERT_FALSE(r->summary.is_null()) << r->name;
-  // Tighter for larger references: a smaller radius, a faster heading change.
-  EXPECT_LT(numberAt(left2, "turning.radius_m"), numberAt(left1, "turning.radius_m"));
-  EXPECT_LT(numberAt(right2, "turning.radius_m"), numberAt(right1, "turning.radius_m"));
-  EXPECT_GT(numberAt(left2, "turning.heading_rate_deg_per_s"), numberAt(left1, "turning.heading_rate_deg_per_s"));
-  EXPECT_LT(numberAt(right2, "turning.heading_rate_deg_per_s"), numberAt(right1, "turning.heading_rate_deg_per_s"));
+  expectTighterForTheLargerReference(left1, left2, right1, right2);
   // That the straight run turns slower than the 0.1 rad/s ones needs no comparison here:
   // their direction claims (straight: under 1 deg/s; left, right: at least 1 deg/s) say it.
 }
@@ -125,5 +131,20 @@ TEST(Behaviour, FallsWithThreeTarsiClampedAndStandsUpAgain) { runScenario("fall_
 TEST(Behaviour, WalkingOnStartsTheWalkFromStanding) { runScenario("standing_start", 7976); }
 TEST(Behaviour, NoWalkingBackwardsAfterAPullWithThePositiveFeedbackOn) { runScenario("pull_while_walking", 7978); }
 TEST(Behaviour, WalksWithLongerSegmentsAndAxisErrors) { runScenario("changed_geometry", 7977); }
+
+// The behaviours that hold in the physical world too (sim_mujoco; docs/behaviour.md, "Both
+// worlds", has all of them): the same scenarios, programs and claims.
+TEST(BehaviourPhysical, WalksAtTheMediumSpeed) { runScenario("speed_0.2", 7984, "mujoco"); }
+TEST(BehaviourPhysical, CurveWalkingFollowsTheYawReference) {
+  const ScenarioRun left1 = runScenario("curve_left_0.1", 7985, "mujoco"),
+                    left2 = runScenario("curve_left_0.2", 7986, "mujoco");
+  const ScenarioRun right1 = runScenario("curve_right_0.1", 7987, "mujoco"),
+                    right2 = runScenario("curve_right_0.2", 7988, "mujoco");
+  for (const ScenarioRun* r : {&left1, &left2, &right1, &right2}) ASSERT_FALSE(r->summary.is_null()) << r->name;
+  expectTighterForTheLargerReference(left1, left2, right1, right2);
+}
+TEST(BehaviourPhysical, KeepsWalkingWithHalfATibia) { runScenario("injured_leg", 7989, "mujoco"); }
+TEST(BehaviourPhysical, WalkingOnStartsTheWalkFromStanding) { runScenario("standing_start", 7990, "mujoco"); }
+TEST(BehaviourPhysical, WalksWithLongerSegmentsAndAxisErrors) { runScenario("changed_geometry", 7991, "mujoco"); }
 
 }  // namespace
