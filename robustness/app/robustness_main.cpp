@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
   std::string world = "kinematic";
   app.add_option("--world", world,
                  "kinematic: the paper's world (sim_kinematic's); mujoco: the physical world (sim_mujoco's: masses, "
-                 "motors, contact forces; every ground but compliant)")
+                 "motors, contact forces; compliant ground as soft contacts)")
       ->check(CLI::IsMember({"kinematic", "mujoco"}))
       ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress bar");

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sim_mujoco: the physical world of Walknet (MuJoCo; joints driven by the MIT impedance law at 1 kHz). "
                "Publishes BODY_STATE and LEG_SENSOR_<leg> every tick, consumes LEG_COMMAND_<leg>, as sim_kinematic "
                "does; with --io can it is the robot's 18 motors for hw_bridge instead. Without --scenario: flat ground, "
-               "standing start. Every scenario ground but compliant."};
+               "standing start."};
   BusOptions bus_options;
   addBusOptions(app, bus_options);
   RealtimeOptions realtime_options;

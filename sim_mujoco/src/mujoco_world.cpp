@@ -54,9 +54,9 @@ void requirePositive(double value, const std::string& what) {
 // What the physical world does not model yet: named, so that a scenario is never walked
 // on other ground than its file says.
 void requireModelled(const WorldConfig& c) {
-  if (!c.compliant.empty())
-    throw std::invalid_argument("scenario '" + c.name + "': the physical world does not model compliant ground yet " +
-                                "(run it in sim_kinematic)");
+  if (!c.compliant.empty() && !c.ramps.empty())
+    throw std::invalid_argument("scenario '" + c.name + "': the physical world does not model compliant ground on " +
+                                "a ramped floor (run it in sim_kinematic)");
   bool along_x = false, along_y = false;
   for (const Ramp& r : c.ramps) (r.along_y ? along_y : along_x) = true;
   if (along_x && along_y)
@@ -77,12 +77,53 @@ void groundBox(std::ostream& x, int& count, const Eigen::Vector3d& half, const E
     << "\" quat=\"" << quat(rotation) << "\" contype=\"1\" conaffinity=\"1\"/>\n";
 }
 
+// A soft patch's contact (MuJoCo's soft constraint, solref = (time constant, damping
+// ratio), a constant impedance d): under an unconstrained acceleration a0 (about g for a
+// standing robot) a foot sinks at first at (1 - d) a0 tau / 2 and comes to rest
+// (1 - d) a0 tau^2 zeta^2 deep. Solved for the patch's sink_rate and max_sink.
+constexpr double kSoftImpedance = 0.9;
+std::string softContact(const CompliantPatch& patch) {
+  const double a = (1.0 - kSoftImpedance) * kGravity;
+  const double tau = std::max(2.0 * patch.sink_rate / a, 0.002);
+  const double zeta = std::sqrt(patch.max_sink / (a * tau * tau));
+  std::ostringstream s;
+  s.precision(17);
+  s << "solref=\"" << tau << ' ' << zeta << "\" solimp=\"" << kSoftImpedance << ' ' << kSoftImpedance << " 0.001\"";
+  return s.str();
+}
+
 // The floor: a plane at the terrain's floor, or with ramps (all along one axis, see
 // requireModelled) its piecewise-linear profile as one box per straight piece, each
 // turned about the other axis so that its top face is the piece; the pieces meet at
-// their top edges, and the outer two run level to the world's extent.
-void floorXml(std::ostream& x, int& count, const Terrain& terrain, double bottom) {
+// their top edges, and the outer two run level to the world's extent. With compliant
+// patches (on a level floor) it is boxes on the grid of the patches' edges, each cell
+// inside a patch soft as its patch.
+void floorXml(std::ostream& x, int& count, const Terrain& terrain, const std::vector<CompliantPatch>& patches,
+              double bottom) {
   const std::vector<Ramp>& ramps = terrain.ramps();
+  if (!patches.empty()) {
+    std::vector<double> xs{-kWorldExtent, kWorldExtent}, ys{-kWorldExtent, kWorldExtent};
+    for (const CompliantPatch& p : patches) {
+      xs.insert(xs.end(), {std::clamp(p.x_lo, -kWorldExtent, kWorldExtent), std::clamp(p.x_hi, -kWorldExtent, kWorldExtent)});
+      ys.insert(ys.end(), {std::clamp(p.y_lo, -kWorldExtent, kWorldExtent), std::clamp(p.y_hi, -kWorldExtent, kWorldExtent)});
+    }
+    for (std::vector<double>* v : {&xs, &ys}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    const double top = terrain.floor();
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+      for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+        const double cx = 0.5 * (xs[i] + xs[i + 1]), cy = 0.5 * (ys[j] + ys[j + 1]);
+        const Eigen::Vector3d half(0.5 * (xs[i + 1] - xs[i]), 0.5 * (ys[j + 1] - ys[j]), 0.5 * (top - bottom));
+        const Eigen::Vector3d centre(cx, cy, 0.5 * (top + bottom));
+        const auto soft = std::find_if(patches.begin(), patches.end(), [&](const CompliantPatch& p) { return p.coversXY(cx, cy); });
+        x << "    <geom name=\"ground_" << count++ << "\" type=\"box\" size=\"" << vec(half) << "\" pos=\"" << vec(centre)
+          << "\" contype=\"1\" conaffinity=\"1\"" << (soft != patches.end() ? " " + softContact(*soft) : std::string())
+          << "/>\n";
+      }
+    return;
+  }
   if (ramps.empty()) {
     x << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << terrain.floor()
       << "\" contype=\"1\" conaffinity=\"1\"/>\n";
@@ -112,7 +153,8 @@ void floorXml(std::ostream& x, int& count, const Terrain& terrain, double bottom
 
 }  // namespace
 
-std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& o, const Terrain& terrain) {
+std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& o, const Terrain& terrain,
+                           const std::vector<CompliantPatch>& compliant) {
   requirePositive(o.physics_dt, "physics_dt");
   requirePositive(robot.body.mass, "body mass");
   requirePositive(robot.body.length, "body length");
@@ -150,7 +192,7 @@ std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOption
   for (const Ramp& r : terrain.ramps()) lowest += std::min(0.0, r.rise);
   const double bottom = lowest - kGroundDepth;
   int ground_geoms = 0;
-  floorXml(x, ground_geoms, terrain, bottom);
+  floorXml(x, ground_geoms, terrain, compliant, bottom);
   for (const Block& b : columns) {
     const Eigen::Vector3d lo(b.x_lo, b.y_lo, bottom), hi(b.x_hi, b.y_hi, b.height);
     if (!(hi.array() > lo.array()).all()) continue;  // a column below the floor's bottom is no ground
@@ -261,7 +303,7 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   if (!(config_.dt > 0) || !std::isfinite(config_.dt))
     throw std::invalid_argument("world dt must be a positive number of seconds");
   requireModelled(config_);
-  const std::string xml = mujocoModelXml(robot_, options_, terrain_);
+  const std::string xml = mujocoModelXml(robot_, options_, terrain_, config_.compliant);
   const double ratio = config_.dt / options_.physics_dt;
   substeps_ = static_cast<int>(std::lround(ratio));
   if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6)

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,12 +47,21 @@ TEST(SimMujocoProgram, HelpSaysWhatItIs) {
   EXPECT_NE(out.text.find("--mode"), std::string::npos) << out.text;
 }
 
-TEST(SimMujocoProgram, ACompliantGroundScenarioIsRefusedByName) {
-  const Output out =
-      run({"--scenario", std::string(WALKNET_SOURCE_DIR) + "/config/scenarios/behaviour/compliant.yaml", "--duration", "1"});
+TEST(SimMujocoProgram, AGroundItDoesNotBuildIsRefusedByName) {
+  const auto file = std::filesystem::temp_directory_path() / ("sim_mujoco_test_" + std::to_string(getpid()) + ".yaml");
+  {
+    std::ofstream out(file);
+    out << "name: soft_ramp\ndescription: compliant ground on a ramp\nworld:\n"
+           "  ramps: [{x: [0.5, 1.5], rise: 0.1}]\n"
+           "  compliant:\n    - {x: [-1, 5], y: [-2, 2], sink_rate: 0.03, max_sink: 0.03, drift: 0.0}\n";
+  }
+  const Output out = run({"--scenario", file.string(), "--duration", "1"});
+  std::filesystem::remove(file);
   EXPECT_EQ(out.status, 2) << out.text;
   EXPECT_NE(out.text.find("sim_mujoco: error:"), std::string::npos) << out.text;
-  EXPECT_NE(out.text.find("compliant"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("'soft_ramp': the physical world does not model compliant ground on a ramped floor"),
+            std::string::npos)
+      << out.text;
 }
 
 TEST(SimMujocoProgram, LockstepWithScriptedLegsPublishesEveryTick) {

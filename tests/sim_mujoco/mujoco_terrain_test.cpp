@@ -172,6 +172,27 @@ TEST(MujocoTerrain, APullCarriesTheBodyAlongAtItsVelocity) {
   EXPECT_FALSE(world.body().fallen);
 }
 
+// Compliant ground: the feet standing on a soft patch sink into it, slowly, to about the
+// patch's max_sink (a third of the weight on a foot sinks it max_sink; standing, each
+// carries a sixth), and beside the patch they do not.
+TEST(MujocoTerrain, FeetOnACompliantPatchSinkIntoItSlowly) {
+  WorldConfig config;
+  // Under the right legs only (their feet at y < -0.2 m).
+  config.compliant.push_back(CompliantPatch{-1.0, 1.0, -1.0, -0.1, 0.03, 0.03, 0.0});
+  MujocoWorld world(loadRobotGeometry(kRobotFile), config);
+  const auto depth = [&](LegId leg) { return kFootRadius - world.leg(leg).foot_world.z(); };
+  const double settled = depth(LegId::R2);  // after the world's 1 s of settling
+  stepFor(world, 2.0, still());
+  for (LegId leg : {LegId::R1, LegId::R2, LegId::R3}) {
+    EXPECT_GT(depth(leg), 0.005) << name(leg) << " sinks";
+    EXPECT_LT(depth(leg), 0.03) << name(leg);
+    EXPECT_TRUE(world.leg(leg).ground_contact) << name(leg);
+  }
+  for (LegId leg : {LegId::L1, LegId::L2, LegId::L3}) EXPECT_LT(depth(leg), 0.003) << name(leg) << " on hard ground";
+  EXPECT_GT(settled, 0.5 * depth(LegId::R2)) << "sunk mostly while the robot settled";
+  EXPECT_FALSE(world.body().fallen);
+}
+
 TEST(MujocoTerrain, GroundItDoesNotBuildIsRefusedByName) {
   const RobotGeometry robot = loadRobotGeometry(kRobotFile);
   const auto refusal = [&](const WorldConfig& config) -> std::string {
@@ -185,7 +206,9 @@ TEST(MujocoTerrain, GroundItDoesNotBuildIsRefusedByName) {
   WorldConfig soft;
   soft.name = "softly";
   soft.compliant.push_back(CompliantPatch{-1, 1, -1, 1, 0.01, 0.02, 0.0});
-  EXPECT_NE(refusal(soft).find("'softly': the physical world does not model compliant ground"), std::string::npos)
+  soft.ramps.push_back(Ramp{false, 1, 2, 0.1});
+  EXPECT_NE(refusal(soft).find("'softly': the physical world does not model compliant ground on a ramped floor"),
+            std::string::npos)
       << refusal(soft);
   WorldConfig both;
   both.ramps = {Ramp{false, 1, 2, 0.1}, Ramp{true, 1, 2, 0.1}};

@@ -73,12 +73,13 @@ struct PhysicalModelOptions {
 
 // The MJCF model of `robot` (body box, per leg coxa/femur/tibia capsules on hinges with
 // the geometry's axes, axis errors and limits, foot spheres, one torque motor per joint
-// named <leg>_<joint>, a clamp per foot) on `terrain`'s ground (the floor: a plane, or
-// boxes along a ramped profile; each column a box). Throws std::invalid_argument for an
-// unusable geometry (non-positive lengths or masses, non-finite numbers) or a terrain of
-// more columns than the physical world builds.
+// named <leg>_<joint>, a clamp per foot) on `terrain`'s ground (the floor: a plane, boxes
+// along a ramped profile, or boxes on the grid of the `compliant` patches, soft inside
+// them; each column a box). Throws std::invalid_argument for an unusable geometry
+// (non-positive lengths or masses, non-finite numbers) or a terrain of more columns than
+// the physical world builds.
 std::string mujocoModelXml(const RobotGeometry& robot, const PhysicalModelOptions& options,
-                           const Terrain& terrain = Terrain());
+                           const Terrain& terrain = Terrain(), const std::vector<CompliantPatch>& compliant = {});
 
 class MujocoWorld : public World {
  public:
@@ -86,8 +87,8 @@ class MujocoWorld : public World {
 
   // Puts the robot in config.start on the scenario's terrain and lets it settle. Throws
   // std::invalid_argument naming the problem for a scenario the physical world does not
-  // model (compliant ground, ramps along both axes), an unreachable start posture or a
-  // model MuJoCo rejects.
+  // model (ramps along both axes, compliant ground on a ramp), an unreachable start
+  // posture or a model MuJoCo rejects.
   MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelOptions options = {});
   ~MujocoWorld() override;
   MujocoWorld(const MujocoWorld&) = delete;
