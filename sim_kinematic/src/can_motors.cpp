@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "walknet/kinematics/leg_statics.hpp"
+
 namespace walknet {
 
 double jointVelocity(const JointImpedance& c, double angle, double dt) {
@@ -41,7 +43,7 @@ Eigen::Vector3d KinematicMotorWorld::jointTorques(LegId id) const {
   if (!leg.ground_contact) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d force_body = world_.body().pose.rotation.transpose() * Eigen::Vector3d(0.0, 0.0, leg.load);
   // Static balance, the relation hw_bridge inverts for its load estimate.
-  return -world_.kinematics(id).jacobian(leg.angles).transpose() * force_body;
+  return staticJointTorques(world_.kinematics(id).jacobian(leg.angles), force_body);
 }
 
 WorldMotors::WorldMotors(KinematicWorld& world, JointMap map, const MotorCodec& codec,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "walknet/kinematics/angles.hpp"
+#include "walknet/kinematics/leg_statics.hpp"
 
 namespace walknet {
 namespace {
@@ -347,6 +348,8 @@ MujocoWorld::MujocoWorld(RobotGeometry robot, WorldConfig config, PhysicalModelO
   // foot at its offset from its insertion, on the ground under it. Then left to settle.
   mjData* d = mj_->data;
   const StartPosture& start = config_.start;
+  for (JointAngles& t : feed_forward_) t.setZero();  // Eigen's vectors start uninitialised
+  for (const LegGeometry& g : robot_.legs) kinematics_.emplace_back(g);
   const double body_z = terrain_.surfaceHeight(0, 0) + start.height + options_.foot_radius;
   d->qpos[0] = 0;
   d->qpos[1] = 0;
@@ -447,8 +450,8 @@ JointImpedances MujocoWorld::velocityDrive(const std::array<JointAngles, kLegCou
       double t = g.limits[std::size_t(j)].clamp(target[j] + velocity[std::size_t(i)][j] * h);
       t = std::clamp(t, q[j] - options_.max_tracking_error, q[j] + options_.max_tracking_error);
       target[j] = t;
-      drive[std::size_t(i)][std::size_t(j)] =
-          JointImpedance{t, velocity[std::size_t(i)][j], motor.kp, motor.kd, 0.0, -motor.max_torque, motor.max_torque};
+      drive[std::size_t(i)][std::size_t(j)] = JointImpedance{
+          t, velocity[std::size_t(i)][j], motor.kp, motor.kd, feed_forward_[std::size_t(i)][j], -motor.max_torque, motor.max_torque};
     }
   }
   return drive;
@@ -578,7 +581,33 @@ void MujocoWorld::step(const LegCommands& commands) {
     }
     velocity[std::size_t(i)] = c.velocity.cwiseMax(-config_.max_joint_speed).cwiseMin(config_.max_joint_speed);
   }
+  gravityFeedForward(commands);
   advance([&] { return velocityDrive(velocity); });
+}
+
+// The stance legs' share of the weight as their motors' feed-forward torque, so that the
+// position targets need not lag under load (docs/simulator.md, "Motors"): each stance
+// foot's vertical force by the static balance of the whole robot's centre of mass over the
+// stance feet, and the joint torques that hold it, from the state at the tick's start.
+void MujocoWorld::gravityFeedForward(const LegCommands& commands) {
+  for (JointAngles& t : feed_forward_) t.setZero();
+  if (!options_.gravity_feed_forward) return;
+  std::vector<int> stance;
+  std::vector<Eigen::Vector2d> feet;
+  for (int i = 0; i < kLegCount; ++i)
+    if (commands[std::size_t(i)].valid && commanded_stance_[std::size_t(i)]) {
+      stance.push_back(i);
+      feet.push_back(legs_[std::size_t(i)].foot_world.head<2>());
+    }
+  const int b = mj_->torso_body;
+  const Eigen::Vector2d com(mj_->data->subtree_com[3 * b], mj_->data->subtree_com[3 * b + 1]);
+  const std::vector<double> force = staticSupportForces(feet, com, totalMass() * kGravity);
+  const Eigen::Matrix3d to_body = bodyPose().rotation.transpose();
+  for (std::size_t k = 0; k < stance.size(); ++k) {
+    const std::size_t i = std::size_t(stance[k]);
+    feed_forward_[i] =
+        staticJointTorques(kinematics_[i].jacobian(measuredAngles(int(i))), to_body * Eigen::Vector3d(0, 0, force[k]));
+  }
 }
 
 void MujocoWorld::stepMotors(const JointImpedances& commands) {

@@ -62,45 +62,43 @@ PhysicalWalk walk(double v_ref, double duration, const PhysicalModelOptions& mod
 TEST(MujocoWalk, TheLegControllersWalkOnFlatGroundAtTheDefaultReference) {
   const PhysicalWalk w = walk(0.15, 20.0);
   EXPECT_EQ(w.falls, 0);
-  EXPECT_GT(w.lowest, 0.15) << "the body never sags far";
-  // Measured 2.74 m from the start in 20 s (x 2.67, y 0.63; 0.137 m/s against 0.15; the
-  // kinematic world: 2.99 m, straight). The heading is not held: it drifted 0.39 rad (to
-  // the left) over the 20 s; a walk in circles would fail here.
+  EXPECT_GT(w.lowest, 0.18) << "the body never sags far";
+  // Measured 3.02 m from the start in 20 s (x 3.01, y -0.19; the kinematic world: 2.99 m,
+  // straight), the heading 0.12 rad off at the end: it is not held, but a walk that
+  // curved away would fail here.
   const double distance = std::hypot(w.x, w.y);
-  EXPECT_GT(distance, 2.3);
-  EXPECT_LT(distance, 3.2);
-  EXPECT_GT(w.x, 1.5) << "forward";
-  EXPECT_LT(std::abs(w.yaw), 1.0) << "heading drifts, but it does not turn round";
+  EXPECT_GT(distance, 2.6);
+  EXPECT_LT(distance, 3.4);
+  EXPECT_GT(w.x, 2.5) << "forward";
+  EXPECT_LT(std::abs(w.yaw), 0.4);
   for (LegId leg : kAllLegs) {
-    // Measured 15-22 swing phases per leg (the kinematic world: 17-18).
-    EXPECT_GE(w.swings[std::size_t(index(leg))], 12) << name(leg) << " steps";
-    EXPECT_LE(w.swings[std::size_t(index(leg))], 30) << name(leg);
+    // Measured 17-19 swing phases per leg (the kinematic world: 17-18).
+    EXPECT_GE(w.swings[std::size_t(index(leg))], 14) << name(leg) << " steps";
+    EXPECT_LE(w.swings[std::size_t(index(leg))], 24) << name(leg);
   }
-  // The feet slip: measured 3.1 m summed over the six feet for 2.74 m walked (the
-  // kinematic world: none). The stance legs' commands do not agree as a rigid body's
-  // would, and swinging feet are dragged while the body sags onto them
-  // (docs/simulator.md, "Does Walknet walk with dynamics?").
-  EXPECT_GT(w.slip / distance, 0.6);
-  EXPECT_LT(w.slip / distance, 2.0);
+  // The feet slip: measured 0.74 m summed over the six feet for 3.02 m walked (the
+  // kinematic world: none): the stance legs' commands do not agree as a rigid body's
+  // would (docs/simulator.md, "Does Walknet walk with dynamics?").
+  EXPECT_GT(w.slip / distance, 0.1);
+  EXPECT_LT(w.slip / distance, 0.6);
 }
 
-// Stiffer motors (kp 150 N m/rad at beta, 100 at alpha and gamma, within the AK motors'
-// range): the body sags less onto a lifting leg, swinging feet leave the ground sooner,
-// and the walk goes as far and as straight as in the kinematic world.
-TEST(MujocoWalk, WithStifferMotorsItWalksAsFarAndAsStraightAsTheKinematicWorld) {
-  PhysicalModelOptions stiff;
-  stiff.drive[0].kp = stiff.drive[2].kp = 100.0;
-  stiff.drive[1].kp = 150.0;
-  const PhysicalWalk w = walk(0.15, 20.0, stiff);
-  EXPECT_EQ(w.falls, 0);
-  // Measured x 3.06 m, y 0.19 m, heading 0.14 rad (the kinematic world: 2.99 m, 0.00).
-  EXPECT_GT(w.x, 2.6);
-  EXPECT_LT(w.x, 3.3);
-  EXPECT_LT(std::abs(w.y), 0.3);
-  EXPECT_LT(std::abs(w.yaw), 0.2);
-  // Measured 1.7 m of slip: less than with the joint map's gains, not none.
-  EXPECT_GT(w.slip / w.x, 0.3);
-  EXPECT_LT(w.slip / w.x, 1.0);
+// What the gravity feed-forward does (PhysicalModelOptions::gravity_feed_forward): without
+// it each loaded joint lags its target by tau / kp, the body sags onto a lifting leg
+// through the other legs' motors, swinging feet drag, and the feet slip four times as
+// much. Measured at 0.15 m/s for 20 s: with it 3.02 m, lowest body height 0.200 m, slip
+// 0.74 m; without it 2.74 m, 0.168 m, 3.06 m.
+TEST(MujocoWalk, TheGravityFeedForwardKeepsTheBodyUpAndTheFeetFromSlipping) {
+  PhysicalModelOptions without;
+  without.gravity_feed_forward = false;
+  const PhysicalWalk fed = walk(0.15, 20.0), sagging = walk(0.15, 20.0, without);
+  EXPECT_EQ(fed.falls, 0);
+  EXPECT_EQ(sagging.falls, 0);
+  EXPECT_NEAR(fed.lowest, 0.200, 0.01);
+  EXPECT_NEAR(sagging.lowest, 0.168, 0.015);
+  const double fed_distance = std::hypot(fed.x, fed.y), sagging_distance = std::hypot(sagging.x, sagging.y);
+  EXPECT_GT(sagging.slip / sagging_distance, 2.0 * fed.slip / fed_distance);
+  EXPECT_NEAR(sagging_distance, 2.74, 0.4);
 }
 
 // A walk from a start posture that is no gait (every foot at the middle of its step, as a
@@ -133,12 +131,12 @@ GaitWalk walkFromMidStep(double v_ref, double duration, double skip) {
 }
 
 // The slow gait emerges in physics too, from a start that is no gait: four legs or more
-// on the ground, waves from back to front on both sides (the issue's emergence claims at
-// v_ref <= 0.1). Measured (2026-12-25, 40 s, after the first 10 s): no fall, >= 4 legs
-// 100 % of the time, waves on both sides, contralateral phases 0.56 / 0.63 / 0.72 (front,
-// middle, hind: the hind pair 0.22 away from alternation), duty factor 0.87, speed
-// 0.069 m/s (38 % over v_ref: the speed is not held in this world).
-TEST(MujocoWalk, FromEveryFootAtMidStepTheSlowWalkKeepsFourLegsDownInBackToFrontWaves) {
+// on the ground, waves from back to front on both sides, contralateral legs in
+// alternation, the speed within 10 % (the issue's emergence claims at v_ref <= 0.1).
+// Measured (2026-12-25, 40 s, after the first 10 s, by the controllers' state): no fall,
+// a wave gait, >= 4 legs 100 % of the time, waves on both sides, contralateral phases
+// 0.52 / 0.54 / 0.52, duty factor 0.86, 0.054 m/s.
+TEST(MujocoWalk, FromEveryFootAtMidStepTheSlowWalkSettlesIntoBackToFrontWaves) {
   const GaitWalk w = walkFromMidStep(0.05, 40.0, 10.0);
   const analysis::CoordinationSummary& c = w.summary.coordination;
   EXPECT_EQ(w.falls, 0);
@@ -147,34 +145,38 @@ TEST(MujocoWalk, FromEveryFootAtMidStepTheSlowWalkKeepsFourLegsDownInBackToFront
   EXPECT_TRUE(c.back_to_front_right);
   for (const auto& pair : c.evidence.contralateral) {
     ASSERT_TRUE(pair.phase.has_value());
-    EXPECT_NEAR(*pair.phase, 0.6, 0.15) << "contralateral legs about in alternation";
+    EXPECT_NEAR(*pair.phase, 0.5, 0.15) << "contralateral legs in alternation";
   }
   ASSERT_TRUE(c.evidence.mean_duty_factor.has_value());
-  EXPECT_NEAR(*c.evidence.mean_duty_factor, 0.87, 0.05);
+  EXPECT_NEAR(*c.evidence.mean_duty_factor, 0.86, 0.05);
   ASSERT_TRUE(w.summary.motion.mean_speed_mps.has_value());
-  EXPECT_NEAR(*w.summary.motion.mean_speed_mps, 0.069, 0.015);
+  EXPECT_NEAR(*w.summary.motion.mean_speed_mps, 0.05, 0.005);
 }
 
-// At the top speed the coordination is not yet the kinematic world's tripod: ipsilateral
-// neighbours step in antiphase, but the stance lasts 70 % of the cycle (a tripod's is
-// half) because the body goes at 0.28 of the 0.45 m/s the stance legs ask: their
-// commands do not agree as a rigid body's motion would and the feet slip
-// (docs/simulator.md, "Does Walknet walk with dynamics?"). Measured (40 s from mid-step,
-// after the first 10 s): no fall, ipsilateral phases 0.50 / 0.45 / 0.44 / 0.45,
-// contralateral 0.32 / 0.47 / 0.46, duty factor 0.70, speed 0.284 m/s, >= 4 legs 86 %.
-TEST(MujocoWalk, FromEveryFootAtMidStepTheFastWalkStepsIpsilateralNeighboursInAntiphase) {
+// At the top speed neighbours step in alternation, but it is not yet the kinematic
+// world's tripod: the stance lasts 62 % of the cycle (a tripod's half) because the body
+// goes at 0.33 of the 0.45 m/s the stance legs ask — their commands do not agree as a
+// rigid body's motion would, and the feet slip (docs/simulator.md, "Does Walknet walk with
+// dynamics?"). Measured (40 s from mid-step, after the first 10 s, by the controllers'
+// state): no fall, ipsilateral phases 0.40 / 0.46 / 0.42 / 0.40, contralateral 0.50 / 0.49 /
+// 0.55, duty factor 0.62, 0.332 m/s, >= 4 legs 63 % of the time.
+TEST(MujocoWalk, FromEveryFootAtMidStepTheFastWalkAlternatesNeighboursButIsSlow) {
   const GaitWalk w = walkFromMidStep(0.45, 40.0, 10.0);
   const analysis::GaitEvidence& e = w.summary.coordination.evidence;
   EXPECT_EQ(w.falls, 0);
   for (const auto& pair : e.ipsilateral) {
     ASSERT_TRUE(pair.phase.has_value());
+    EXPECT_NEAR(*pair.phase, 0.43, 0.1);
+  }
+  for (const auto& pair : e.contralateral) {
+    ASSERT_TRUE(pair.phase.has_value());
     EXPECT_NEAR(*pair.phase, 0.5, 0.1);
   }
   ASSERT_TRUE(e.mean_duty_factor.has_value());
-  EXPECT_NEAR(*e.mean_duty_factor, 0.70, 0.05);
+  EXPECT_NEAR(*e.mean_duty_factor, 0.62, 0.05);
   ASSERT_TRUE(w.summary.motion.mean_speed_mps.has_value());
-  EXPECT_NEAR(*w.summary.motion.mean_speed_mps, 0.284, 0.04);
-  EXPECT_NEAR(e.fraction_time_ge4_stance, 0.86, 0.08);
+  EXPECT_NEAR(*w.summary.motion.mean_speed_mps, 0.332, 0.04);
+  EXPECT_NEAR(e.fraction_time_ge4_stance, 0.63, 0.1);
 }
 
 // The terrain scenarios (config/scenarios/) the physical world walks without a fall at

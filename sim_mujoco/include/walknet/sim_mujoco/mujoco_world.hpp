@@ -44,6 +44,10 @@ struct PhysicalModelOptions {
   // The integrated target stays within this of the measured angle (hw_bridge's
   // max_tracking_error): a blocked joint does not wind up a torque that jumps when it frees.
   double max_tracking_error = 0.3;  // [rad]
+  // The stance legs' share of the weight as feed-forward torque (MujocoWorld::
+  // gravityFeedForward): without it a loaded joint lags its target by tau / kp and the
+  // body sags 2-4 cm through the motors.
+  bool gravity_feed_forward = true;
   double armature = 0.01;           // reflected rotor inertia per joint [kg m^2]
   double leg_linear_density = 0.5;  // segment mass per length [kg/m]
   double segment_radius = 0.012;    // capsule radius of coxa, femur, tibia [m]
@@ -137,6 +141,7 @@ class MujocoWorld : public World {
   };
   bool active(const std::vector<LegWindow>& windows, int leg) const;
   void clampFeet();
+  void gravityFeedForward(const LegCommands& commands);
   void applyPull();
   GroundContacts groundContacts() const;
   // The motors' commands of one physics step.
@@ -171,6 +176,8 @@ class MujocoWorld : public World {
   std::array<bool, kLegCount> tibia_touched_{}, femur_touched_{};
   std::array<bool, kLegCount> clamped_{};
   std::array<bool, kLegCount> commanded_stance_{};  // the leg's last valid command was a stance one
+  std::array<JointAngles, kLegCount> feed_forward_{};  // tau_ff of the velocity drive [N m]
+  std::vector<LegKinematics> kinematics_;
   Terrain terrain_;
   // Of each pull in its window: where the body was and the physics time when it began.
   std::vector<std::optional<std::pair<Eigen::Vector3d, double>>> pull_start_;
