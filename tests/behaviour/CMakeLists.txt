@@ -30,9 +30,10 @@ set(walknet_behaviours
 if(TARGET sim_mujoco)
   add_dependencies(behaviour_test sim_mujoco)
   list(APPEND walknet_behaviours
-    physical.medium_speed:WalksAtTheMediumSpeed
+    physical.speeds:WalksFromTheSlowWaveToTheMediumSpeed
     physical.curve_walking:CurveWalkingFollowsTheYawReference
     physical.injured_leg:KeepsWalkingWithHalfATibia
+    physical.compliant_substrate:KeepsWalkingOnACompliantSubstrate
     physical.standing_and_starting:WalkingOnStartsTheWalkFromStanding
     physical.changed_geometry:WalksWithLongerSegmentsAndAxisErrors)
 endif()

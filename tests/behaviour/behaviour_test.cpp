@@ -134,7 +134,11 @@ TEST(Behaviour, WalksWithLongerSegmentsAndAxisErrors) { runScenario("changed_geo
 
 // The behaviours that hold in the physical world too (sim_mujoco; docs/behaviour.md, "Both
 // worlds", has all of them): the same scenarios, programs and claims.
-TEST(BehaviourPhysical, WalksAtTheMediumSpeed) { runScenario("speed_0.2", 7984, "mujoco"); }
+// From the slow wave (>= 4 legs down, back-to-front waves) to 0.3 m/s, each at its speed.
+TEST(BehaviourPhysical, WalksFromTheSlowWaveToTheMediumSpeed) {
+  for (const char* speed : {"0.05", "0.1", "0.2", "0.3"})
+    runScenario(std::string("speed_") + speed, 7984, "mujoco");
+}
 TEST(BehaviourPhysical, CurveWalkingFollowsTheYawReference) {
   const ScenarioRun left1 = runScenario("curve_left_0.1", 7985, "mujoco"),
                     left2 = runScenario("curve_left_0.2", 7986, "mujoco");
@@ -144,6 +148,7 @@ TEST(BehaviourPhysical, CurveWalkingFollowsTheYawReference) {
   expectTighterForTheLargerReference(left1, left2, right1, right2);
 }
 TEST(BehaviourPhysical, KeepsWalkingWithHalfATibia) { runScenario("injured_leg", 7989, "mujoco"); }
+TEST(BehaviourPhysical, KeepsWalkingOnACompliantSubstrate) { runScenario("compliant", 7992, "mujoco"); }
 TEST(BehaviourPhysical, WalkingOnStartsTheWalkFromStanding) { runScenario("standing_start", 7990, "mujoco"); }
 TEST(BehaviourPhysical, WalksWithLongerSegmentsAndAxisErrors) { runScenario("changed_geometry", 7991, "mujoco"); }
 

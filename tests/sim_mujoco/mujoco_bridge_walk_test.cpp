@@ -57,8 +57,9 @@ AgentBridgeWalk throughCan(bool compliant_stance) {
 // With integrated stance targets (compliant_stance false) the agents walk through the
 // bridge, and the bridge's odometry and load estimate follow the physics. Measured
 // (2026-12-25, swings starting from the measured angles in both paths): 1.424 m in 12 s
-// through CAN against 1.710 m directly (83 %: the bridge's contact is its load estimate
-// over 20 N, which disagrees with the world's in 898 of 7200 leg-cycles), odometry 1.373 m
+// through CAN against 1.845 m directly (77 %: the world's own drive has a gravity
+// feed-forward the bridge does not, and the bridge's contact is its load estimate over
+// 20 N, which disagrees with the world's in 898 of 7200 leg-cycles), odometry 1.373 m
 // (-3.6 %), mean speed 0.115 reported against 0.119 m/s, 15 of 1200 cycles undetermined,
 // the load estimate 2.2 N below the feet's true load on average (rms 3.9 N; the legs' own
 // weight and their swing dynamics are not in its static balance).

@@ -7,7 +7,6 @@
 
 #include <array>
 #include <memory>
-#include <utility>
 #include <cmath>
 #include <string>
 
@@ -180,25 +179,23 @@ TEST(MujocoWalk, FromEveryFootAtMidStepTheFastWalkAlternatesNeighboursButIsSlow)
 }
 
 // The terrain scenarios (config/scenarios/) the physical world walks without a fall at
-// 0.1, 0.2 and 0.3 m/s for 30 s (measured 2026-12-25; docs/simulator.md has the table of
-// every terrain scenario in both worlds): down a full-width step of 10 cm and a 15 degree
-// ramp (the body ends 2.4-5.8 m on, beyond both), and across a 15 degree slope (0.96-2.42 m
-// on). Up a step or a ramp it does not yet: see the table.
-TEST(MujocoWalk, DownAStepOf10cmAndARampOf15DegreesAndAcrossTheRampWithoutAFall) {
+// 0.1, 0.2 and 0.3 m/s for 30 s, the body ending at least 2 m on (over or past the step,
+// the ramps, the gap, into the tiles): measured 2026-12-25, the body 2.98-6.75 m on;
+// docs/simulator.md has the table of every terrain scenario in both worlds (the steps up
+// and the 15 cm step down do not hold at every speed yet).
+TEST(MujocoWalk, DownAStepUpDownAndAcrossARampOverTilesAndAGapWithoutAFall) {
   auto setup = robustness::loadBenchmarkSetup(kConfig + "controller.yaml", kConfig + "target_net.yaml",
                                               kConfig + "robots/stick_insect.yaml");
   setup.make_world = [](const RobotGeometry& robot, const WorldConfig& config) {
     return std::make_unique<MujocoWorld>(robot, config);
   };
-  const std::array<std::pair<const char*, double>, 3> scenarios{
-      {{"step_down_0.10", 2.0}, {"ramp_down_15", 2.0}, {"ramp_across_15", 0.8}}};
-  for (const auto& [scenario, beyond] : scenarios)
+  for (const char* scenario : {"step_down_0.10", "ramp_up_15", "ramp_down_15", "ramp_across_15", "tiles_0.05", "gap_0.10"})
     for (double v : {0.1, 0.2, 0.3}) {
       SCOPED_TRACE(std::string(scenario) + " at " + std::to_string(v) + " m/s");
       const robustness::WalkSummary walked = robustness::walkSummary(
           robustness::scenarioLoopSetup(setup, kConfig + "scenarios/" + scenario + ".yaml", v, 0.0, 30.0));
       EXPECT_EQ(walked.falls, 0);
-      EXPECT_GT(walked.end.x(), beyond);
+      EXPECT_GT(walked.end.x(), 2.0);
     }
 }
 
