@@ -68,7 +68,8 @@ FaultPolicy faultPolicy(const ConfigNode& node) {
 
 BridgeSettings bridgeSettings(const ConfigNode& node) {
   node.allowOnly({"command_timeout_s", "passive_timeout_s", "hold_kd", "reply_timeout_s", "max_temperature_c",
-                  "contact_load_n", "max_tracking_error", "compliant_stance", "fault_policy", "bus_bitrate_bps"});
+                  "contact_load_n", "max_tracking_error", "compliant_stance", "gravity_feed_forward", "fault_policy",
+                  "bus_bitrate_bps"});
   BridgeSettings s;
   if (node.has("command_timeout_s")) s.command_timeout = node["command_timeout_s"].positive();
   if (node.has("passive_timeout_s")) s.passive_timeout = node["passive_timeout_s"].positive();
@@ -78,6 +79,7 @@ BridgeSettings bridgeSettings(const ConfigNode& node) {
   if (node.has("contact_load_n")) s.contact_load = node["contact_load_n"].number();
   if (node.has("max_tracking_error")) s.max_tracking_error = node["max_tracking_error"].positive();
   if (node.has("compliant_stance")) s.compliant_stance = node["compliant_stance"].boolean();
+  if (node.has("gravity_feed_forward")) s.gravity_feed_forward = node["gravity_feed_forward"].boolean();
   if (node.has("fault_policy")) s.fault_policy = faultPolicy(node["fault_policy"]);
   if (node.has("bus_bitrate_bps")) s.bus_bitrate = node["bus_bitrate_bps"].positive();
   if (s.passive_timeout <= s.command_timeout)

@@ -8,9 +8,13 @@
 #include <stdexcept>
 
 #include "walknet/hw_bridge/bus_load.hpp"
+#include "walknet/kinematics/leg_statics.hpp"
 
 namespace walknet {
 namespace {
+
+constexpr double kGravity = 9.81;  // [m/s^2]
+
 
 // A late cycle integrates at most this much of a velocity command, so a stalled process
 // cannot make the target jump when it resumes [s]: two periods at 10 Hz.
@@ -73,6 +77,9 @@ HardwareBridge::HardwareBridge(JointMap map, const RobotGeometry& geometry, cons
                                std::map<std::string, CanBus*> buses)
     : map_(std::move(map)), codec_(codec), buses_(std::move(buses)), odometry_(geometry) {
   for (LegId leg : kAllLegs) kinematics_.emplace_back(geometry.leg(leg));
+  weight_ = geometry.body.mass * kGravity;
+  centre_of_mass_ = geometry.body.centre_of_mass.head<2>();
+  for (Eigen::Vector3d& t : feed_forward_) t.setZero();
   for (std::size_t i = 0; i < motors_.size(); ++i) {
     Motor& m = motors_[i];
     m.config = &map_.joints[i];
@@ -370,7 +377,8 @@ void HardwareBridge::commandLeg(LegId id, double dt, TimePoint now) {
       v = 0.0;
     }
     m.target = target;
-    const MotorCommand cmd{c.motorPosition(target), c.motorVelocity(v), c.motorGain(c.kp), c.motorGain(c.kd), 0.0};
+    const MotorCommand cmd{c.motorPosition(target), c.motorVelocity(v), c.motorGain(c.kp), c.motorGain(c.kd),
+                           c.motorTorque(feed_forward_[static_cast<std::size_t>(index(id))][j])};
     if (const auto frame = codec_.encodeCommand(c.motor_id, cmd, c.model.ranges)) send(m, *frame);
   }
 }
@@ -410,7 +418,32 @@ void HardwareBridge::actuate(TimePoint now) {
   const double dt = step(last_actuate_, now);
   if (state_ != LifecycleState::Active) return;
   checkMotorFaults(now);
+  gravityFeedForward();
   for (LegId leg : kAllLegs) commandLeg(leg, dt, now);
+}
+
+// The legs whose agents are in stance carry the body's weight: each one's share by the
+// static balance of the centre of mass over their feet (measured angles, the body taken
+// level), held by tau = -J^T f (kinematics/leg_statics.hpp), sent as the motors'
+// feed-forward torque.
+void HardwareBridge::gravityFeedForward() {
+  for (Eigen::Vector3d& t : feed_forward_) t.setZero();
+  if (!map_.settings.gravity_feed_forward) return;
+  const auto angles = [&](LegId id) { return JointAngles(motor(id, 0).angle, motor(id, 1).angle, motor(id, 2).angle); };
+  std::vector<LegId> stance;
+  std::vector<Eigen::Vector2d> feet;
+  for (LegId id : kAllLegs) {
+    const Leg& leg = legs_[static_cast<std::size_t>(index(id))];
+    if (leg.mode != LegMode::Commanded || !leg.command || !leg.command->stance) continue;
+    stance.push_back(id);
+    feet.push_back(kinematics_[static_cast<std::size_t>(index(id))].footPosition(angles(id)).head<2>());
+  }
+  const std::vector<double> force = staticSupportForces(feet, centre_of_mass_, weight_);
+  for (std::size_t k = 0; k < stance.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(index(stance[k]));
+    const Eigen::Vector3d tau = staticJointTorques(kinematics_[i].jacobian(angles(stance[k])), Eigen::Vector3d(0, 0, force[k]));
+    if (tau.allFinite()) feed_forward_[i] = tau;  // angles are the codec's finite numbers; a stretched leg's J too
+  }
 }
 
 CycleOutput HardwareBridge::estimate(double dt, bool sensors) {

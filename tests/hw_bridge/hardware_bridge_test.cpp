@@ -10,11 +10,15 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
+
+#include <Eigen/LU>
 
 #include "walknet/actuator/fake_can_bus.hpp"
 #include "walknet/actuator/mit_motor_codec.hpp"
 #include "walknet/actuator/motor_emulator.hpp"
 #include "walknet/hw_bridge/hardware_bridge.hpp"
+#include "walknet/kinematics/leg_kinematics.hpp"
 
 namespace walknet {
 namespace {
@@ -619,6 +623,60 @@ TEST_F(SampledCycleTest, ASwingStartsItsTargetsFromTheMeasuredAngles) {
   const double measured = out.legs[std::size_t(index(LegId::L2))].angle[1];
   EXPECT_GT(measured - held, 0.05) << "the joint still stands away from the held target";
   EXPECT_NEAR(bridge_->target(LegId::L2, 1), measured + v * dt, 2e-3) << "the swing starts from the measured angle";
+}
+
+// gravity_feed_forward: the stance legs' commands carry the torques that hold the body's
+// weight on their feet, balanced about the centre of mass; swinging legs' carry none.
+TEST_F(SampledCycleTest, TheGravityFeedForwardCarriesTheWeightOnTheStanceFeet) {
+  map_.settings.compliant_stance = false;
+  map_.settings.gravity_feed_forward = true;
+  build();
+  activate();
+  const RobotGeometry geometry = robot();
+  const auto four_stand = [&] {
+    for (LegId leg : kAllLegs) {
+      const bool stance = leg == LegId::L1 || leg == LegId::R2 || leg == LegId::L3 || leg == LegId::R1;
+      bridge_->setLegCommand(leg, {{0.0, 0, 0}, 0, stance}, clock_.now());
+    }
+  };
+  for (int k = 0; k < 3; ++k) sampledCycle(four_stand);
+  // The next cycle's commands, decoded per bus.
+  clock_.advance(milliseconds(10));
+  bridge_->sample(clock_.now());
+  motorsRespond(0.0);
+  bridge_->readReplies(clock_.now());
+  bridge_->sense(clock_.now());
+  four_stand();
+  clearTraffic();
+  bridge_->actuate(clock_.now());
+  double weight = 0.0;
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  for (LegId leg : kAllLegs) {
+    Eigen::Vector3d tau, q;
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const JointConfig& c = map_.joint(leg, j);
+      std::optional<MotorCommand> command;
+      for (const CanFrame& f : buses_.at(c.bus).network->log())
+        if (f.id == std::uint32_t(c.motor_id)) command = codec_.decodeCommand(f, c.model.ranges);
+      ASSERT_TRUE(command.has_value()) << name(leg) << " " << j;
+      tau[j] = c.jointTorque(command->torque);
+      q[j] = c.jointAngle(motorOf(leg, j).position);
+    }
+    const LegKinematics kin(geometry.leg(leg));
+    if (leg == LegId::L2 || leg == LegId::R3) {
+      EXPECT_NEAR(tau.norm(), 0.0, 0.02) << name(leg) << " swings: no feed-forward";
+      continue;
+    }
+    // The foot force the torques hold: J^T f = -tau.
+    const Eigen::Vector3d f = -kin.jacobian(q).transpose().partialPivLu().solve(tau);
+    EXPECT_NEAR(f.x(), 0.0, 0.3) << name(leg);
+    EXPECT_NEAR(f.y(), 0.0, 0.3) << name(leg);
+    EXPECT_GT(f.z(), 5.0) << name(leg);
+    weight += f.z();
+    moment += f.z() * (kin.footPosition(q).head<2>() - geometry.body.centre_of_mass.head<2>());
+  }
+  EXPECT_NEAR(weight, geometry.body.mass * 9.81, 0.5);
+  EXPECT_NEAR(moment.norm(), 0.0, 0.2);
 }
 
 TEST(BridgeConstruction, AMissingBusIsNamed) {

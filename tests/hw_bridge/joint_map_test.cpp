@@ -105,6 +105,15 @@ TEST(JointMap, CompliantStanceIsOptionalAndABadValueNamesTheField) {
   EXPECT_NE(typo.find("compliant_stances"), std::string::npos) << typo;
 }
 
+// gravity_feed_forward (docs/hardware.md, "Lifecycle and the cycle"): optional, default false.
+TEST(JointMap, GravityFeedForwardIsOptionalAndABadValueNamesTheField) {
+  EXPECT_FALSE(parseJointMap(shippedText(), "map.yaml").settings.gravity_feed_forward) << "the default";
+  EXPECT_TRUE(parseJointMap(replaced("  fault_policy: leg", "  gravity_feed_forward: true\n  fault_policy: leg"), "map.yaml")
+                  .settings.gravity_feed_forward);
+  const std::string bad = errorOf(replaced("  fault_policy: leg", "  gravity_feed_forward: 1.5\n  fault_policy: leg"));
+  EXPECT_NE(bad.find("bridge.gravity_feed_forward: expected true or false"), std::string::npos) << bad;
+}
+
 TEST(JointMap, TheBusBitrateIsOptionalAndMustBePositive) {
   EXPECT_EQ(parseJointMap(shippedText(), "map.yaml").settings.bus_bitrate, 1e6) << "the shipped map's";
   EXPECT_EQ(parseJointMap(replaced("  bus_bitrate_bps: 1000000", "  bus_bitrate_bps: 500000"), "map.yaml")

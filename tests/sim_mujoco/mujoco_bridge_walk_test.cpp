@@ -41,17 +41,18 @@ class MujocoWalkedWorld : public WalkedWorld {
   MujocoMotorWorld motors_;
 };
 
-// The full loop's map with the bridge's stance as `compliant`.
-JointMap loopMap(bool compliant) {
+// The full loop's map with the bridge's stance as `compliant` and its feed-forward.
+JointMap loopMap(bool compliant, bool feed_forward) {
   JointMap map = loadJointMap(kLoopMap);
   map.settings.compliant_stance = compliant;
+  map.settings.gravity_feed_forward = feed_forward;
   return map;
 }
 
 // The robot's 100 Hz: the bridge every 10 ms, the world ticking at its 1 ms servo rate.
-AgentBridgeWalk throughCan(bool compliant_stance) {
+AgentBridgeWalk throughCan(bool compliant_stance, bool feed_forward = false) {
   return AgentBridgeWalk(0.01, 1, 0.15, Path::Sampled, 1, std::make_unique<MujocoWalkedWorld>(0.001),
-                         loopMap(compliant_stance));
+                         loopMap(compliant_stance, feed_forward));
 }
 
 // With integrated stance targets (compliant_stance false) the agents walk through the
@@ -93,6 +94,34 @@ TEST(MujocoBridgeWalk, TheCompliantStanceGivesTheStanceLegsNoStiffnessAndTheBody
   SCOPED_TRACE(describe(r));
   EXPECT_LT(std::abs(r.true_distance), 0.1);
   EXPECT_GT(r.undetermined, r.cycles / 2) << "the feet's loads are lost: the stance legs carry no torque";
+}
+
+// The bridge's gravity feed-forward (gravity_feed_forward, with integrated stance targets):
+// the stance legs carry their share of the weight by torque, as the physical world's own
+// drive does, and the walk through the bridge goes about as far as straight on the world.
+// Measured (2026-12-25): 1.790 m in 12 s (straight on the world 1.845 m; without the
+// feed-forward 1.424 m), no fall, odometry 1.760 m, 4 of 1200 cycles undetermined, the
+// bridge's contact disagreeing with the world's in 519 of 7200 leg-cycles (898 without).
+TEST(MujocoBridgeWalk, WithTheGravityFeedForwardTheBridgeWalksAboutAsFarAsTheWorldsOwnDrive) {
+  AgentBridgeWalk bridged = throughCan(false, true);
+  AgentBridgeWalk direct(0.01, 1, 0.15, Path::Direct, 1, std::make_unique<MujocoWalkedWorld>(0.01));
+  const WalkRecord r = bridged.walk(12.0), d = direct.walk(12.0);
+  SCOPED_TRACE(describe(r));
+  EXPECT_FALSE(r.fell);
+  EXPECT_NEAR(r.true_distance, 1.79, 0.25);
+  EXPECT_GT(r.true_distance, 0.9 * d.true_distance);
+  EXPECT_NEAR(r.odometry_distance, r.true_distance, 0.1 * r.true_distance);
+  EXPECT_LE(r.undetermined, 30);
+}
+
+// Why the feed-forward is off by default: with the compliant stance (targets from the
+// measured angles every cycle) the feed-forward alone holds the stance joints, nothing
+// corrects its errors, and the robot topples (measured: it fell, 0.29 m in 12 s).
+TEST(MujocoBridgeWalk, TheGravityFeedForwardWithTheCompliantStanceTopplesTheRobot) {
+  AgentBridgeWalk bridged = throughCan(true, true);
+  const WalkRecord r = bridged.walk(12.0);
+  SCOPED_TRACE(describe(r));
+  EXPECT_TRUE(r.fell);
 }
 
 }  // namespace

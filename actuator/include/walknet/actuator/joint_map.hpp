@@ -70,6 +70,12 @@ struct BridgeSettings {
   // (angle + v dt) instead of the integrated target: stance legs follow the body's motion
   // instead of fighting each other through it (docs/hardware.md, "The cycle").
   bool compliant_stance = true;
+  // Stance legs carry their static share of the body's weight by feed-forward torque
+  // (the least-squares balance of the centre of mass over the stance feet), so that a
+  // loaded joint need not lag its target (docs/hardware.md, "The cycle"). Off by default:
+  // with compliant_stance the physical world's robot fell with it; with integrated stance
+  // targets it walks (docs/simulator.md, "The CAN mode in physics").
+  bool gravity_feed_forward = false;
   FaultPolicy fault_policy = FaultPolicy::Leg;
   // Every bus's bitrate [bit/s]: the bridge reports its load against it and warns at start
   // when its cycle would not fit (docs/hardware.md, "Bus load").

@@ -184,6 +184,8 @@ class HardwareBridge {
   void faultLeg(int leg, int joint, int code, const std::string& reason);
   void makeLegSafe(int leg);
   void commandLeg(LegId leg, double dt, TimePoint now);
+  // The stance legs' share of the weight as feed-forward joint torques (gravity_feed_forward).
+  void gravityFeedForward();
   // Sensors and odometry from the motor states read so far (`sensors` false: only the
   // pending faults); `dt` since the last estimate.
   CycleOutput estimate(double dt, bool sensors = true);
@@ -193,6 +195,9 @@ class HardwareBridge {
   const MotorCodec& codec_;
   std::map<std::string, CanBus*> buses_;
   std::vector<LegKinematics> kinematics_;
+  double weight_ = 0.0;                  // of the body [N]: the legs' own masses are not in the geometry
+  Eigen::Vector2d centre_of_mass_ = Eigen::Vector2d::Zero();  // body frame, xy [m]
+  std::array<Eigen::Vector3d, kLegCount> feed_forward_{};      // joint torques [N m]
   LegOdometry odometry_;
   std::array<Motor, kJointCount> motors_{};
   std::array<Leg, kLegCount> legs_{};
