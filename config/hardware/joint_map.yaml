@@ -32,6 +32,12 @@ bridge:
   max_temperature_c: 80    # AK series winding limit is ~100 deg C; leave a margin
   contact_load_n: 10       # ground contact above this foot load [N]; half of 12 kg g / 6 feet
   max_tracking_error: 0.3  # the integrated target stays within this of the measured angle
+  # A robot with weight: stance targets integrated, the weight carried by feed-forward
+  # torque. The compliant stance (targets from the measured angles) gives a stance leg no
+  # stiffness and the physical world's robot sinks onto its joint stops; with the
+  # feed-forward as well it topples (docs/hardware.md, "Not done yet").
+  compliant_stance: false
+  gravity_feed_forward: true
   fault_policy: leg        # leg: a motor fault makes its leg safe; robot: every leg
   bus_bitrate_bps: 1000000 # every bus's bitrate (ip link set canN type can bitrate ...): the bridge's load figures and start-up check
 

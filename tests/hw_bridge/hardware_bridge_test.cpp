@@ -579,6 +579,9 @@ TEST_F(SampledCycleTest, SampleAsksNothingWhileInactiveAndNotTheMotorsOutOfMotor
 }
 
 TEST_F(SampledCycleTest, CompliantStanceTargetsStartFromTheMeasuredAngle) {
+  map_.settings.compliant_stance = true;
+  map_.settings.gravity_feed_forward = false;
+  build();
   activate();
   for (int k = 0; k < 3; ++k) sampledCycle([&] { commandAll(); });
   const JointConfig& c = map_.joint(LegId::L2, 0);
@@ -605,6 +608,7 @@ TEST_F(SampledCycleTest, CompliantStanceTargetsStartFromTheMeasuredAngle) {
 // target; the swing that follows starts from the measured angle, not from the lagging target.
 TEST_F(SampledCycleTest, ASwingStartsItsTargetsFromTheMeasuredAngles) {
   map_.settings.compliant_stance = false;
+  map_.settings.gravity_feed_forward = false;  // the targets alone
   build();
   activate();
   const JointConfig& c = map_.joint(LegId::L2, 1);

@@ -91,26 +91,51 @@ TEST(JointMap, ErrorsNameTheJointAndTheField) {
   EXPECT_NE(host.find("motor id 4 is the host id"), std::string::npos) << host;
 }
 
+// The shipped map without its stance settings (they are optional).
+std::string withoutStanceSettings() {
+  std::string text = shippedText();
+  for (const std::string line : {"  compliant_stance: false\n", "  gravity_feed_forward: true\n"}) {
+    const auto at = text.find(line);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << "not in the shipped map: " << line;
+      continue;
+    }
+    text.erase(at, line.size());
+  }
+  return text;
+}
+
+std::string withStanceSetting(const std::string& setting) {
+  std::string text = withoutStanceSettings();
+  text.insert(text.find("  fault_policy: leg"), "  " + setting + "\n");
+  return text;
+}
+
+// The shipped map is for a robot with weight: integrated stance targets and the gravity
+// feed-forward (docs/hardware.md, "Not done yet").
+TEST(JointMap, TheShippedMapIntegratesStanceTargetsAndCarriesTheWeightByFeedForward) {
+  const BridgeSettings s = parseJointMap(shippedText(), "map.yaml").settings;
+  EXPECT_FALSE(s.compliant_stance);
+  EXPECT_TRUE(s.gravity_feed_forward);
+}
+
 // compliant_stance (docs/hardware.md, "Lifecycle and the cycle"): optional, default true.
 TEST(JointMap, CompliantStanceIsOptionalAndABadValueNamesTheField) {
-  EXPECT_TRUE(parseJointMap(shippedText(), "map.yaml").settings.compliant_stance) << "the default";
-  EXPECT_FALSE(parseJointMap(replaced("  fault_policy: leg", "  compliant_stance: false\n  fault_policy: leg"), "map.yaml")
-                   .settings.compliant_stance);
-  EXPECT_TRUE(parseJointMap(replaced("  fault_policy: leg", "  compliant_stance: true\n  fault_policy: leg"), "map.yaml")
-                  .settings.compliant_stance);
-  const std::string bad = errorOf(replaced("  fault_policy: leg", "  compliant_stance: sometimes\n  fault_policy: leg"));
+  EXPECT_TRUE(parseJointMap(withoutStanceSettings(), "map.yaml").settings.compliant_stance) << "the default";
+  EXPECT_FALSE(parseJointMap(withStanceSetting("compliant_stance: false"), "map.yaml").settings.compliant_stance);
+  EXPECT_TRUE(parseJointMap(withStanceSetting("compliant_stance: true"), "map.yaml").settings.compliant_stance);
+  const std::string bad = errorOf(withStanceSetting("compliant_stance: sometimes"));
   EXPECT_NE(bad.find("map.yaml"), std::string::npos) << bad;
   EXPECT_NE(bad.find("bridge.compliant_stance: expected true or false"), std::string::npos) << bad;
-  const std::string typo = errorOf(replaced("  fault_policy: leg", "  compliant_stances: true\n  fault_policy: leg"));
+  const std::string typo = errorOf(withStanceSetting("compliant_stances: true"));
   EXPECT_NE(typo.find("compliant_stances"), std::string::npos) << typo;
 }
 
 // gravity_feed_forward (docs/hardware.md, "Lifecycle and the cycle"): optional, default false.
 TEST(JointMap, GravityFeedForwardIsOptionalAndABadValueNamesTheField) {
-  EXPECT_FALSE(parseJointMap(shippedText(), "map.yaml").settings.gravity_feed_forward) << "the default";
-  EXPECT_TRUE(parseJointMap(replaced("  fault_policy: leg", "  gravity_feed_forward: true\n  fault_policy: leg"), "map.yaml")
-                  .settings.gravity_feed_forward);
-  const std::string bad = errorOf(replaced("  fault_policy: leg", "  gravity_feed_forward: 1.5\n  fault_policy: leg"));
+  EXPECT_FALSE(parseJointMap(withoutStanceSettings(), "map.yaml").settings.gravity_feed_forward) << "the default";
+  EXPECT_TRUE(parseJointMap(withStanceSetting("gravity_feed_forward: true"), "map.yaml").settings.gravity_feed_forward);
+  const std::string bad = errorOf(withStanceSetting("gravity_feed_forward: 1.5"));
   EXPECT_NE(bad.find("bridge.gravity_feed_forward: expected true or false"), std::string::npos) << bad;
 }
 
