@@ -567,11 +567,11 @@ void MujocoWorld::step(const LegCommands& commands) {
     // Scenario block_stance: a leg standing in its window is held where it is (its motors
     // keep their targets), whatever it is commanded.
     if (legs_[std::size_t(i)].ground_contact && active(config_.block_stance, i)) continue;
-    // A swing starts its targets from where the joints are, as hw_bridge's do (its stance
-    // targets start from the measured angles every cycle): in stance they lag the angles by
-    // the load's deflection (tau / kp, 0.12 rad at beta), which the lift would otherwise
-    // spend unloading the leg with the foot still on the ground (measured at 0.15 m/s:
-    // 44 % of the swing ticks loaded, 2.23 m in 20 s; from the angles: 28 %, 2.82 m).
+    // A swing starts its targets from where the joints are, as hw_bridge's do: in stance
+    // they lag the angles by what the feed-forward leaves of the load (without it tau / kp,
+    // 0.12 rad at beta), which the lift would otherwise spend unloading the leg with the
+    // foot still on the ground (measured at 0.15 m/s without the feed-forward: 44 % of the
+    // swing ticks loaded, 2.23 m in 20 s; from the angles: 32 %, 2.67 m).
     if (commanded_stance_[std::size_t(i)] && !c.stance) target_[std::size_t(i)] = measuredAngles(i);
     commanded_stance_[std::size_t(i)] = c.stance;
     // NaN never reaches a motor: a non-finite command keeps the leg's targets where they are.
