@@ -128,4 +128,14 @@ void SocketCanBus::setFilters(const std::vector<CanFilter>& filters) {
     throw std::runtime_error("cannot set CAN id filters on " + name_ + ": " + errnoText());
 }
 
+SocketCanBuses openSocketCanBuses(const std::vector<std::string>& names) {
+  SocketCanBuses opened;
+  for (const auto& name : names) {
+    opened.sockets.push_back(std::make_unique<SocketCanBus>(name));
+    opened.by_name[name] = opened.sockets.back().get();
+    opened.readable.push_back({opened.sockets.back()->fd(), POLLIN, 0});
+  }
+  return opened;
+}
+
 }  // namespace walknet

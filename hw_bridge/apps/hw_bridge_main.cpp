@@ -63,16 +63,9 @@ int main(int argc, char** argv) {
   try {
     const JointMap map = loadJointMap(joint_map_file);
     const RobotGeometry geometry = loadRobotGeometry(robot_file);
-    std::vector<std::unique_ptr<SocketCanBus>> sockets;
-    std::map<std::string, CanBus*> buses;
-    std::vector<pollfd> fds;
-    for (const auto& name : map.buses()) {
-      sockets.push_back(std::make_unique<SocketCanBus>(name));
-      buses[name] = sockets.back().get();
-      fds.push_back({sockets.back()->fd(), POLLIN, 0});
-    }
+    SocketCanBuses buses = openSocketCanBuses(map.buses());
     const MitMotorCodec codec(map.host_id);
-    HardwareBridge bridge(map, geometry, codec, buses);
+    HardwareBridge bridge(map, geometry, codec, buses.by_name);
     LcmBus bus(bus_options.lcm_url);
     applyKey(bus, bus_options);
     options.rest_height = geometry.body.rest_height;
@@ -81,7 +74,7 @@ int main(int argc, char** argv) {
     // a millisecond.
     waits.can = [&](Duration timeout) {
       const timespec t = timespecOf(timeout);
-      ::ppoll(fds.data(), fds.size(), &t, nullptr);
+      ::ppoll(buses.readable.data(), buses.readable.size(), &t, nullptr);
     };
     waits.messages = [&](Duration timeout) {
       bus.handle(std::max(std::chrono::microseconds(0), std::chrono::ceil<std::chrono::microseconds>(timeout)));

@@ -434,7 +434,9 @@ void HardwareBridge::gravityFeedForward() {
   std::vector<Eigen::Vector2d> feet;
   for (LegId id : kAllLegs) {
     const Leg& leg = legs_[static_cast<std::size_t>(index(id))];
-    if (leg.mode != LegMode::Commanded || !leg.command || !leg.command->stance) continue;
+    // A leg whose motors have not all replied holds with damping (commandLeg): no share.
+    const bool replied = motor(id, 0).replied && motor(id, 1).replied && motor(id, 2).replied;
+    if (leg.mode != LegMode::Commanded || !leg.command || !leg.command->stance || !replied) continue;
     stance.push_back(id);
     feet.push_back(kinematics_[static_cast<std::size_t>(index(id))].footPosition(angles(id)).head<2>());
   }

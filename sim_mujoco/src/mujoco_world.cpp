@@ -71,11 +71,13 @@ constexpr std::size_t kMaxColumns = 20000;
 // The ground's geoms reach this far below its lowest point [m].
 constexpr double kGroundDepth = 1.0;
 
-// A static box of the ground: half sizes, centre, orientation.
+// A static box of the ground: half sizes, centre, orientation, and further attributes
+// (a soft patch's contact).
 void groundBox(std::ostream& x, int& count, const Eigen::Vector3d& half, const Eigen::Vector3d& centre,
-               const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity()) {
+               const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity(), const std::string& attributes = "") {
   x << "    <geom name=\"ground_" << count++ << "\" type=\"box\" size=\"" << vec(half) << "\" pos=\"" << vec(centre)
-    << "\" quat=\"" << quat(rotation) << "\" contype=\"1\" conaffinity=\"1\"/>\n";
+    << "\" quat=\"" << quat(rotation) << "\" contype=\"1\" conaffinity=\"1\"" << (attributes.empty() ? "" : " ")
+    << attributes << "/>\n";
 }
 
 // A soft patch's contact (MuJoCo's soft constraint, solref = (time constant, damping
@@ -119,9 +121,8 @@ void floorXml(std::ostream& x, int& count, const Terrain& terrain, const std::ve
         const Eigen::Vector3d half(0.5 * (xs[i + 1] - xs[i]), 0.5 * (ys[j + 1] - ys[j]), 0.5 * (top - bottom));
         const Eigen::Vector3d centre(cx, cy, 0.5 * (top + bottom));
         const auto soft = std::find_if(patches.begin(), patches.end(), [&](const CompliantPatch& p) { return p.coversXY(cx, cy); });
-        x << "    <geom name=\"ground_" << count++ << "\" type=\"box\" size=\"" << vec(half) << "\" pos=\"" << vec(centre)
-          << "\" contype=\"1\" conaffinity=\"1\"" << (soft != patches.end() ? " " + softContact(*soft) : std::string())
-          << "/>\n";
+        groundBox(x, count, half, centre, Eigen::Matrix3d::Identity(),
+                  soft != patches.end() ? softContact(*soft) : std::string());
       }
     return;
   }
@@ -537,6 +538,7 @@ void MujocoWorld::applyPull() {
   mjData* d = mj_->data;
   mjtNum* force = d->xfrc_applied + 6 * mj_->torso_body;
   std::fill(force, force + 6, 0.0);
+  if (config_.pull.empty()) return;
   const Eigen::Vector3d at = bodyPose().translation;
   for (std::size_t p = 0; p < config_.pull.size(); ++p) {
     const BodyPull& pull = config_.pull[p];

@@ -2,6 +2,13 @@
 // CanBus over Linux SocketCAN: one CAN_RAW socket per interface, bound to it, non-blocking,
 // error frames enabled (CAN_RAW_ERR_FILTER), receive times from SO_TIMESTAMP.
 
+#include <poll.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "walknet/actuator/can_bus.hpp"
 
 namespace walknet {
@@ -28,5 +35,15 @@ class SocketCanBus final : public CanBus {
   std::string name_;
   int fd_ = -1;
 };
+
+// The sockets of a program's CAN interfaces: the buses by name (what a joint map's buses
+// are looked up in) and one pollfd per socket, to wait on all of them at once.
+struct SocketCanBuses {
+  std::vector<std::unique_ptr<SocketCanBus>> sockets;
+  std::map<std::string, CanBus*> by_name;
+  std::vector<pollfd> readable;  // POLLIN on each socket
+};
+// Opens one SocketCanBus per name (throws as its constructor does).
+SocketCanBuses openSocketCanBuses(const std::vector<std::string>& names);
 
 }  // namespace walknet

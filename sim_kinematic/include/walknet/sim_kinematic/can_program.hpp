@@ -48,30 +48,23 @@ inline void addCanProgramOptions(CLI::App& app, CanProgramOptions& can) {
 inline void runCanMotors(const World& world, MotorWorld& motor_world, const JointMap& map, const std::string& map_file,
                          double rate_hz, double duration, bool lockstep, const std::string& process_name,
                          MessageBus& bus, const Channels& channels) {
-  std::vector<std::unique_ptr<SocketCanBus>> sockets;
-  std::map<std::string, CanBus*> buses;
-  std::vector<pollfd> fds;
-  for (const auto& name : map.buses()) {
-    sockets.push_back(std::make_unique<SocketCanBus>(name));
-    buses[name] = sockets.back().get();
-    fds.push_back({sockets.back()->fd(), POLLIN, 0});
-  }
+  SocketCanBuses buses = openSocketCanBuses(map.buses());
   const MitMotorCodec codec(map.host_id);
-  WorldMotors motors(motor_world, map, codec, buses);
+  WorldMotors motors(motor_world, map, codec, buses.by_name);
   SteadyClock clock;
   CanMotorsNodeOptions options;
   options.rate_hz = rate_hz;
   options.duration = duration;
   options.lockstep = lockstep;
   options.process_name = process_name;
-  spdlog::info("CAN mode: {} motors on {} buses ({}), {} Hz{}; true body state on {}", kJointCount, buses.size(),
+  spdlog::info("CAN mode: {} motors on {} buses ({}), {} Hz{}; true body state on {}", kJointCount, buses.sockets.size(),
                map_file, rate_hz, lockstep ? ", lockstep (one step per state request)" : "",
                channels.simGroundTruth().channel);
   CanMotorsNode node(bus, clock, world, motors, channels, options);
   node.run([] { return stopRequested(); },
            [&](Duration timeout) {
              const auto ms = std::chrono::ceil<std::chrono::milliseconds>(timeout).count();
-             ::poll(fds.data(), fds.size(), static_cast<int>(ms));
+             ::poll(buses.readable.data(), buses.readable.size(), static_cast<int>(ms));
            });
 }
 
